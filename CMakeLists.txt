@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.25)
+project(odeval
+  VERSION 0.1.0
+  DESCRIPTION "Validation suite for particle-dynamics integrators"
+  LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ODEVAL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(ODEVAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ODEVAL_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(OdevalTargetOptions)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(core)
+
+if(ODEVAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

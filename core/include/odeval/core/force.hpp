@@ -1,0 +1,59 @@
+#pragma once
+// A force model: one term of the total force f(x, v, t) on every particle.
+//
+// Forces are immutable once built and shared between copies of a system, so a
+// ParticleSystem stays a cheap value type and may be read from several threads.
+
+#include <odeval/core/real.hpp>
+
+#include <string>
+
+namespace odeval {
+
+// Receives the 3 x 3 blocks of the force Jacobian: d f_row / d x_col and
+// d f_row / d v_col. Blocks for the same (row, col) pair may arrive several
+// times and are summed by the receiver.
+class JacobianSink {
+ public:
+  virtual ~JacobianSink() = default;
+  virtual void add_position_block(Index row, Index col, const Mat3& dfdx) = 0;
+  virtual void add_velocity_block(Index row, Index col, const Mat3& dfdv) = 0;
+};
+
+// What a force sees of the system at one instant.
+struct ForceInput {
+  Real t;
+  ConstPoints x;
+  ConstPoints v;
+  const VectorX& mass;
+};
+
+class Force {
+ public:
+  virtual ~Force() = default;
+
+  // Short description for manifests and messages, e.g. "uniform gravity".
+  [[nodiscard]] virtual std::string describe() const = 0;
+
+  // Adds this force to f (3 x N). Never overwrites: forces compose by summation.
+  virtual void accumulate(const ForceInput& in, Points f) const = 0;
+
+  // Potential energy of this force; zero for non-conservative terms.
+  [[nodiscard]] virtual Real potential_energy(const ForceInput& in) const = 0;
+
+  // Power this force removes from the system (>= 0); zero for conservative terms.
+  [[nodiscard]] virtual Real dissipated_power(const ForceInput& /*in*/) const { return 0; }
+
+  // True when f depends on v: explicit kicks then see the velocity in hand and
+  // the splitting methods lose their order (DESIGN.md section 3).
+  [[nodiscard]] virtual bool velocity_dependent() const { return false; }
+
+  // Adds the analytic Jacobian blocks of this force.
+  virtual void add_jacobian(const ForceInput& in, JacobianSink& sink) const = 0;
+
+  // The number of (i, j) block pairs add_jacobian emits at most (used to
+  // reserve sparse storage without a dense N^2 matrix).
+  [[nodiscard]] virtual Index jacobian_blocks(Index particles) const = 0;
+};
+
+}  // namespace odeval

@@ -1,0 +1,57 @@
+#pragma once
+// The fixed-step driver: n steps of size h from t0.
+//
+// Time is recomputed as t0 + k h at every step rather than accumulated with
+// t += h, whose roundoff grows with the step count and would shift the output
+// times of a fine ladder away from those of a coarse one.
+// A step that leaves a non-finite value in the state stops the run and is
+// reported with its time: divergence is a result, not a NaN downstream.
+
+#include <odeval/core/integrator.hpp>
+
+#include <cstdint>
+
+namespace odeval {
+
+struct IntegrationOutcome {
+  std::int64_t steps = 0;  // steps taken
+  bool diverged = false;   // stopped on a non-finite state
+  Real time = 0;           // time reached (of the divergence, when diverged)
+  bool stopped = false;    // the observer asked to stop
+};
+
+// Calls observer(k, t_k, state) after every step k = 1..steps (and once with
+// k = 0 before the first); the observer returns false to stop early.
+template <class Observer>
+IntegrationOutcome integrate(const ParticleSystem& system, Integrator& integrator, State& state, Real t0, Real h,
+                             std::int64_t steps, Observer&& observer) {
+  integrator.reset();
+  IntegrationOutcome out;
+  out.time = t0;
+  if (!observer(std::int64_t{0}, t0, static_cast<const State&>(state))) {
+    out.stopped = true;
+    return out;
+  }
+  for (std::int64_t k = 0; k < steps; ++k) {
+    const Real t = t0 + static_cast<Real>(k) * h;
+    integrator.step(system, state, t, h);
+    out.steps = k + 1;
+    out.time = t0 + static_cast<Real>(k + 1) * h;
+    if (!state.all_finite()) {
+      out.diverged = true;
+      return out;
+    }
+    if (!observer(k + 1, out.time, static_cast<const State&>(state))) {
+      out.stopped = true;
+      return out;
+    }
+  }
+  return out;
+}
+
+inline IntegrationOutcome integrate(const ParticleSystem& system, Integrator& integrator, State& state, Real t0, Real h,
+                                    std::int64_t steps) {
+  return integrate(system, integrator, state, t0, h, steps, [](std::int64_t, Real, const State&) { return true; });
+}
+
+}  // namespace odeval

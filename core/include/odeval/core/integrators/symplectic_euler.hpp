@@ -1,0 +1,27 @@
+#pragma once
+// Symplectic Euler, velocity first (the course's simulation loop):
+//   v' = v + h a(t, x, v),  x' = x + h v'.
+// Order 1, symplectic for position-only forces. On the harmonic oscillator it
+// conserves v^2 + w^2 x^2 - h w^2 x v exactly; stable for h w < 2.
+// Velocity-dependent forces are seen at (x, v): still order 1.
+
+#include <odeval/core/integrator.hpp>
+
+namespace odeval {
+
+class SymplecticEuler final : public Integrator {
+ public:
+  [[nodiscard]] IntegratorTraits traits() const override { return {"symplectic-euler", 1, 1, true}; }
+
+  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+    a_.resize(3, s.size());
+    accelerations(system, t, s.x(), s.v(), a_);
+    s.v() += h * a_;
+    s.x() += h * s.v();
+  }
+
+ private:
+  Matrix3X a_;
+};
+
+}  // namespace odeval

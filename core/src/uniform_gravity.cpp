@@ -1,0 +1,22 @@
+#include <odeval/core/forces/uniform_gravity.hpp>
+
+#include "text.hpp"
+
+#include <stdexcept>
+
+namespace odeval {
+
+UniformGravity::UniformGravity(const Vec3& g) : g_(g) {
+  if (!g.allFinite()) throw std::invalid_argument("uniform gravity g: expected finite components");
+}
+
+std::string UniformGravity::describe() const {
+  return "uniform gravity g = (" + detail::number(g_.x()) + ", " + detail::number(g_.y()) + ", " +
+         detail::number(g_.z()) + ")";
+}
+
+void UniformGravity::accumulate(const ForceInput& in, Points f) const { f.noalias() += g_ * in.mass.transpose(); }
+
+Real UniformGravity::potential_energy(const ForceInput& in) const { return -(g_.transpose() * in.x * in.mass)(0); }
+
+}  // namespace odeval

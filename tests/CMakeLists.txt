@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# odeval_test(<name> SOURCES ... LIBS ...): one GoogleTest executable whose
+# cases ctest discovers one by one.
+function(odeval_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  odeval_target_options(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+odeval_test(core_tests
+  SOURCES
+    core/springs_test.cpp
+    core/gravitation_test.cpp
+    core/newton_third_law_test.cpp
+    core/jacobian_test.cpp
+    core/energy_test.cpp
+    core/integrator_step_test.cpp
+    core/oscillator_invariants_test.cpp
+    core/integrator_properties_test.cpp
+    core/integrate_test.cpp
+  LIBS odeval::core
+  LABELS unit)

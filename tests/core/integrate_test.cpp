@@ -1,0 +1,81 @@
+// The fixed-step driver: time bookkeeping, divergence, the catalog.
+#include "support/systems.hpp"
+
+#include <odeval/core/integrate.hpp>
+#include <odeval/core/integrator_catalog.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace odeval {
+namespace {
+
+TEST(Integrate, TimeIsT0PlusKHNeverAnAccumulatedSum) {
+  auto osc = testing::oscillator(1, 1, 1, 0.1, 0);
+  auto integrator = make_integrator("symplectic-euler");
+  const Real t0 = 0.3, h = 0.1;  // 0.1 is not a binary fraction: t += h drifts
+  std::vector<Real> times;
+  integrate(osc.system, *integrator, osc.state, t0, h, 1000, [&](std::int64_t k, Real t, const State&) {
+    EXPECT_EQ(t, t0 + static_cast<Real>(k) * h);
+    times.push_back(t);
+    return true;
+  });
+  ASSERT_EQ(times.size(), 1001u);
+  Real accumulated = t0;
+  for (int k = 0; k < 1000; ++k) accumulated += h;
+  EXPECT_NE(accumulated, times.back());  // the difference the driver avoids
+  EXPECT_EQ(times.back(), t0 + 1000 * h);
+}
+
+TEST(Integrate, StopsAndReportsTheTimeOfANonFiniteState) {
+  // Explicit Euler on a very stiff spring at a huge step overflows quickly.
+  auto osc = testing::oscillator(1e8, 1, 1, 0.5, 0);
+  auto integrator = make_integrator("explicit-euler");
+  const IntegrationOutcome out = integrate(osc.system, *integrator, osc.state, 0, 1.0, 100000);
+  EXPECT_TRUE(out.diverged);
+  EXPECT_LT(out.steps, 100000);
+  EXPECT_EQ(out.time, static_cast<Real>(out.steps) * 1.0);
+}
+
+TEST(Integrate, ObserverCanStopTheRun) {
+  auto osc = testing::oscillator(1, 1, 1, 0.1, 0);
+  auto integrator = make_integrator("rk4");
+  const auto out = integrate(osc.system, *integrator, osc.state, 0, 0.1, 100,
+                             [](std::int64_t k, Real, const State&) { return k < 7; });
+  EXPECT_TRUE(out.stopped);
+  EXPECT_EQ(out.steps, 7);
+}
+
+TEST(Catalog, ListsEveryBuiltInIntegratorAndRejectsUnknownNames) {
+  EXPECT_EQ(integrator_names(),
+            "explicit-euler, symplectic-euler, symplectic-euler-x, velocity-verlet, rk4, forest-ruth");
+  try {
+    (void)make_integrator("leapfrog");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "unknown integrator 'leapfrog'; expected one of: explicit-euler, symplectic-euler, "
+              "symplectic-euler-x, velocity-verlet, rk4, forest-ruth");
+  }
+}
+
+TEST(Catalog, TheoreticalOrdersAsDesigned) {
+  // DESIGN.md section 3, written here independently of the code.
+  const std::tuple<const char*, int, int, bool> theory[] = {{"explicit-euler", 1, 1, false},
+                                                            {"symplectic-euler", 1, 1, true},
+                                                            {"symplectic-euler-x", 1, 1, true},
+                                                            {"velocity-verlet", 2, 1, true},
+                                                            {"rk4", 4, 4, false},
+                                                            {"forest-ruth", 4, 1, true}};
+  for (auto [name, order, order_v, symplectic] : theory) {
+    const IntegratorTraits t = make_integrator(name)->traits();
+    EXPECT_EQ(t.order, order) << name;
+    EXPECT_EQ(t.order_velocity_dependent, order_v) << name;
+    EXPECT_EQ(t.symplectic, symplectic) << name;
+  }
+}
+
+}  // namespace
+}  // namespace odeval

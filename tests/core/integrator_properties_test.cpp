@@ -1,0 +1,145 @@
+// Properties every integrator must have, checked over the whole catalog.
+#include "support/systems.hpp"
+
+#include <odeval/core/integrate.hpp>
+#include <odeval/core/integrator_catalog.hpp>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+namespace odeval {
+namespace {
+
+class EveryIntegrator : public ::testing::TestWithParam<std::string_view> {
+ protected:
+  std::unique_ptr<Integrator> make() const { return make_integrator(GetParam()); }
+};
+
+TEST_P(EveryIntegrator, KeepsPinnedParticlesExactlyInPlace) {
+  // A chain of 6 under gravity, pinned at both ends, with damping.
+  const Index n = 6;
+  ParticleSystem sys(VectorX::Constant(n, 0.1), {true, false, false, false, false, true});
+  std::vector<Spring> springs;
+  for (Index i = 0; i + 1 < n; ++i) springs.push_back({i, i + 1, 20.0, 0.2, 0.1});
+  sys.add(std::make_shared<SpringNetwork>(springs, n));
+  sys.add(std::make_shared<UniformGravity>());
+  State s(n);
+  for (Index i = 0; i < n; ++i) s.x().col(i) = Vec3(0.2 * static_cast<Real>(i), 0.3, -0.1);
+  const State start = s;
+  auto integrator = make();
+  integrate(sys, *integrator, s, 0, 1e-3, 500);
+  EXPECT_EQ(s.x().col(0), start.x().col(0));
+  EXPECT_EQ(s.x().col(n - 1), start.x().col(n - 1));
+  EXPECT_EQ(s.v().col(0), Vec3::Zero());
+  EXPECT_EQ(s.v().col(n - 1), Vec3::Zero());
+  EXPECT_GT((s.x().col(2) - start.x().col(2)).norm(), 1e-3);  // the free ones moved
+}
+
+TEST_P(EveryIntegrator, ConservesMomentumOfAFreeDampedPair) {
+  VectorX m(2);
+  m << 1.5, 0.5;
+  ParticleSystem sys(m);
+  sys.add(std::make_shared<SpringNetwork>(std::vector<Spring>{{0, 1, 30.0, 1.0, 0.8}}, 2));
+  State s(2);
+  s.x().col(0) = Vec3(0, 0, 0);
+  s.x().col(1) = Vec3(1.3, 0.2, -0.4);
+  s.v().col(0) = Vec3(0.3, -1, 0.5);
+  s.v().col(1) = Vec3(-0.2, 2, 1);
+  const Vec3 p0 = sys.momentum(s);
+  const Real scale = m.sum() * 2.0;  // M V with V ~ 2 m/s
+  auto integrator = make();
+  Real worst = 0;
+  integrate(sys, *integrator, s, 0, 1e-3, 5000, [&](std::int64_t, Real, const State& st) {
+    worst = std::max(worst, (sys.momentum(st) - p0).norm() / scale);
+    return true;
+  });
+  EXPECT_LE(worst, 1e-12);
+}
+
+TEST_P(EveryIntegrator, TraitsAreConsistent) {
+  const IntegratorTraits t = make()->traits();
+  EXPECT_EQ(t.name, GetParam());
+  EXPECT_GE(t.order, t.order_velocity_dependent);
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, EveryIntegrator,
+                         ::testing::Values("explicit-euler", "symplectic-euler", "symplectic-euler-x",
+                                           "velocity-verlet", "rk4", "forest-ruth"),
+                         [](const auto& info) {
+                           std::string name(info.param);
+                           for (char& c : name) c = (c == '-') ? '_' : c;
+                           return name;
+                         });
+
+TEST(VelocityVerlet, IsExactUnderConstantGravity) {
+  ParticleSystem sys(VectorX::Ones(1));
+  sys.add(std::make_shared<UniformGravity>());
+  State s(1);
+  const Vec3 x0(1, 20, -2), v0(3, 5, 0.5), g = UniformGravity::standard();
+  s.x().col(0) = x0;
+  s.v().col(0) = v0;
+  auto vv = make_integrator("velocity-verlet");
+  const Real h = 0.01;
+  Real worst = 0;
+  integrate(sys, *vv, s, 0, h, 1000, [&](std::int64_t, Real t, const State& st) {
+    const Vec3 exact = x0 + v0 * t + g * (t * t / 2);
+    worst = std::max(worst, (st.x().col(0) - exact).norm() / exact.norm());
+    worst = std::max(worst, (st.v().col(0) - (v0 + g * t)).norm() / (v0 + g * t).norm());
+    return true;
+  });
+  EXPECT_LE(worst, 1e-12);
+}
+
+// Constant gravity from rest: the Eulers' position error after n steps is
+// exactly g h t / 2 (explicit Euler lags, symplectic Euler leads).
+TEST(Euler, FreeFallErrorIsHalfGHT) {
+  for (auto [name, sign] : {std::pair{"explicit-euler", -1.0}, std::pair{"symplectic-euler", 1.0}}) {
+    ParticleSystem sys(VectorX::Ones(1));
+    sys.add(std::make_shared<UniformGravity>());
+    State s(1);
+    auto integrator = make_integrator(name);
+    const Real h = 0.01, t = 2.0;
+    integrate(sys, *integrator, s, 0, h, 200);
+    const Real exact = -9.81 * t * t / 2;
+    EXPECT_NEAR(s.x()(1, 0) - exact, sign * (-9.81) * h * t / 2, 1e-11) << name;
+  }
+}
+
+// Counts force evaluations through the system, independently of the
+// integrator's own counter.
+class CountingForce final : public Force {
+ public:
+  mutable std::atomic<int> calls{0};
+  std::string describe() const override { return "counting"; }
+  void accumulate(const ForceInput& in, Points f) const override {
+    ++calls;
+    f -= in.x;  // a = -x
+  }
+  Real potential_energy(const ForceInput&) const override { return 0; }
+  void add_jacobian(const ForceInput&, JacobianSink&) const override {}
+  Index jacobian_blocks(Index) const override { return 0; }
+};
+
+TEST(ForceEvaluations, PerStepMatchTheSchemes) {
+  // After the first step (which may prime a cache), evaluations per step:
+  const std::pair<const char*, int> expected[] = {
+      {"explicit-euler", 1}, {"symplectic-euler", 1}, {"symplectic-euler-x", 1}, {"velocity-verlet", 1}, {"rk4", 4},
+      {"forest-ruth", 3}};
+  for (auto [name, per_step] : expected) {
+    auto counter = std::make_shared<CountingForce>();
+    ParticleSystem sys(VectorX::Ones(1));
+    sys.add(counter);
+    State s(1);
+    s.x().col(0) = Vec3(1, 0, 0);
+    auto integrator = make_integrator(name);
+    integrator->step(sys, s, 0, 0.1);
+    const int first = counter->calls;
+    for (int k = 1; k <= 10; ++k) integrator->step(sys, s, 0.1 * k, 0.1);
+    EXPECT_EQ(counter->calls - first, 10 * per_step) << name;
+    EXPECT_EQ(integrator->force_evaluations(), static_cast<std::uint64_t>(counter->calls)) << name;
+  }
+}
+
+}  // namespace
+}  // namespace odeval

@@ -1,0 +1,97 @@
+// The damped spring force: signs and magnitudes on cases computed by hand.
+#include "support/systems.hpp"
+
+#include <gtest/gtest.h>
+
+namespace odeval {
+namespace {
+
+Matrix3X spring_force(const State& s, const Spring& spring) {
+  const VectorX m = VectorX::Ones(s.size());
+  SpringNetwork net({spring}, s.size());
+  Matrix3X f = Matrix3X::Zero(3, s.size());
+  net.accumulate({0, s.x(), s.v(), m}, f);
+  return f;
+}
+
+State pair(const Vec3& xi, const Vec3& xj, const Vec3& vi = Vec3::Zero(), const Vec3& vj = Vec3::Zero()) {
+  State s(2);
+  s.x().col(0) = xi;
+  s.x().col(1) = xj;
+  s.v().col(0) = vi;
+  s.v().col(1) = vj;
+  return s;
+}
+
+TEST(Spring, StretchedSpringPullsTheEndsTogether) {
+  // Length 3, rest 1, k = 2: |f| = 2 * (3 - 1) = 4, i pulled toward j (+x).
+  const Matrix3X f = spring_force(pair({0, 0, 0}, {3, 0, 0}), {0, 1, 2.0, 1.0, 0});
+  EXPECT_DOUBLE_EQ(f(0, 0), 4.0);
+  EXPECT_DOUBLE_EQ(f(0, 1), -4.0);
+  EXPECT_EQ(f(1, 0), 0.0);
+  EXPECT_EQ(f(2, 0), 0.0);
+}
+
+TEST(Spring, CompressedSpringPushesTheEndsApart) {
+  // Along y: length 0.5, rest 2, k = 4: |f| = 4 * 1.5 = 6, i pushed away from j (-y).
+  const Matrix3X f = spring_force(pair({0, 1, 0}, {0, 1.5, 0}), {0, 1, 4.0, 2.0, 0});
+  EXPECT_DOUBLE_EQ(f(1, 0), -6.0);
+  EXPECT_DOUBLE_EQ(f(1, 1), 6.0);
+}
+
+TEST(Spring, ForceActsAlongTheSpringInThreeDimensions) {
+  // d = (2, 3, 6), |d| = 7, rest 4, k = 1: f_i = 3 * d / 7.
+  const Matrix3X f = spring_force(pair({1, 1, 1}, {3, 4, 7}), {0, 1, 1.0, 4.0, 0});
+  EXPECT_NEAR(f(0, 0), 6.0 / 7, 1e-15);
+  EXPECT_NEAR(f(1, 0), 9.0 / 7, 1e-15);
+  EXPECT_NEAR(f(2, 0), 18.0 / 7, 1e-15);
+}
+
+TEST(Spring, DampingOpposesTheRateOfElongation) {
+  // At rest length (no elastic force), j moving away from i at 2 m/s, nu = 3:
+  // the damping force pulls i toward j with 3 * 2 = 6 and j back with 6.
+  const Matrix3X stretching = spring_force(pair({0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {2, 0, 0}), {0, 1, 5.0, 1.0, 3.0});
+  EXPECT_DOUBLE_EQ(stretching(0, 0), 6.0);
+  EXPECT_DOUBLE_EQ(stretching(0, 1), -6.0);
+  // Closing at 2 m/s: the force pushes the ends apart.
+  const Matrix3X closing = spring_force(pair({0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {-2, 0, 0}), {0, 1, 5.0, 1.0, 3.0});
+  EXPECT_DOUBLE_EQ(closing(0, 0), -6.0);
+  EXPECT_DOUBLE_EQ(closing(0, 1), 6.0);
+}
+
+TEST(Spring, DampingIgnoresMotionAcrossTheSpring) {
+  // j moves perpendicular to the spring: no elongation rate, no damping force.
+  const Matrix3X f = spring_force(pair({0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {0, 5, 0}), {0, 1, 5.0, 1.0, 3.0});
+  EXPECT_EQ(f.norm(), 0.0);
+}
+
+TEST(Spring, PotentialAndDissipatedPower) {
+  // Length 3, rest 1, k = 2: U = 1/2 * 2 * 4 = 4. Elongation rate 2, nu = 3: P = 12.
+  const State s = pair({0, 0, 0}, {3, 0, 0}, {0, 0, 0}, {2, 0, 0});
+  const VectorX m = VectorX::Ones(2);
+  const SpringNetwork net({{0, 1, 2.0, 1.0, 3.0}}, 2);
+  const ForceInput in{0, s.x(), s.v(), m};
+  EXPECT_DOUBLE_EQ(net.potential_energy(in), 4.0);
+  EXPECT_DOUBLE_EQ(net.dissipated_power(in), 12.0);
+  EXPECT_TRUE(net.velocity_dependent());
+  EXPECT_FALSE(SpringNetwork({{0, 1, 2.0, 1.0, 0.0}}, 2).velocity_dependent());
+}
+
+TEST(Spring, RejectsBadParametersNamingTheSpring) {
+  auto message = [](std::vector<Spring> springs) {
+    try {
+      SpringNetwork net(std::move(springs), 3);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message({{0, 1, 1, 1, 0}, {2, 2, 1, 1, 0}}), "spring 1: both ends are particle 2");
+  EXPECT_EQ(message({{0, 3, 1, 1, 0}}), "spring 0: particle index out of range [0, 3): (0, 3)");
+  EXPECT_EQ(message({{0, 1, -1, 1, 0}}), "spring 0: stiffness: expected a finite value >= 0, got -1");
+  EXPECT_EQ(message({{0, 1, 1, 1, -0.5}}), "spring 0: damping: expected a finite value >= 0, got -0.5");
+  EXPECT_EQ(message({{0, 1, 1, 1, 0}}), "accepted");  // zero damping is valid
+}
+
+}  // namespace
+}  // namespace odeval
