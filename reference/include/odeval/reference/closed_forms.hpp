@@ -1,0 +1,67 @@
+#pragma once
+// Closed-form solutions of the model problems (DESIGN.md section 4), exact to
+// roundoff. Each is a plain parameter struct with `at(t)`, the state at time t
+// when the initial data are given at t = 0. The constructors of the problem
+// catalog turn them into ExactSolution functions of a whole State.
+//
+// Every `at` throws std::invalid_argument on parameters outside the stated
+// domain (a non-positive mass, a negative damping, non-finite data, Kepler data
+// that are not an elliptic orbit).
+
+#include <odeval/core/real.hpp>
+
+#include <utility>
+
+namespace odeval::closed_form {
+
+// 1-D oscillator  m xi'' + c xi' + k xi = 0,  m > 0, k >= 0, c >= 0 (c = 0: harmonic).
+// With gamma = c / (2m), w0^2 = k / m and D = w0^2 - gamma^2 (formed as
+// (w0 - gamma)(w0 + gamma) so that it is exact near critical damping):
+//   xi(t) = e^{-gamma t} [xi0 C(t) + (v0 + gamma xi0) S(t)],
+//   v(t)  = e^{-gamma t} [v0 C(t) - (gamma v0 + w0^2 xi0) S(t)],
+// with C = cos(w t), S = sin(w t) / w, w = sqrt(D) (under-damped, D > 0),
+// C = 1, S = t (critical, D = 0), and C = cosh(s t), S = sinh(s t) / s,
+// s = sqrt(-D) (over-damped, D < 0). The three forms meet continuously at
+// D = 0, and the over-damped one is evaluated as
+//   e^{-gamma t} cosh(s t) = e^{-(gamma - s) t} (1 + e^{-2 s t}) / 2,
+//   e^{-gamma t} sinh(s t) = -e^{-(gamma - s) t} expm1(-2 s t) / 2,
+// with gamma - s = w0^2 / (gamma + s): no overflow, no cancellation.
+struct Oscillator1D {
+  Real k, m, c, xi0, v0;
+  // (xi, v) at time t from t = 0.
+  [[nodiscard]] std::pair<Real, Real> at(Real t) const;
+};
+
+// Free fall and projectile with optional linear drag:  m x'' = m g - c x',
+// m > 0, c >= 0. With b = c / m and z = b t:
+//   v(t) = v0 e^{-z} + g t phi1(z),
+//   x(t) = x0 + v0 t phi1(z) + g t^2 phi2(z),
+//   phi1(z) = (1 - e^{-z}) / z = -expm1(-z) / z,
+//   phi2(z) = (e^{-z} - 1 + z) / z^2 (a Taylor series for |z| < 1),
+// so that small c t (and c = 0: phi1 = 1, phi2 = 1/2) lose no digits.
+struct Projectile {
+  Vec3 g;
+  Real m, c;
+  Vec3 x0, v0;
+  // (x, v) at time t from t = 0.
+  [[nodiscard]] std::pair<Vec3, Vec3> at(Real t) const;
+};
+
+// Relative two-body Kepler orbit  q'' = -mu q / |q|^3  (mu = G (m1 + m2)),
+// elliptic (energy v0^2/2 - mu/|q0| < 0, angular momentum q0 x v0 != 0),
+// from (q0, v0) at t = 0. Semi-major axis a = -mu / (2 energy), mean motion
+// n = sqrt(mu / a^3). Kepler's equation in the eccentric-anomaly increment x,
+//   x - (e cos E0) sin x + (e sin E0) (1 - cos x) = n t,
+//   e cos E0 = 1 - |q0| / a,   e sin E0 = q0 . v0 / sqrt(mu a),
+// (valid for circular orbits too, where E0 is undefined) is solved by
+// safeguarded Newton iteration to machine precision after reducing n t modulo
+// 2 pi; then the Lagrange f and g functions give
+//   q = f q0 + g v0,  v = f' q0 + g' v0.
+struct KeplerOrbit {
+  Real mu;
+  Vec3 q0, v0;
+  // (q, v) at time t from t = 0.
+  [[nodiscard]] std::pair<Vec3, Vec3> at(Real t) const;
+};
+
+}  // namespace odeval::closed_form

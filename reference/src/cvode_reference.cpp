@@ -1,0 +1,538 @@
+// CVODE references (SUNDIALS 6, SUNContext API):
+//   cvode-adams: variable-order Adams-Moulton (orders 1-12) with fixed-point
+//                iteration (SUNNonlinSol_FixedPoint, no Anderson acceleration),
+//                for non-stiff problems such as orbits;
+//   cvode-bdf:   variable-order BDF (orders 1-5) with Newton iteration and the
+//                analytic Jacobian, solved with a dense LU (up to 100 particles
+//                by default), sparse KLU, or matrix-free SPGMR (no
+//                preconditioner, analytic Jacobian-vector products), for stiff
+//                springs.
+// Tolerances: scalar rtol and the per-component atol vector (CVodeSVtolerances):
+// atol * L on positions, atol * V on velocities. The state is integrated in
+// place in a State buffer that CVODE sees through N_VMake_Serial (no copies).
+// Every SUNDIALS object is owned by a unique_ptr with its deleter; every flag
+// is checked and a failure becomes a ReferenceFailure naming the flag
+// (CVodeGetReturnFlagName) and the time reached (CVodeGetCurrentTime).
+
+#include <odeval/reference/reference.hpp>
+
+#include "common.hpp"
+#include "defaults.hpp"
+#include "factories.hpp"
+#include "jacobian.hpp"
+
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_config.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+#include <sunnonlinsol/sunnonlinsol_newton.h>
+
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cstdlib>
+#include <exception>
+#include <memory>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+static_assert(std::is_same_v<realtype, odeval::Real>, "SUNDIALS is built for another real type than odeval::Real");
+
+namespace odeval {
+
+namespace {
+
+enum class Method { adams, bdf };
+enum class LinearSolver { none, dense, klu, spgmr };
+
+// Resolved settings of one CVODE reference (defaults applied, validated).
+struct CvodeSettings {
+  Method method = Method::adams;
+  Real rtol = 0;
+  Real atol = 0;
+  long max_steps = 0;
+  int max_order = 0;          // 0: CVODE's maximum (12 Adams, 5 BDF)
+  std::string linear_solver;  // as requested; empty: by system size
+  ReferenceOptions options;   // the scales
+};
+
+// Owners of the SUNDIALS handles.
+struct ContextDeleter {
+  void operator()(SUNContext context) const noexcept { SUNContext_Free(&context); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector v) const noexcept { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const noexcept { SUNMatDestroy(m); }
+};
+struct LinearSolverDeleter {
+  void operator()(SUNLinearSolver s) const noexcept { SUNLinSolFree(s); }
+};
+struct NonlinearSolverDeleter {
+  void operator()(SUNNonlinearSolver s) const noexcept { SUNNonlinSolFree(s); }
+};
+struct CvodeMemoryDeleter {
+  void operator()(void* memory) const noexcept { CVodeFree(&memory); }
+};
+struct FreeDeleter {
+  void operator()(char* p) const noexcept { std::free(p); }
+};
+
+using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
+using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
+using LinearSolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
+using NonlinearSolverPtr = std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter>;
+using CvodeMemoryPtr = std::unique_ptr<void, CvodeMemoryDeleter>;
+
+using SparseJacobian = Eigen::SparseMatrix<Real, Eigen::ColMajor, sunindextype>;
+
+// CVODE's names for its flags; the returned strings are malloc'ed by SUNDIALS.
+std::string flag_name(int flag, char* (*namer)(long int)) {
+  const std::unique_ptr<char, FreeDeleter> name(namer(flag));
+  return name ? std::string(name.get()) : "flag " + std::to_string(flag);
+}
+
+// One CVODE integration from (t0, initial). Not copyable or movable: CVODE
+// keeps `this` as its user data, and the N_Vector wraps `y_`'s buffer.
+// Members are declared in creation order, so they are destroyed in reverse:
+// the CVODE memory first, the context last, the wrapped State after all.
+class CvodeIntegration {
+ public:
+  CvodeIntegration(const ParticleSystem& system, const CvodeSettings& settings, const State& initial, Real t0);
+  CvodeIntegration(const CvodeIntegration&) = delete;
+  CvodeIntegration& operator=(const CvodeIntegration&) = delete;
+  ~CvodeIntegration() = default;
+
+  [[nodiscard]] ReferenceSolution solve(std::span<const Real> times);
+
+ private:
+  static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user);
+  static int dense_jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector);
+  static int sparse_jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user, N_Vector, N_Vector,
+                             N_Vector);
+  static int jacobian_times(N_Vector v, N_Vector Jv, realtype t, N_Vector y, N_Vector fy, void* user, N_Vector);
+  static void error_handler(int code, const char* module, const char* function, char* message, void* user);
+
+  // Runs a callback body: an exception is recorded (to be rethrown once CVODE
+  // has returned) and reported to CVODE as an unrecoverable failure (-1).
+  template <class Body>
+  int guarded(Body&& body) noexcept {
+    try {
+      body();
+      return 0;
+    } catch (...) {
+      if (!callback_error_) callback_error_ = std::current_exception();
+      return -1;
+    }
+  }
+
+  void check(int flag, const char* call);     // CVODE main-module return flags (< 0: failure)
+  void check_ls(int flag, const char* call);  // CVLS linear-solver interface flags
+  template <class T>
+  T* require(T* handle, const char* call);  // a constructor's NULL is a memory failure
+  [[noreturn]] void fail(const std::string& flag, const std::string& call);
+
+  void load(N_Vector y);  // copies y into scratch_ (add_jacobian reads a State)
+  void assemble_sparse(Real t, const State& s);
+  void setup_linear_solver();
+  [[nodiscard]] std::string describe() const;
+
+  const ParticleSystem& system_;
+  CvodeSettings settings_;
+  Index n_;
+  Real t0_;
+  LinearSolver solver_ = LinearSolver::none;
+  State y_;        // the solution, integrated in place (wrapped by y_vector_)
+  State scratch_;  // the state at which a Jacobian is evaluated
+  std::vector<Eigen::Triplet<Real, sunindextype>> triplets_;
+  SparseJacobian sparse_;
+  long jacobian_storage_ = 0;
+  std::exception_ptr callback_error_;
+  std::string last_message_;
+
+  ContextPtr context_;
+  VectorPtr y_vector_;
+  VectorPtr abstol_;
+  MatrixPtr matrix_;
+  LinearSolverPtr linear_solver_;
+  NonlinearSolverPtr nonlinear_solver_;
+  CvodeMemoryPtr memory_;
+};
+
+const char* method_name(Method m) { return m == Method::adams ? "cvode-adams" : "cvode-bdf"; }
+
+CvodeIntegration::CvodeIntegration(const ParticleSystem& system, const CvodeSettings& settings, const State& initial,
+                                   Real t0)
+    : system_(system), settings_(settings), n_(system.size()), t0_(t0), y_(initial), scratch_(initial) {
+  system_.hold_pinned(y_);  // a pinned particle never moves (core convention)
+  const auto dim = static_cast<sunindextype>(6 * n_);
+
+  SUNContext context = nullptr;
+  const int context_flag = SUNContext_Create(nullptr, &context);
+  context_.reset(context);
+  if (context_flag != 0 || !context_) fail("CV_MEM_FAIL", "SUNContext_Create");
+
+  // Zero copy: CVODE integrates directly in y_'s buffer.
+  y_vector_.reset(require(N_VMake_Serial(dim, y_.data().data(), context_.get()), "N_VMake_Serial"));
+  abstol_.reset(require(N_VNew_Serial(dim, context_.get()), "N_VNew_Serial"));
+  const std::vector<Real> atol = detail::absolute_tolerance_vector(n_, settings_.atol, settings_.options);
+  std::copy(atol.begin(), atol.end(), N_VGetArrayPointer(abstol_.get()));
+
+  memory_.reset(
+      require(CVodeCreate(settings_.method == Method::adams ? CV_ADAMS : CV_BDF, context_.get()), "CVodeCreate"));
+  check(CVodeSetErrHandlerFn(memory_.get(), error_handler, this), "CVodeSetErrHandlerFn");
+  check(CVodeInit(memory_.get(), rhs, t0_, y_vector_.get()), "CVodeInit");
+  check(CVodeSVtolerances(memory_.get(), settings_.rtol, abstol_.get()), "CVodeSVtolerances");
+  check(CVodeSetUserData(memory_.get(), this), "CVodeSetUserData");
+  check(CVodeSetMaxNumSteps(memory_.get(), settings_.max_steps), "CVodeSetMaxNumSteps");
+  if (settings_.max_order > 0) check(CVodeSetMaxOrd(memory_.get(), settings_.max_order), "CVodeSetMaxOrd");
+
+  if (settings_.method == Method::adams) {
+    // m = 0: plain fixed-point iteration, no Anderson acceleration.
+    nonlinear_solver_.reset(
+        require(SUNNonlinSol_FixedPoint(y_vector_.get(), 0, context_.get()), "SUNNonlinSol_FixedPoint"));
+    check(CVodeSetNonlinearSolver(memory_.get(), nonlinear_solver_.get()), "CVodeSetNonlinearSolver");
+  } else {
+    nonlinear_solver_.reset(require(SUNNonlinSol_Newton(y_vector_.get(), context_.get()), "SUNNonlinSol_Newton"));
+    check(CVodeSetNonlinearSolver(memory_.get(), nonlinear_solver_.get()), "CVodeSetNonlinearSolver");
+    setup_linear_solver();
+  }
+}
+
+void CvodeIntegration::setup_linear_solver() {
+  const std::string& requested = settings_.linear_solver;
+  if (requested.empty()) {
+    solver_ = n_ <= defaults::kDenseMaxParticles ? LinearSolver::dense : LinearSolver::klu;
+  } else if (requested == "dense") {
+    solver_ = LinearSolver::dense;
+  } else if (requested == "klu") {
+    solver_ = LinearSolver::klu;
+  } else {
+    solver_ = LinearSolver::spgmr;  // validated by the factory
+  }
+  const auto dim = static_cast<sunindextype>(6 * n_);
+  switch (solver_) {
+    case LinearSolver::dense:
+      matrix_.reset(require(SUNDenseMatrix(dim, dim, context_.get()), "SUNDenseMatrix"));
+      linear_solver_.reset(require(SUNLinSol_Dense(y_vector_.get(), matrix_.get(), context_.get()), "SUNLinSol_Dense"));
+      check_ls(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+      check_ls(CVodeSetJacFn(memory_.get(), dense_jacobian), "CVodeSetJacFn");
+      jacobian_storage_ = static_cast<long>(dim) * static_cast<long>(dim);
+      break;
+    case LinearSolver::klu: {
+      // The pattern is the system's (pinned rows are left out whatever the
+      // state), so it is sized once from the Jacobian at t0.
+      assemble_sparse(t0_, y_);
+      const sunindextype nnz = std::max<sunindextype>(sparse_.nonZeros(), 1);
+      matrix_.reset(require(SUNSparseMatrix(dim, dim, nnz, CSC_MAT, context_.get()), "SUNSparseMatrix"));
+      // Store the pattern now, so that KLU's first symbolic analysis is also
+      // its last (sparse_jacobian refills only the values when it is unchanged).
+      std::copy(sparse_.outerIndexPtr(), sparse_.outerIndexPtr() + dim + 1, SM_INDEXPTRS_S(matrix_.get()));
+      std::copy(sparse_.innerIndexPtr(), sparse_.innerIndexPtr() + sparse_.nonZeros(), SM_INDEXVALS_S(matrix_.get()));
+      linear_solver_.reset(require(SUNLinSol_KLU(y_vector_.get(), matrix_.get(), context_.get()), "SUNLinSol_KLU"));
+      check_ls(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+      check_ls(CVodeSetJacFn(memory_.get(), sparse_jacobian), "CVodeSetJacFn");
+      jacobian_storage_ = static_cast<long>(nnz);
+      break;
+    }
+    case LinearSolver::spgmr:
+      // maxl = 0: SPGMR's default Krylov dimension (5).
+      linear_solver_.reset(
+          require(SUNLinSol_SPGMR(y_vector_.get(), SUN_PREC_NONE, 0, context_.get()), "SUNLinSol_SPGMR"));
+      check_ls(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), nullptr), "CVodeSetLinearSolver");
+      check_ls(CVodeSetJacTimes(memory_.get(), nullptr, jacobian_times), "CVodeSetJacTimes");
+      jacobian_storage_ = 0;
+      break;
+    case LinearSolver::none:
+      break;
+  }
+}
+
+ReferenceSolution CvodeIntegration::solve(std::span<const Real> times) {
+  ReferenceSolution out;
+  out.times.assign(times.begin(), times.end());
+  out.states.reserve(times.size());
+  for (const Real t : times) {
+    if (t != t0_) {  // only the first output may be t0: the initial state
+      Real reached = t0_;
+      check(CVode(memory_.get(), t, y_vector_.get(), &reached, CV_NORMAL), "CVode");
+    }
+    out.states.push_back(y_);
+  }
+
+  void* mem = memory_.get();
+  SolverStatistics& st = out.statistics;
+  long rhs_evaluations = 0;
+  check(CVodeGetNumSteps(mem, &st.steps), "CVodeGetNumSteps");
+  check(CVodeGetNumRhsEvals(mem, &rhs_evaluations), "CVodeGetNumRhsEvals");
+  check(CVodeGetNumErrTestFails(mem, &st.error_test_failures), "CVodeGetNumErrTestFails");
+  check(CVodeGetNumNonlinSolvIters(mem, &st.nonlinear_iterations), "CVodeGetNumNonlinSolvIters");
+  check(CVodeGetNumNonlinSolvConvFails(mem, &st.nonlinear_failures), "CVodeGetNumNonlinSolvConvFails");
+  check(CVodeGetNumLinSolvSetups(mem, &st.linear_setups), "CVodeGetNumLinSolvSetups");
+  if (solver_ != LinearSolver::none) {
+    long ls_rhs = 0;  // difference-quotient evaluations: none with the analytic Jacobian
+    check_ls(CVodeGetNumJacEvals(mem, &st.jacobian_evaluations), "CVodeGetNumJacEvals");
+    check_ls(CVodeGetNumLinRhsEvals(mem, &ls_rhs), "CVodeGetNumLinRhsEvals");
+    check_ls(CVodeGetNumLinIters(mem, &st.linear_iterations), "CVodeGetNumLinIters");
+    check_ls(CVodeGetNumJtimesEvals(mem, &st.jacobian_vector_products), "CVodeGetNumJtimesEvals");
+    rhs_evaluations += ls_rhs;
+  }
+  st.rhs_evaluations = rhs_evaluations;
+  st.jacobian_storage = jacobian_storage_;
+  out.relative_tolerance = settings_.rtol;
+  out.absolute_tolerance = settings_.atol;
+  out.settings = describe();
+  return out;
+}
+
+std::string CvodeIntegration::describe() const {
+  using detail::format_number;
+  std::string s = "CVODE " SUNDIALS_VERSION " ";
+  if (settings_.method == Method::adams) {
+    s += "Adams-Moulton, fixed-point iteration";
+  } else {
+    s += "BDF, Newton with ";
+    switch (solver_) {
+      case LinearSolver::dense:
+        s += "dense LU (analytic Jacobian)";
+        break;
+      case LinearSolver::klu:
+        s += "sparse KLU (analytic Jacobian, " + std::to_string(jacobian_storage_) + " nonzeros)";
+        break;
+      case LinearSolver::spgmr:
+        s += "matrix-free SPGMR (analytic J v, no preconditioner)";
+        break;
+      case LinearSolver::none:
+        break;
+    }
+  }
+  const int max_order = settings_.max_order > 0 ? settings_.max_order : (settings_.method == Method::adams ? 12 : 5);
+  s += ", max order " + std::to_string(max_order);
+  s += ", rtol " + format_number(settings_.rtol) + ", atol " + format_number(settings_.atol) +
+       " x (L = " + format_number(settings_.options.length_scale) +
+       ", V = " + format_number(settings_.options.velocity_scale) + ")";
+  s += ", max " + std::to_string(settings_.max_steps) + " steps per output";
+  return s;
+}
+
+// --- callbacks ---
+
+int CvodeIntegration::rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto& self = *static_cast<CvodeIntegration*>(user);
+  return self.guarded([&] {
+    const Index n = self.n_;
+    const Real* in = N_VGetArrayPointer(y);
+    Real* out = N_VGetArrayPointer(ydot);
+    const ConstPointsMap x(in, 3, n);
+    const ConstPointsMap v(in + 3 * n, 3, n);
+    PointsMap dx(out, 3, n);
+    PointsMap dv(out + 3 * n, 3, n);
+    dx = v;
+    self.system_.accelerations(t, x, v, dv);
+  });
+}
+
+void CvodeIntegration::load(N_Vector y) {
+  const Real* in = N_VGetArrayPointer(y);
+  std::copy(in, in + 6 * n_, scratch_.data().data());
+}
+
+int CvodeIntegration::dense_jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector,
+                                     N_Vector, N_Vector) {
+  auto& self = *static_cast<CvodeIntegration*>(user);
+  return self.guarded([&] {
+    self.load(y);
+    SUNMatZero(J);
+    detail::for_each_jacobian_entry(self.system_, t, self.scratch_,
+                                    [J](Index r, Index c, Real value) { SM_ELEMENT_D(J, r, c) += value; });
+  });
+}
+
+void CvodeIntegration::assemble_sparse(Real t, const State& s) {
+  triplets_.clear();
+  detail::for_each_jacobian_entry(system_, t, s, [this](Index r, Index c, Real value) {
+    triplets_.emplace_back(static_cast<sunindextype>(r), static_cast<sunindextype>(c), value);
+  });
+  const auto dim = static_cast<sunindextype>(6 * n_);
+  sparse_.resize(dim, dim);
+  sparse_.setFromTriplets(triplets_.begin(), triplets_.end());  // sums repeated entries
+  sparse_.makeCompressed();
+}
+
+int CvodeIntegration::sparse_jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector,
+                                      N_Vector, N_Vector) {
+  auto& self = *static_cast<CvodeIntegration*>(user);
+  return self.guarded([&] {
+    self.load(y);
+    self.assemble_sparse(t, self.scratch_);
+    const sunindextype nnz = self.sparse_.nonZeros();
+    const sunindextype columns = self.sparse_.cols();
+    const bool same_pattern =
+        nnz <= SM_NNZ_S(J) &&
+        std::equal(self.sparse_.outerIndexPtr(), self.sparse_.outerIndexPtr() + columns + 1, SM_INDEXPTRS_S(J)) &&
+        std::equal(self.sparse_.innerIndexPtr(), self.sparse_.innerIndexPtr() + nnz, SM_INDEXVALS_S(J));
+    if (!same_pattern) {
+      // Only a force that emits blocks depending on the state gets here
+      // (after the first call, whose pattern KLU has not seen yet either).
+      if (nnz > SM_NNZ_S(J)) {
+        if (SUNSparseMatrix_Reallocate(J, nnz) != 0) throw std::runtime_error("SUNSparseMatrix_Reallocate failed");
+        self.jacobian_storage_ = std::max(self.jacobian_storage_, static_cast<long>(nnz));
+      }
+      std::copy(self.sparse_.outerIndexPtr(), self.sparse_.outerIndexPtr() + columns + 1, SM_INDEXPTRS_S(J));
+      std::copy(self.sparse_.innerIndexPtr(), self.sparse_.innerIndexPtr() + nnz, SM_INDEXVALS_S(J));
+      // A new pattern needs a new symbolic factorization.
+      if (SUNLinSol_KLUReInit(self.linear_solver_.get(), J, SM_NNZ_S(J), SUNKLU_REINIT_PARTIAL) != 0) {
+        throw std::runtime_error("SUNLinSol_KLUReInit failed");
+      }
+    }
+    std::copy(self.sparse_.valuePtr(), self.sparse_.valuePtr() + nnz, SM_DATA_S(J));
+  });
+}
+
+int CvodeIntegration::jacobian_times(N_Vector v, N_Vector Jv, realtype t, N_Vector y, N_Vector /*fy*/, void* user,
+                                     N_Vector) {
+  auto& self = *static_cast<CvodeIntegration*>(user);
+  return self.guarded([&] {
+    const Index n = self.n_;
+    self.load(y);
+    const Real* in = N_VGetArrayPointer(v);
+    Real* out = N_VGetArrayPointer(Jv);
+    // Top half: d(x')/dv = I.
+    std::copy(in + 3 * n, in + 6 * n, out);
+    // Bottom half: M^-1 (dF/dx v_x + dF/dv v_v), block by block as the forces
+    // emit them: nothing of size N^2 or even nnz is stored.
+    class ProductSink final : public JacobianSink {
+     public:
+      ProductSink(const VectorX& w, const Real* in, Real* out, Index n)
+          : w_(w), vx_(in, 3, n), vv_(in + 3 * n, 3, n), out_(out + 3 * n, 3, n) {
+        out_.setZero();
+      }
+      void add_position_block(Index row, Index col, const Mat3& dfdx) override {
+        if (w_[row] != 0) out_.col(row) += w_[row] * (dfdx * vx_.col(col));
+      }
+      void add_velocity_block(Index row, Index col, const Mat3& dfdv) override {
+        if (w_[row] != 0) out_.col(row) += w_[row] * (dfdv * vv_.col(col));
+      }
+
+     private:
+      const VectorX& w_;
+      ConstPointsMap vx_;
+      ConstPointsMap vv_;
+      PointsMap out_;
+    };
+    ProductSink sink(self.system_.inverse_masses(), in, out, n);
+    self.system_.add_jacobian(t, self.scratch_, sink);
+  });
+}
+
+void CvodeIntegration::error_handler(int code, const char* /*module*/, const char* function, char* message,
+                                     void* user) {
+  // Replaces CVODE's printing to stderr: errors are kept for the exception's
+  // text, warnings (code > 0) are dropped.
+  if (code > 0) return;
+  auto& self = *static_cast<CvodeIntegration*>(user);
+  try {
+    self.last_message_ = std::string(function ? function : "") + ": " + (message ? message : "");
+  } catch (...) {  // never let an exception cross into C
+  }
+}
+
+// --- flag checking ---
+
+void CvodeIntegration::check(int flag, const char* call) {
+  if (flag < 0) fail(flag_name(flag, CVodeGetReturnFlagName), call);
+}
+
+void CvodeIntegration::check_ls(int flag, const char* call) {
+  if (flag != CVLS_SUCCESS) fail(flag_name(flag, CVodeGetLinReturnFlagName), call);
+}
+
+template <class T>
+T* CvodeIntegration::require(T* handle, const char* call) {
+  if (!handle) fail("CV_MEM_FAIL", std::string(call) + " returned NULL");
+  return handle;
+}
+
+void CvodeIntegration::fail(const std::string& flag, const std::string& call) {
+  if (callback_error_) {
+    // A callback threw: its exception is the cause, CVODE's flag the symptom.
+    std::exception_ptr error = callback_error_;
+    callback_error_ = nullptr;
+    std::rethrow_exception(error);
+  }
+  Real reached = t0_;
+  if (memory_) CVodeGetCurrentTime(memory_.get(), &reached);
+  throw ReferenceFailure(method_name(settings_.method), flag, reached,
+                         last_message_.empty() ? call : call + ": " + last_message_);
+}
+
+// --- the Reference ---
+
+class CvodeReference final : public Reference {
+ public:
+  explicit CvodeReference(CvodeSettings settings) : settings_(std::move(settings)) {}
+
+  [[nodiscard]] std::string name() const override { return method_name(settings_.method); }
+
+  [[nodiscard]] ReferenceSolution solve(const ParticleSystem& system, const State& initial, Real t0,
+                                        std::span<const Real> times) const override {
+    detail::check_initial_state(system, initial);
+    detail::check_output_times(t0, times);
+    if (system.size() == 0) throw std::invalid_argument(name() + ": the system has no particles");
+    CvodeIntegration integration(system, settings_, initial, t0);
+    return integration.solve(times);
+  }
+
+ private:
+  CvodeSettings settings_;
+};
+
+std::unique_ptr<Reference> make_cvode(Method method, const ReferenceOptions& options) {
+  const char* who = method_name(method);
+  detail::check_common_options(options, who);
+  const int order_cap = method == Method::adams ? 12 : 5;
+  if (options.max_order < 0 || options.max_order > order_cap) {
+    throw std::invalid_argument(std::string(who) + ": max_order must be in [1, " + std::to_string(order_cap) +
+                                "] (0: " + std::to_string(order_cap) + "), got " + std::to_string(options.max_order));
+  }
+  const std::string& ls = options.linear_solver;
+  if (method == Method::bdf && !(ls.empty() || ls == "dense" || ls == "klu" || ls == "spgmr")) {
+    throw std::invalid_argument(std::string(who) + ": linear solver '" + ls +
+                                "' is not one of: dense, klu, spgmr (empty: by size)");
+  }
+  CvodeSettings s;
+  s.method = method;
+  s.rtol = options.relative_tolerance > 0 ? options.relative_tolerance : defaults::kCvodeRelativeTolerance;
+  s.atol = options.absolute_tolerance > 0 ? options.absolute_tolerance : defaults::kCvodeAbsoluteTolerance;
+  s.max_steps = options.max_steps > 0 ? options.max_steps : defaults::kMaxStepsPerOutput;
+  s.max_order = options.max_order;
+  // Adams has no linear solver: the option is ignored there (one options
+  // struct may serve every reference of a cross-check).
+  s.linear_solver = method == Method::bdf ? ls : std::string();
+  s.options = options;
+  return std::make_unique<CvodeReference>(std::move(s));
+}
+
+}  // namespace
+
+namespace detail {
+
+std::unique_ptr<Reference> make_cvode_adams(const ReferenceOptions& options) {
+  return make_cvode(Method::adams, options);
+}
+
+std::unique_ptr<Reference> make_cvode_bdf(const ReferenceOptions& options) { return make_cvode(Method::bdf, options); }
+
+}  // namespace detail
+
+}  // namespace odeval
