@@ -240,6 +240,11 @@ void CvodeIntegration::setup_linear_solver() {
       std::copy(sparse_.outerIndexPtr(), sparse_.outerIndexPtr() + dim + 1, SM_INDEXPTRS_S(matrix_.get()));
       std::copy(sparse_.innerIndexPtr(), sparse_.innerIndexPtr() + sparse_.nonZeros(), SM_INDEXVALS_S(matrix_.get()));
       linear_solver_.reset(require(SUNLinSol_KLU(y_vector_.get(), matrix_.get(), context_.get()), "SUNLinSol_KLU"));
+      // AMD on the symmetrized pattern: the blocks of a spring network are
+      // structurally symmetric, and AMD fills in less than KLU's default COLAMD.
+      if (SUNLinSol_KLUSetOrdering(linear_solver_.get(), 0) != SUNLS_SUCCESS) {
+        fail("SUNLS_ILL_INPUT", "SUNLinSol_KLUSetOrdering");
+      }
       check_ls(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
       check_ls(CVodeSetJacFn(memory_.get(), sparse_jacobian), "CVodeSetJacFn");
       jacobian_storage_ = static_cast<long>(nnz);
@@ -360,6 +365,11 @@ int CvodeIntegration::dense_jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SU
 
 void CvodeIntegration::assemble_sparse(Real t, const State& s) {
   triplets_.clear();
+  // An explicit (zero) diagonal: CVODE forms I - gamma J in place in the same
+  // pattern (SUNMatScaleAddI), and a missing diagonal entry would make it
+  // reallocate and copy the whole matrix at every linear-solver setup.
+  for (Index r = 0; r < 6 * n_; ++r)
+    triplets_.emplace_back(static_cast<sunindextype>(r), static_cast<sunindextype>(r), 0);
   detail::for_each_jacobian_entry(system_, t, s, [this](Index r, Index c, Real value) {
     triplets_.emplace_back(static_cast<sunindextype>(r), static_cast<sunindextype>(c), value);
   });

@@ -189,6 +189,12 @@ GslIntegration::GslIntegration(const ParticleSystem& particles, const GslSetting
     throw ReferenceFailure(stepper_name(settings_.stepper), "GSL_ENOMEM", t0_,
                            "gsl_odeiv2_driver_alloc_scaled_new returned NULL");
   }
+  // The driver counts steps from 0 in every gsl_odeiv2_driver_apply: the cap
+  // is per output interval, as documented for ReferenceOptions::max_steps.
+  const int status = gsl_odeiv2_driver_set_nmax(driver_.get(), static_cast<unsigned long>(settings_.max_steps));
+  if (status != GSL_SUCCESS) {
+    throw ReferenceFailure(stepper_name(settings_.stepper), gsl_status_name(status), t0_, "gsl_odeiv2_driver_set_nmax");
+  }
 }
 
 ReferenceSolution GslIntegration::solve(std::span<const Real> times) {
@@ -199,8 +205,6 @@ ReferenceSolution GslIntegration::solve(std::span<const Real> times) {
   double t = t0_;
   for (const Real tout : times) {
     if (tout != t0_) {
-      // The driver's step count runs on across calls: the cap is per interval.
-      gsl_odeiv2_driver_set_nmax(d, d->n + static_cast<unsigned long>(settings_.max_steps));
       const int status = gsl_odeiv2_driver_apply(d, &t, tout, y_.data().data());
       if (status != GSL_SUCCESS) {
         if (callback_error_) std::rethrow_exception(callback_error_);

@@ -1,0 +1,15 @@
+# Tests of odeval::reference: the closed forms, the bars of issue 3 for CVODE
+# and GSL, failures, large sparse systems and the catalog.
+odeval_test(reference_tests
+  SOURCES
+    closed_forms_test.cpp
+    accuracy_bars_test.cpp
+    energy_budget_test.cpp
+    failure_test.cpp
+    large_system_test.cpp
+    jacobian_test.cpp
+    catalog_test.cpp
+  LIBS odeval::reference
+  LABELS unit)
+# White-box access to the library's private Jacobian assembly (jacobian_test).
+target_include_directories(reference_tests PRIVATE ${PROJECT_SOURCE_DIR}/reference/src)
