@@ -1,0 +1,138 @@
+"""The command line: make_report.py DIR writes DIR/report/ (figures, index.html, summary.md).
+
+Exit status: 0 when the report is written, 2 when an input is missing or
+corrupt (one line on stderr naming the file), 1 for anything unexpected."""
+
+import argparse
+import multiprocessing
+import os
+import sys
+
+from . import fig_convergence, fig_drift, fig_stability, fig_trajectories, fig_workprecision
+from .figure_common import Scales
+from .html_page import render_html
+from .style import StyleBook, setup_matplotlib
+from .summary import build_summary
+from .summary_md import render_summary_md
+from .tables import REPORT_SUBDIR, ReportError, load_results
+
+EXIT_INPUT_ERROR = 2
+
+# Each family module offers problems(results) and draw(problem, results, scales, styles, folder).
+FIGURE_FAMILIES = [fig_convergence, fig_drift, fig_workprecision, fig_stability, fig_trajectories]
+JOBS_VARIABLE = "ODEVAL_REPORT_JOBS"  # worker processes for the figures; 1 draws them in this process
+
+# What the workers draw from: set before the pool forks, so the tables are not pickled per job.
+_context = None
+
+# Which figures are skipped when a table is missing: told to the reader, not silently dropped.
+SKIPPED_WITHOUT = {
+    "convergence": "convergence plots",
+    "drift_series": "energy and position error against time",
+    "workprecision": "work-precision plots",
+    "stability": "stability bar charts",
+    "trajectories": "phase portraits, orbits and cloth frames",
+}
+
+
+def prepare_report_folder(folder):
+    """Creates DIR/report and removes figures of an earlier run (a problem may have gone)."""
+    os.makedirs(folder, exist_ok=True)
+    for name in sorted(os.listdir(folder)):
+        if name.endswith((".png", ".svg")) or name in ("index.html", "summary.md"):
+            os.remove(os.path.join(folder, name))
+
+
+def skipped_notes(results):
+    return [f"No {name}.json: {what} skipped." for name, what in SKIPPED_WITHOUT.items()
+            if results.get(name) is None]
+
+
+def known_methods(results):
+    """Every integrator and reference name, so spare styles are handed out in sorted order."""
+    integrators, references = set(), set()
+    for table in results.tables.values():
+        for row in table.rows:
+            if isinstance(row.get("integrator"), str):
+                integrators.add(row["integrator"])
+            if isinstance(row.get("method"), str):
+                (references if row.get("kind") == "reference" else integrators).add(row["method"])
+    return integrators, references
+
+
+def write_text(path, text):
+    with open(path, "w", encoding="utf-8", newline="\n") as f:
+        f.write(text)
+
+
+def figure_jobs(results):
+    """(family index, problem) for every figure to draw, in a fixed order."""
+    return [(i, problem) for i, family in enumerate(FIGURE_FAMILIES) for problem in family.problems(results)]
+
+
+def draw_job(job):
+    family, problem = job
+    results, scales, styles, folder = _context
+    return FIGURE_FAMILIES[family].draw(problem, results, scales, styles, folder)
+
+
+def worker_count(jobs):
+    configured = os.environ.get(JOBS_VARIABLE, "")
+    wanted = int(configured) if configured.isdigit() and int(configured) > 0 else (os.cpu_count() or 1)
+    # fork keeps the loaded tables and the style book without pickling; elsewhere draw serially
+    if "fork" not in multiprocessing.get_all_start_methods():
+        return 1
+    return max(1, min(wanted, 8, len(jobs)))
+
+
+def draw_figures(results, scales, styles, folder):
+    """Draws every figure, in worker processes when there are several (each figure is independent,
+    so the files are the same either way); returns the records in job order."""
+    global _context
+    _context = (results, scales, styles, folder)
+    jobs = figure_jobs(results)
+    workers = worker_count(jobs)
+    try:
+        if workers == 1:
+            drawn = [draw_job(job) for job in jobs]
+        else:
+            with multiprocessing.get_context("fork").Pool(workers) as pool:
+                drawn = pool.map(draw_job, jobs, chunksize=1)
+    finally:
+        _context = None
+    return [record for records in drawn for record in records]
+
+
+def make_report(results_folder):
+    """Builds the report; returns (report folder, figure records)."""
+    results = load_results(results_folder)
+    report_folder = os.path.join(results_folder, REPORT_SUBDIR)
+    prepare_report_folder(report_folder)
+    setup_matplotlib()
+    styles = StyleBook()
+    styles.register(*known_methods(results))
+    scales = Scales(results.manifest())
+    records = draw_figures(results, scales, styles, report_folder)
+    notes = skipped_notes(results)
+    summary = build_summary(results)
+    write_text(os.path.join(report_folder, "index.html"), render_html(results, summary, records, notes))
+    write_text(os.path.join(report_folder, "summary.md"), render_summary_md(results, summary, records, notes))
+    return report_folder, records
+
+
+def parse_arguments(argv):
+    parser = argparse.ArgumentParser(prog="make_report.py",
+                                     description="Plots and an HTML report from an odeval results folder.")
+    parser.add_argument("results", nargs="?", default="results", help="results folder written by a study")
+    return parser.parse_args(argv)
+
+
+def main(argv=None):
+    args = parse_arguments(sys.argv[1:] if argv is None else argv)
+    try:
+        report_folder, records = make_report(args.results)
+    except ReportError as e:
+        print(f"odeval report: error: {e}", file=sys.stderr)
+        return EXIT_INPUT_ERROR
+    print(f"odeval report: {len(records)} figures, {os.path.join(report_folder, 'index.html')}")
+    return 0

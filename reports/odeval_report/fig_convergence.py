@@ -1,0 +1,105 @@
+"""Convergence: global error against dt on log-log axes, per problem, with
+guide slopes of order 1, 2 and 4 and the fitted order in the legend. Points
+the fit left out (roundoff floor, pre-asymptotic) are drawn hollow."""
+
+import matplotlib.pyplot as plt
+from matplotlib.lines import Line2D
+
+from .figure_common import (FigureRecord, draw_power_guides, figure_legend_below, integrators_of, log_limits,
+                            method_handle, new_figure, plottable_points, problems_of, slug)
+from .style import save_figure
+from .tables import finite_number
+
+PANELS = [("error_position", "max position error / L", "position"),
+          ("error_velocity", "max velocity error / V", "velocity")]
+
+
+def fitted_orders(fits_table, problem):
+    """integrator -> fit row of convergence_fits, for the legend."""
+    if fits_table is None:
+        return {}
+    return {r.get("integrator"): r for r in fits_table.rows_where(problem=problem)}
+
+
+def legend_label(name, fit):
+    """"rk4: p = 4.01 (v 3.99), theory 4": the fitted orders beside the expected one."""
+    if fit is None:
+        return name
+    order = finite_number(fit.get("order"))
+    order_v = finite_number(fit.get("order_velocity"))
+    expected = finite_number(fit.get("expected_order"))
+    theory = f", theory {expected:g}" if expected is not None else ""
+    if order is None:
+        return f"{name}: no fit{theory}"
+    velocity = f" (v {order_v:.2f})" if order_v is not None else ""
+    return f"{name}: p = {order:.2f}{velocity}{theory}"
+
+
+def draw_panel(ax, rows, integrators, styles, column, y_label, x_scale, x_label):
+    all_x, all_y = [], []
+    for name in integrators:
+        style = styles.integrator(name)
+        points = plottable_points([r for r in rows if r.get("integrator") == name], "dt", column, x_scale)
+        if not points:
+            continue
+        xs = [p[0] for p in points]
+        ys = [p[1] for p in points]
+        all_x += xs
+        all_y += ys
+        ax.plot(xs, ys, color=style["color"], linestyle=style["linestyle"], linewidth=1.3, zorder=2)
+        in_fit = [p for p in points if p[2].get("in_fit") is True]
+        left_out = [p for p in points if p[2].get("in_fit") is not True]
+        ax.plot([p[0] for p in in_fit], [p[1] for p in in_fit], linestyle="none", marker=style["marker"],
+                color=style["color"], markeredgecolor="black", markeredgewidth=0.5, zorder=3)
+        ax.plot([p[0] for p in left_out], [p[1] for p in left_out], linestyle="none", marker=style["marker"],
+                color=style["color"], markerfacecolor="white", markeredgewidth=1.3, zorder=3)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(x_label)
+    ax.set_ylabel(y_label)
+    x_lim, y_lim = log_limits(all_x, pad=1.3), log_limits(all_y, pad=3.0)
+    if x_lim and y_lim:
+        draw_power_guides(ax, x_lim, y_lim, [1, 2, 4], "order ")
+        ax.set_xlim(*x_lim)
+        ax.set_ylim(*y_lim)
+    return bool(all_x)
+
+
+def convergence_figure(problem, table, fits_table, scales, styles, folder):
+    rows = table.rows_where(problem=problem)
+    integrators = integrators_of(rows)
+    fits = fitted_orders(fits_table, problem)
+    x_scale, x_label, time_note = scales.time_axis(problem, "dt")
+    handles = [method_handle(styles.integrator(n), label=legend_label(n, fits.get(n))) for n in integrators]
+    handles.append(Line2D([], [], linestyle="none", marker="o", color="black", markerfacecolor="white",
+                          label="hollow marker: left out of the fit"))
+    labels = [h.get_label() for h in handles]
+    fig, axes = new_figure(len(PANELS), legend_labels=labels, suptitle=True)
+    drawn = False
+    for ax, (column, y_label, title) in zip(axes, PANELS):
+        drawn |= draw_panel(ax, rows, integrators, styles, column, y_label, x_scale, x_label)
+        ax.set_title(title)
+    if not drawn:  # every run diverged or failed: nothing a log axis can show
+        plt.close(fig)
+        return None
+    figure_legend_below(fig, handles, labels)
+    fig.suptitle(f"{problem}: global error against the step", fontsize=13, fontweight="bold")
+    png, svg = save_figure(fig, folder, f"convergence_{slug(problem)}")
+    failed = [r for r in rows if finite_number(r.get("error_position")) is None]
+    caption = ("Maximum error over the output times against dt, log-log. Grey dashed lines: slopes of order 1, 2 "
+               "and 4. Legend: the order fitted over the asymptotic range (position) and the theory. ")
+    if failed:
+        caption += f"{len(failed)} run(s) without an error (diverged or failed) are not drawn. "
+    caption += time_note
+    return FigureRecord("convergence", problem, f"{problem}: convergence", caption.strip(), png, svg)
+
+
+def problems(results):
+    table = results.get("convergence")
+    return problems_of(table) if table is not None else []
+
+
+def draw(problem, results, scales, styles, folder):
+    record = convergence_figure(problem, results.get("convergence"), results.get("convergence_fits"), scales,
+                                styles, folder)
+    return [record] if record else []

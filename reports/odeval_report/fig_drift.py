@@ -1,0 +1,128 @@
+"""Long runs: the relative energy error against time (log scale) and the
+position error against time, one line per integrator at a common dt, so that
+bounded, secular and exponential behaviour show at a glance."""
+
+from collections import Counter
+
+
+from .figure_common import (FigureRecord, draw_power_guides, figure_legend_below, integrators_of, log_limits,
+                            marker_spacing, method_handle, new_figure, plottable_points, problems_of, slug)
+from .style import save_figure
+from .tables import finite_number
+
+
+def common_dt(rows):
+    """The dt run by the most integrators (ties: the smallest), so one figure compares like with like."""
+    per_dt = Counter()
+    for dt in sorted({r.get("dt") for r in rows if finite_number(r.get("dt")) is not None}):
+        per_dt[dt] = len({r.get("integrator") for r in rows if r.get("dt") == dt})
+    if not per_dt:
+        return None
+    return sorted(per_dt, key=lambda dt: (-per_dt[dt], dt))[0]
+
+
+def drift_classes(drift_table, problem, dt):
+    """integrator -> drift row at that dt (class, growth exponent), for the legend."""
+    if drift_table is None:
+        return {}
+    return {r.get("integrator"): r for r in drift_table.rows_where(problem=problem) if r.get("dt") == dt}
+
+
+def class_label(name, row):
+    if row is None or row.get("class") is None:
+        return name
+    label = f"{name}: {row['class']}"
+    exponent = finite_number(row.get("growth_exponent"))
+    if row.get("class") == "secular" and exponent is not None:
+        label += f" (t^{exponent:.2f})"
+    return label
+
+
+def series_points(rows, integrators, column, t_scale, positive_t):
+    """(integrator, points) for the integrators with anything a log axis can show."""
+    out = []
+    for name in integrators:
+        points = plottable_points([r for r in rows if r.get("integrator") == name], "t", column, t_scale,
+                                  positive_x=positive_t)
+        if points:
+            out.append((name, points))
+    return out
+
+
+def draw_series(ax, series, styles):
+    for index, (name, points) in enumerate(series):
+        style = styles.integrator(name)
+        ax.plot([p[0] for p in points], [p[1] for p in points], color=style["color"], linestyle=style["linestyle"],
+                marker=style["marker"], markevery=marker_spacing(len(points), index), markersize=5,
+                markeredgecolor="black", markeredgewidth=0.4)
+    ax.set_yscale("log")
+
+
+def series_rows(series_table, problem):
+    rows = series_table.rows_where(problem=problem)
+    dt = common_dt(rows)
+    return dt, [r for r in rows if r.get("dt") == dt]
+
+
+def energy_figure(problem, series_table, drift_table, scales, styles, folder):
+    dt, rows = series_rows(series_table, problem)
+    integrators = integrators_of(rows)
+    t_scale, t_label, time_note = scales.time_axis(problem)
+    drawn = series_points(rows, integrators, "rel_energy_error", t_scale, positive_t=False)
+    if not drawn:
+        return None
+    classes = drift_classes(drift_table, problem, dt)
+    measure = next((r.get("measure") for r in classes.values() if r.get("measure")), None)
+    handles = [method_handle(styles.integrator(n), label=class_label(n, classes.get(n))) for n, _ in drawn]
+    labels = [h.get_label() for h in handles]
+    fig, (ax,) = new_figure(1, width_per_panel=8.0, height=4.4, legend_labels=labels)
+    draw_series(ax, drawn, styles)
+    ax.set_xlabel(t_label)
+    ax.set_ylabel("relative energy error |ΔE| / E_s")
+    ax.set_title(f"{problem}: energy error, dt = {dt:.4g}")
+    figure_legend_below(fig, handles, labels)
+    png, svg = save_figure(fig, folder, f"energy_{slug(problem)}")
+    caption = (f"Relative energy error against time at the common step dt = {dt:.4g}; legend: the drift class "
+               "(bounded, secular with its power of t, exponential, diverged). ")
+    if measure:
+        caption += f"Measure: {measure}. "
+    caption += time_note
+    return FigureRecord("energy", problem, f"{problem}: energy error", caption.strip(), png, svg)
+
+
+def position_figure(problem, series_table, scales, styles, folder):
+    dt, rows = series_rows(series_table, problem)
+    integrators = integrators_of(rows)
+    t_scale, t_label, time_note = scales.time_axis(problem)
+    drawn = series_points(rows, integrators, "position_error", t_scale, positive_t=True)
+    if not drawn:
+        return None
+    labels = [n for n, _ in drawn]
+    fig, (ax,) = new_figure(1, width_per_panel=8.0, height=4.4, legend_labels=labels)
+    draw_series(ax, drawn, styles)
+    ax.set_xscale("log")
+    x_lim = log_limits([p[0] for _, pts in drawn for p in pts], pad=1.2)
+    y_lim = log_limits([p[1] for _, pts in drawn for p in pts], pad=2.0)
+    draw_power_guides(ax, x_lim, y_lim, [1, 2], "t^")
+    ax.set_xlim(*x_lim)
+    ax.set_ylim(*y_lim)
+    ax.set_xlabel(t_label)
+    ax.set_ylabel("position error / L")
+    ax.set_title(f"{problem}: position error, dt = {dt:.4g}")
+    figure_legend_below(fig, [method_handle(styles.integrator(n), label=n) for n in labels], labels)
+    png, svg = save_figure(fig, folder, f"position_{slug(problem)}")
+    caption = (f"Position error (max over particles, / L) against time at dt = {dt:.4g}, log-log; grey guides: "
+               "growth as t (typical of symplectic methods on orbits) and t^2 (the others). " + time_note)
+    return FigureRecord("position", problem, f"{problem}: position error", caption.strip(), png, svg)
+
+
+def problems(results):
+    series = results.get("drift_series")
+    return problems_of(series) if series is not None else []
+
+
+def draw(problem, results, scales, styles, folder):
+    series = results.get("drift_series")
+    records = [energy_figure(problem, series, results.get("drift"), scales, styles, folder),
+               position_figure(problem, series, scales, styles, folder)]
+    return [r for r in records if r]

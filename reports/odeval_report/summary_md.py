@@ -1,0 +1,49 @@
+"""summary.md: the verdicts and the list of figures, for a terminal, a pull
+request or a commit message."""
+
+from .text import md_cell, without_absolute_paths
+
+
+def md_table(columns, rows):
+    lines = ["| " + " | ".join(md_cell(c) for c in columns) + " |",
+             "|" + "|".join("---" for _ in columns) + "|"]
+    lines += ["| " + " | ".join(md_cell(v) for v in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def counts_text(counts):
+    return ", ".join(f"{k}: {n}" for k, n in counts)
+
+
+def render_summary_md(results, summary, records, notes):
+    m = results.manifest()
+    out = ["# odeval validation report", ""]
+    if m.get("git_revision") or m.get("libraries"):
+        out += [f"Revision `{m.get('git_revision', 'unknown')}` · {m.get('libraries', '')}".rstrip(" ·"), ""]
+    if m.get("command_line"):
+        out += [f"Command: `{without_absolute_paths(m['command_line'])}`", ""]
+    if summary.missing:
+        out += ["Not in this results folder: " + ", ".join(f"`{n}`" for n in summary.missing) + ".", ""]
+    if summary.gates is not None:
+        out += ["## Accuracy gates", ""]
+        if summary.gate_counts:
+            out += [counts_text(summary.gate_counts), ""]
+        g = summary.gates
+        out += [md_table(g.columns, [[r.get(c) for c in g.columns] for r in g.rows]), ""]
+    if summary.order_rows:
+        out += ["## Observed orders of convergence", "", counts_text(summary.order_counts), "",
+                md_table(summary.order_columns, summary.order_rows), ""]
+    if summary.drift_rows:
+        out += ["## Energy drift classes (at each problem's common dt)", "", counts_text(summary.drift_counts), "",
+                md_table(["problem", "dt"] + summary.drift_integrators,
+                         [[p, dt] + c for p, dt, c in summary.drift_rows]), ""]
+    out += ["## Tables", ""]
+    out += [f"- `{name}`: {results.tables[name].title} ({len(results.tables[name].rows)} rows)"
+            for name in sorted(results.tables)]
+    out += ["", "## Figures", ""]
+    out += [f"- {n}" for n in notes]
+    out += [f"- {r.title}: [{r.png}]({r.png}), [{r.svg}]({r.svg})" for r in records]
+    if not records:
+        out += ["- none"]
+    out += ["", "The full report: [index.html](index.html).", ""]
+    return without_absolute_paths("\n".join(out))

@@ -1,0 +1,424 @@
+"""Tests of reports/make_report.py.
+
+Two kinds of input, same checks:
+- "synthetic": a small results folder written by write_synthetic_results()
+  below (so the tests mean something without a build);
+- "study": the folder of a small study that a ctest fixture ran, passed as
+  ODEVAL_RESULTS_DIR (skipped when unset). It is copied to a temporary folder
+  so that tests never race each other on one report/.
+
+Run: /usr/bin/python3 -m pytest -q tests/report
+"""
+
+import html.parser
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SCRIPT = os.path.join(REPO, "reports", "make_report.py")
+sys.path.insert(0, os.path.join(REPO, "reports"))
+sys.dont_write_bytecode = True
+
+import make_report  # noqa: E402
+
+INTEGRATORS = [("explicit-euler", 1, False), ("symplectic-euler", 1, True), ("velocity-verlet", 2, True),
+               ("rk4", 4, False), ("forest-ruth", 4, True)]
+PROBLEMS = {"spring": 2 * math.pi, "kepler-circular": 2 * math.pi, "cloth": 1.2}
+
+
+# ---------------------------------------------------------------- synthetic results
+
+def manifest():
+    return {
+        "tool": "odeval", "git_revision": "0123abc", "libraries": "SUNDIALS 6.4.1, GSL 2.7.1, Eigen 3.4.0",
+        "compiler": "13.2.0", "command_line": "/opt/odeval/build/odeval study --out /tmp/somewhere/results",
+        "problems": [{"name": name, "description": f"the {name} problem", "particles": 2, "pinned": 1,
+                      "forces": ["spring k=1"], "t0": 0.0,
+                      "scales": {"length": 1.0, "velocity": 1.0, "time": period, "energy": 0.5, "momentum": 1.0,
+                                 "angular_momentum": 1.0},
+                      "run": {"t_end": 1.37 * period}, "closed_form": True}
+                     for name, period in sorted(PROBLEMS.items())],
+        "integrators": [{"name": n, "order": p, "order_velocity_dependent": p, "symplectic": s}
+                        for n, p, s in INTEGRATORS],
+        "references": "analytic, cvode-adams, gsl-rk8pd",
+        "wall_seconds": 3.5,
+    }
+
+
+def write_table(folder, name, columns, rows, title=None, notes=()):
+    document = {"schema_version": 1, "table": name, "title": title or name.replace("_", " "), "columns": columns,
+                "rows": [dict(zip(columns, r)) for r in rows], "notes": list(notes), "manifest": manifest()}
+    with open(os.path.join(folder, name + ".json"), "w") as f:
+        json.dump(document, f, indent=2, sort_keys=True)
+    with open(os.path.join(folder, name + ".csv"), "w") as f:
+        f.write(",".join(columns) + "\n" + "".join(",".join("" if v is None else str(v) for v in r) + "\n"
+                                                    for r in rows))
+
+
+def convergence_tables(folder):
+    rows, fits = [], []
+    for problem in ("spring", "kepler-circular"):
+        for name, order, _ in INTEGRATORS:
+            for k in range(2, 9):
+                dt = 2.0 ** -k
+                error = 0.3 * dt ** order
+                diverged = name == "explicit-euler" and k == 2
+                floor = error < 1e-13
+                rows.append([problem, name, dt, int(1 / dt), 4 * int(1 / dt), None if diverged else max(error, 1e-14),
+                             None if diverged else 2 * max(error, 1e-14), float(order), not (diverged or floor or k == 2),
+                             "diverged at t = 3.2" if diverged else "ok", 0.001])
+            fits.append([problem, name, order + 0.01, order, order - 0.02, 5, "dt = 0.25 (pre-asymptotic)",
+                         "analytic", "cvode-adams", 1e-12, "adequate", "as theory"])
+    fits[-1][-1] = "DIFFERS from theory"
+    write_table(folder, "convergence", ["problem", "integrator", "dt", "steps", "force_evaluations",
+                                        "error_position", "error_velocity", "local_order", "in_fit", "status",
+                                        "wall_seconds"], rows, notes=["errors / L over 10 output times"])
+    write_table(folder, "convergence_fits", ["problem", "integrator", "order", "expected_order", "order_velocity",
+                                             "points_used", "left_out", "reference", "second_reference",
+                                             "reference_agreement", "adequacy", "verdict"], fits)
+
+
+def drift_tables(folder):
+    summary, series = [], []
+    classes = {"explicit-euler": "exponential", "symplectic-euler": "bounded", "velocity-verlet": "bounded",
+               "rk4": "secular", "forest-ruth": "bounded"}
+    for problem in ("spring", "kepler-circular"):
+        period = PROBLEMS[problem]
+        for name, order, _ in INTEGRATORS:
+            dt = 0.01
+            for i in range(0, 301):
+                t = i * period
+                energy = {"exponential": 1e-4 * math.exp(t / 200), "bounded": 1e-5 * (1.5 + math.sin(i)),
+                          "secular": 1e-10 * (t + 1)}[classes[name]]
+                series.append([problem, name, dt, t, energy if i else 0.0, 1e-6 * (t + 1) ** (1 + (not _))])
+            summary.append([problem, name, dt, 300 * period, "energy", 1e-3, 1e-4, classes[name], 1.0, 0.1, 1e-2,
+                            1e-12, 1e-12, "ok", 0.1])
+    write_table(folder, "drift", ["problem", "integrator", "dt", "t_end", "measure", "max_rel_energy_error",
+                                  "final_rel_energy_error", "class", "growth_exponent", "growth_rate",
+                                  "max_position_error", "max_momentum_drift", "max_angular_momentum_drift",
+                                  "status", "wall_seconds"], summary)
+    write_table(folder, "drift_series", ["problem", "integrator", "dt", "t", "rel_energy_error", "position_error"],
+                series)
+
+
+def other_tables(folder):
+    limits = {"explicit-euler": None, "symplectic-euler": 2.0, "velocity-verlet": 2.0, "rk4": 2.828,
+              "forest-ruth": 1.5735}
+    stability = [["spring", n, "none" if limits[n] is None else 0.99 * limits[n], limits[n],
+                  None if limits[n] is None else 0.99, "h w < limit", 40] for n, _, _ in INTEGRATORS]
+    write_table(folder, "stability", ["problem", "integrator", "span", "largest_stable_dt", "theoretical_dt",
+                                      "ratio", "theory_note", "runs"],
+                [[r[0], r[1], "100 periods"] + r[2:] for r in stability])
+    work = []
+    for name, order, _ in INTEGRATORS:
+        for k in range(2, 8):
+            dt = 2.0 ** -k
+            work.append(["spring", name, "integrator", dt, None, int(order * 10 / dt), 0.3 * dt ** order,
+                         1e-5 / dt, "ok"])
+    for tol in (1e-6, 1e-8, 1e-10):
+        work.append(["spring", "cvode-adams", "reference", None, tol, int(50 / tol ** 0.2), tol * 10, 2e-4, "ok"])
+    write_table(folder, "workprecision", ["problem", "method", "kind", "dt", "tolerance", "force_evaluations",
+                                          "error_position", "wall_seconds", "status"], work)
+    write_table(folder, "gates", ["gate", "problem", "integrator", "measured", "threshold", "verdict"],
+                [["order", "spring", "rk4", 4.01, 3.8, "pass"], ["order", "spring", "forest-ruth", 3.1, 3.8, "fail"]])
+
+
+def trajectory_table(folder):
+    particles = 4
+    columns = ["problem", "integrator", "dt", "t"] + [f"{a}{i}" for i in range(particles)
+                                                      for a in ("x", "y", "z", "vx", "vy", "vz")]
+    rows = []
+    for problem in ("spring", "kepler-circular", "cloth"):
+        for name in ["reference"] + [n for n, _, _ in INTEGRATORS]:
+            drift = 1.0 if name == "reference" else 1.03
+            for i in range(60):
+                t = 0.1 * i
+                state = []
+                for p in range(particles):
+                    if problem == "cloth":
+                        state += [p % 2 * 1.0, -(p // 2) - 0.01 * t * t * drift, 0.0, 0.0, -0.02 * t, 0.0]
+                    elif problem == "spring" and p == 0:
+                        state += [0.0] * 6  # the pinned anchor
+                    else:
+                        a = t * drift + p
+                        state += [math.cos(a) * drift ** i, math.sin(a), 0.0, -math.sin(a), math.cos(a), 0.0]
+                rows.append([problem, name, None if name == "reference" else 0.1, t] + state)
+    write_table(folder, "trajectories", columns, rows)
+
+
+def write_synthetic_results(folder):
+    os.makedirs(folder, exist_ok=True)
+    convergence_tables(folder)
+    drift_tables(folder)
+    other_tables(folder)
+    trajectory_table(folder)
+    return folder
+
+
+# ---------------------------------------------------------------- fixtures and helpers
+
+@pytest.fixture(scope="module", params=["synthetic", "study"])
+def results_dir(request, tmp_path_factory):
+    """A results folder of one kind in a fresh temporary folder (one per module: building a
+    report takes seconds, and the checks below only read it)."""
+    target = tmp_path_factory.mktemp(request.param) / "results"
+    if request.param == "synthetic":
+        return str(write_synthetic_results(str(target)))
+    source = os.environ.get("ODEVAL_RESULTS_DIR")
+    if not source:
+        pytest.skip("ODEVAL_RESULTS_DIR is not set (the ctest fixture that runs a small study sets it)")
+    if not os.path.isdir(source):
+        pytest.fail(f"ODEVAL_RESULTS_DIR={source} is not a folder")
+    shutil.copytree(source, target, ignore=shutil.ignore_patterns("report"))
+    return str(target)
+
+
+@pytest.fixture(scope="module")
+def built(results_dir):
+    """(results folder, report folder, index.html text) after one run of the report."""
+    assert make_report.main([results_dir]) == 0
+    report = os.path.join(results_dir, "report")
+    with open(os.path.join(report, "index.html"), encoding="utf-8") as f:
+        return results_dir, report, f.read()
+
+
+def load(results_dir, name):
+    path = os.path.join(results_dir, name + ".json")
+    if not os.path.isfile(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def positive(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value) and value > 0
+
+
+def problems_with(results_dir, table, column):
+    """Problems of a table with at least one value a log axis can show: each must have its figure."""
+    document = load(results_dir, table)
+    if document is None:
+        return set()
+    return {r["problem"] for r in document["rows"] if positive(r.get(column))}
+
+
+def expected_figures(results_dir):
+    """Figure stems that the tables call for, derived here from the tables (not from the report's code)."""
+    stems = {f"convergence_{p}" for p in problems_with(results_dir, "convergence", "error_position")}
+    stems |= {f"energy_{p}" for p in problems_with(results_dir, "drift_series", "rel_energy_error")}
+    stems |= {f"position_{p}" for p in problems_with(results_dir, "drift_series", "position_error")}
+    stems |= {f"workprecision_{p}" for p in problems_with(results_dir, "workprecision", "error_position")}
+    stability = load(results_dir, "stability")
+    stems |= {f"stability_{r['problem']}" for r in (stability or {"rows": []})["rows"]}
+    trajectories = load(results_dir, "trajectories")
+    stems |= {f"trajectory_{r['problem']}" for r in (trajectories or {"rows": []})["rows"]}
+    return stems
+
+
+class LinkCollector(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.links = []
+
+    def handle_starttag(self, tag, attrs):
+        for key, value in attrs:
+            if key in ("href", "src") and value is not None:
+                self.links.append(value)
+
+
+def run_script(*args):
+    return subprocess.run([sys.executable, SCRIPT, *args], capture_output=True, text=True, timeout=120)
+
+
+def report_bytes(report):
+    return {name: open(os.path.join(report, name), "rb").read() for name in sorted(os.listdir(report))
+            if name.endswith((".png", ".svg"))}
+
+
+# ---------------------------------------------------------------- the report on good inputs
+
+def test_every_expected_figure_is_written_and_not_empty(built):
+    results_dir, report, _ = built
+    expected = expected_figures(results_dir)
+    assert expected, "the tables call for no figure at all"
+    for stem in sorted(expected):
+        for ext in ("png", "svg"):
+            path = os.path.join(report, f"{stem}.{ext}")
+            assert os.path.isfile(path), f"missing figure {stem}.{ext}"
+            assert os.path.getsize(path) > 1000, f"figure {stem}.{ext} is (nearly) empty"
+    with open(os.path.join(report, next(iter(sorted(expected))) + ".png"), "rb") as f:
+        assert f.read(8) == b"\x89PNG\r\n\x1a\n"
+
+
+def test_every_json_table_appears_in_the_html(built):
+    results_dir, _, page = built
+    tables = [n[:-5] for n in sorted(os.listdir(results_dir)) if n.endswith(".json")]
+    assert tables
+    for name in tables:
+        assert f'id="table-{name}"' in page, f"table {name} has no section in index.html"
+        title = load(results_dir, name)["title"]
+        assert title.split("/")[0].strip().replace("&", "&amp;").replace("<", "&lt;") in page
+
+
+def test_html_has_summary_before_tables_figures_and_manifest(built):
+    _, _, page = built
+    positions = [page.index(f'<section id="{s}">') for s in ("summary", "tables", "figures", "manifest")]
+    assert positions == sorted(positions)
+
+
+def test_html_has_no_absolute_paths_and_no_missing_links(built):
+    results_dir, report, page = built
+    assert results_dir not in page and os.path.realpath(results_dir) not in page
+    assert REPO not in page
+    assert not re.search(r"(?<![\w.:/~<-])/(?:home|root|tmp|usr|opt|work|var|mnt|Users)/", page)
+    collector = LinkCollector()
+    collector.feed(page)
+    assert collector.links
+    for link in collector.links:
+        if link.startswith("#"):
+            assert f'id="{link[1:]}"' in page, f"dangling anchor {link}"
+            continue
+        assert not re.match(r"^(/|file:|[A-Za-z]:\\|[a-z]+://)", link), f"non-relative link {link}"
+        assert os.path.isfile(os.path.normpath(os.path.join(report, link))), f"link to a missing file: {link}"
+
+
+def test_summary_md_lists_the_verdicts(built):
+    results_dir, report, _ = built
+    with open(os.path.join(report, "summary.md"), encoding="utf-8") as f:
+        text = f.read()
+    assert text.startswith("# odeval validation report")
+    if load(results_dir, "convergence_fits"):
+        assert "## Observed orders of convergence" in text
+    assert results_dir not in text
+
+
+def test_two_runs_give_identical_figures(built):
+    """The second run is the script as a program (as `odeval report` runs it), in a fresh process."""
+    results_dir, report, page = built
+    first = report_bytes(report)
+    done = run_script(results_dir)
+    assert done.returncode == 0, done.stderr
+    second = report_bytes(report)
+    assert sorted(first) == sorted(second)
+    for name in sorted(first):
+        assert first[name] == second[name], f"{name} differs between two runs"
+    with open(os.path.join(report, "index.html"), encoding="utf-8") as f:
+        assert f.read() == page, "index.html differs between two runs"
+
+
+# ---------------------------------------------------------------- synthetic-only checks of content
+
+def test_synthetic_summary_shows_orders_drift_classes_and_gates(built):
+    results_dir, _, page = built
+    if load(results_dir, "gates") is None or "…/build/odeval" not in page:
+        pytest.skip("checks the synthetic results' verdicts")
+    summary = page[page.index('<section id="summary">'):page.index('<section id="tables">')]
+    assert "Accuracy gates" in summary and "✗ fail" in summary and "✓ pass" in summary
+    assert "DIFFERS from theory" in summary and "as theory" in summary
+    assert "exponential" in summary and "bounded" in summary and "secular" in summary
+    assert "…/build/odeval" in page  # the command line, without the machine's folders
+
+
+def keep_only(folder, *names):
+    for name in sorted(os.listdir(folder)):
+        if name.endswith(".json") and name[:-5] not in names:
+            os.remove(os.path.join(folder, name))
+
+
+def test_missing_tables_are_named_and_the_rest_is_still_plotted(tmp_path):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    keep_only(folder, "convergence", "stability")
+    assert make_report.main([folder]) == 0
+    report = os.path.join(folder, "report")
+    page = open(os.path.join(report, "index.html"), encoding="utf-8").read()
+    assert "No trajectories.json" in page and "<code>drift_series</code>" in page
+    assert os.path.isfile(os.path.join(report, "convergence_spring.svg"))
+    assert not any(n.startswith(("trajectory_", "energy_")) for n in os.listdir(report))
+
+
+def test_stale_figures_of_an_earlier_run_are_removed(tmp_path):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    keep_only(folder, "stability")
+    os.makedirs(os.path.join(folder, "report"))
+    stale = os.path.join(folder, "report", "convergence_gone.png")
+    open(stale, "wb").write(b"old")
+    assert make_report.main([folder]) == 0
+    assert not os.path.exists(stale)
+
+
+# ---------------------------------------------------------------- clear errors on bad inputs
+
+def assert_clear_error(done, *names):
+    assert done.returncode == 2, (done.returncode, done.stderr)
+    assert "Traceback" not in done.stderr
+    assert done.stderr.count("\n") == 1, f"expected one line: {done.stderr}"
+    for name in names:
+        assert name in done.stderr, f"{name!r} not in: {done.stderr}"
+
+
+def run_main(capsys, folder):
+    """main() in this process (cheaper than a new interpreter); same code, same status and message."""
+    capsys.readouterr()
+    status = make_report.main([folder])
+    captured = capsys.readouterr()
+    return subprocess.CompletedProcess([SCRIPT, folder], status, captured.out, captured.err)
+
+
+def test_missing_results_folder(tmp_path):
+    missing = str(tmp_path / "no-such-results")
+    assert_clear_error(run_script(missing), missing, "does not exist")
+
+
+def test_folder_without_tables(tmp_path, capsys):
+    assert_clear_error(run_main(capsys, str(tmp_path)), str(tmp_path), "no study tables")
+
+
+def test_invalid_json_names_the_file(tmp_path, capsys):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    with open(os.path.join(folder, "drift.json"), "w") as f:
+        f.write('{"schema_version": 1, "table": "drift", "rows": [')
+    assert_clear_error(run_main(capsys, folder), "drift.json", "not valid JSON")
+
+
+def rewrite(folder, name, change):
+    path = os.path.join(folder, name + ".json")
+    with open(path) as f:
+        document = json.load(f)
+    change(document)
+    with open(path, "w") as f:
+        json.dump(document, f)
+
+
+def test_wrong_schema_version_names_the_file(tmp_path, capsys):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    rewrite(folder, "stability", lambda d: d.update(schema_version=2))
+    assert_clear_error(run_main(capsys, folder), "stability.json", "schema_version")
+
+
+def test_missing_column_names_the_file_and_the_column(tmp_path, capsys):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+
+    def drop_dt(document):
+        document["columns"].remove("dt")
+        for row in document["rows"]:
+            del row["dt"]
+    rewrite(folder, "convergence", drop_dt)
+    assert_clear_error(run_main(capsys, folder), "convergence.json", "dt")
+
+
+def test_row_without_a_column_names_the_file(tmp_path, capsys):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    rewrite(folder, "gates", lambda d: d["rows"][1].pop("verdict"))
+    assert_clear_error(run_main(capsys, folder), "gates.json", "row 2")
+
+
+def test_missing_results_folder_in_process(tmp_path, capsys):
+    missing = str(tmp_path / "absent")
+    assert_clear_error(run_main(capsys, missing), missing, "does not exist")
