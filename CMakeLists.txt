@@ -14,10 +14,17 @@ option(ODEVAL_BUILD_TESTS "Build the GoogleTest suite" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(OdevalTargetOptions)
+include(OdevalReportPython)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(GSL 2.7 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2 REQUIRED)
 
-add_subdirectory(core)
+add_subdirectory(core)       # physics and fixed-step integrators: Eigen only
+add_subdirectory(reference)  # CVODE, GSL and closed forms: depends on core
+add_subdirectory(studies)    # problems, studies and the odeval command
 
 if(ODEVAL_BUILD_TESTS)
   enable_testing()

@@ -6,7 +6,7 @@ include(GoogleTest)
 function(odeval_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   odeval_target_options(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
@@ -25,3 +25,7 @@ odeval_test(core_tests
     core/integrate_test.cpp
   LIBS odeval::core
   LABELS unit)
+
+add_subdirectory(reference)
+add_subdirectory(problems)
+add_subdirectory(studies)

@@ -1,0 +1,37 @@
+# studies/: the problem catalog and scene files (problems/), the study runners
+# and the odeval command line.
+add_subdirectory(problems)
+
+set(ODEVAL_GENERATED_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated")
+add_custom_target(odeval_git_revision
+  COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${ODEVAL_GENERATED_DIR}/odeval_git_revision.hpp
+          -P "${PROJECT_SOURCE_DIR}/cmake/WriteGitRevision.cmake"
+  BYPRODUCTS "${ODEVAL_GENERATED_DIR}/odeval_git_revision.hpp"
+  COMMENT "Recording the git revision")
+
+add_library(odeval_studies
+  src/metrics.cpp
+  src/fit.cpp
+  src/table.cpp
+  src/output.cpp
+  src/progress.cpp
+  src/study_inputs.cpp
+  src/problem_reference.cpp
+  src/convergence.cpp
+  src/drift.cpp
+  src/stability.cpp
+  src/workprecision.cpp
+  src/trajectories.cpp
+  src/manifest.cpp)
+add_library(odeval::studies ALIAS odeval_studies)
+add_dependencies(odeval_studies odeval_git_revision)
+target_include_directories(odeval_studies
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${ODEVAL_GENERATED_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(odeval_studies PUBLIC odeval::problems odeval::reference nlohmann_json::nlohmann_json
+                                            Threads::Threads)
+odeval_target_options(odeval_studies)
+
+add_subdirectory(cli)

@@ -1,0 +1,20 @@
+# The odeval command: one executable, one file per subcommand.
+add_executable(odeval
+  main.cpp
+  common.cpp
+  cmd_list.cpp
+  cmd_export.cpp
+  cmd_run.cpp
+  cmd_crosscheck.cpp
+  cmd_convergence.cpp
+  cmd_drift.cpp
+  cmd_stability.cpp
+  cmd_workprecision.cpp
+  cmd_study.cpp
+  cmd_report.cpp)
+target_link_libraries(odeval PRIVATE odeval::studies CLI11::CLI11)
+target_compile_definitions(odeval PRIVATE
+  ODEVAL_PYTHON="${ODEVAL_PYTHON}"
+  ODEVAL_PYTHON_STATUS="${ODEVAL_PYTHON_STATUS}"
+  ODEVAL_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/reports/make_report.py")
+odeval_target_options(odeval)

@@ -1,0 +1,58 @@
+// odeval convergence: error against dt and observed orders.
+#include "common.hpp"
+
+#include <odeval/studies/convergence.hpp>
+#include <odeval/studies/manifest.hpp>
+
+#include <iostream>
+
+namespace odeval::cli {
+
+namespace {
+
+struct Args {
+  Selection selection;
+  Control control;
+  std::string reference;
+  std::vector<double> dts;
+  double dt_max = 0;
+  int levels = 0;
+  double t_end = 0;
+};
+
+int run(const Args& a, const std::string& command_line) {
+  ConvergenceSettings s;
+  s.reference = a.reference;
+  s.dts = a.dts;
+  if (a.dt_max != 0) s.dt_max = a.dt_max;
+  if (a.levels != 0) s.levels = a.levels;
+  if (a.t_end != 0) s.t_end = a.t_end;
+  const auto problems = a.selection.load_problems();
+  const auto integrators = a.selection.load_integrators();
+  const RunControl rc = a.control.run_control();
+  for (const auto& p : problems) (void)convergence_ladder(p, s);  // bad arguments fail before any output
+  prepare_output_dir(a.control.out);
+  const ConvergenceResult r = run_convergence(problems, integrators, s, rc);
+  const Table points = r.points_table(), fits = r.fits_table();
+  publish(a.control, {&points, &fits}, fits, make_manifest(problems, integrators, command_line));
+  return r.complete() ? 0 : kExitIncomplete;
+}
+
+}  // namespace
+
+void add_convergence(CLI::App& app, Invocation& inv) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("convergence", "Global error against dt, and the observed order of each integrator");
+  args->selection.add_options(*cmd);
+  args->control.add_options(*cmd);
+  cmd->add_option("--reference,-r", args->reference,
+                  "Reference: closed-form, cvode-adams, cvode-bdf, gsl-rk8pd, ... (default: per problem)");
+  auto* dt = cmd->add_option("--dt", args->dts, "Explicit dt ladder, coarse to fine");
+  auto* dt_max = cmd->add_option("--dt-max", args->dt_max, "Coarsest dt of a halving ladder");
+  cmd->add_option("--levels", args->levels, "Number of dt in the halving ladder")->needs(dt_max);
+  dt->excludes(dt_max);
+  cmd->add_option("--t-end", args->t_end, "End of the span (default: the problem's)");
+  cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
+}
+
+}  // namespace odeval::cli

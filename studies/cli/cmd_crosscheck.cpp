@@ -1,0 +1,96 @@
+// odeval crosscheck: the references against the closed forms, or against
+// each other, with the bars they must meet.
+#include "common.hpp"
+
+#include <odeval/core/forces/gravitation.hpp>
+#include <odeval/core/forces/springs.hpp>
+#include <odeval/studies/manifest.hpp>
+#include <odeval/studies/metrics.hpp>
+#include <odeval/studies/problem_reference.hpp>
+
+#include <cmath>
+
+namespace odeval::cli {
+
+namespace {
+
+struct Args {
+  Selection selection;
+  Control control;
+  double periods = 10;
+};
+
+template <class F>
+bool has_force(const Problem& p) {
+  for (const auto& f : p.system.forces()) {
+    if (dynamic_cast<const F*>(f.get())) return true;
+  }
+  return false;
+}
+
+// The bars of the reference issue, at the references' default tolerances:
+// orbits are harder for BDF (a stiff method) than oscillations.
+Real bound(const Problem& p, const std::string& reference, bool against_closed_form) {
+  if (!against_closed_form) return 1e-6;
+  if (has_force<Gravitation>(p)) return reference == "cvode-adams" ? 2e-8 : reference == "cvode-bdf" ? 3e-7 : 1e-10;
+  if (has_force<SpringNetwork>(p)) return reference == "gsl-rk8pd" ? 1e-11 : 1e-9;
+  return 1e-10;
+}
+
+int run(const Args& a, const std::string& command_line) {
+  require_positive("--periods", a.periods);
+  const auto problems = a.selection.load_problems();
+  prepare_output_dir(a.control.out);
+  Table t;
+  t.name = "crosscheck";
+  t.title = "Reference cross-check";
+  t.columns = {"problem", "reference", "against",         "error_position", "error_velocity",
+               "bound",   "steps",     "rhs_evaluations", "verdict"};
+  bool all_pass = true;
+  for (const Problem& p : problems) {
+    const Real span = a.periods * p.scales.time;
+    // 197 outputs over the span: not commensurate with the period.
+    const std::vector<Real> times = output_times(p.t0, p.t0 + span, span / 197);
+    const bool exact = static_cast<bool>(p.exact);
+    const std::string truth_name = exact ? "closed-form" : "gsl-rk8pd";
+    const ProblemReference truth = solve_problem_reference(p, times, truth_name, false);
+    std::vector<std::string> candidates = {"cvode-adams", "cvode-bdf"};
+    if (exact) candidates.push_back("gsl-rk8pd");
+    for (const auto& name : candidates) {
+      const ProblemReference r = solve_problem_reference(p, times, name, false);
+      const Real b = bound(p, name, exact);
+      if (!truth.ok() || !r.ok()) {
+        all_pass = false;
+        t.rows.push_back(
+            {p.name, name, truth_name, {}, {}, b, {}, {}, "FAILED: " + (r.ok() ? truth.failure : r.failure)});
+        continue;
+      }
+      Real ep = 0, ev = 0;
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        ep = std::max(ep, position_error(r.states[k], truth.states[k], p.scales));
+        ev = std::max(ev, velocity_error(r.states[k], truth.states[k], p.scales));
+      }
+      const bool pass = ep <= b && ev <= b;
+      all_pass = all_pass && pass;
+      t.rows.push_back({p.name, name, truth_name, ep, ev, b, static_cast<std::int64_t>(r.statistics.steps),
+                        static_cast<std::int64_t>(r.statistics.rhs_evaluations), pass ? "PASS" : "FAIL"});
+    }
+  }
+  t.notes.push_back("Errors: max over the output times of the scaled position (velocity) error, DESIGN.md section 5.");
+  t.notes.push_back("Problems without a closed form are checked against GSL rk8pd (bound 1e-6).");
+  publish(a.control, {&t}, t, make_manifest(problems, {}, command_line));
+  return all_pass ? 0 : kExitFailure;
+}
+
+}  // namespace
+
+void add_crosscheck(CLI::App& app, Invocation& inv) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("crosscheck", "Check CVODE and GSL against the closed forms (or each other)");
+  args->selection.add_options(*cmd, false);
+  args->control.add_options(*cmd);
+  cmd->add_option("--periods", args->periods, "Span in periods (time scales)")->capture_default_str();
+  cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
+}
+
+}  // namespace odeval::cli

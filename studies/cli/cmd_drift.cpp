@@ -1,0 +1,54 @@
+// odeval drift: energy error over long runs, and its class.
+#include "common.hpp"
+
+#include <odeval/studies/drift.hpp>
+#include <odeval/studies/manifest.hpp>
+
+namespace odeval::cli {
+
+namespace {
+
+struct Args {
+  Selection selection;
+  Control control;
+  std::vector<double> dts;
+  double periods = 0;
+  double t_end = 0;
+};
+
+int run(const Args& a, const std::string& command_line) {
+  DriftSettings s;
+  s.dts = a.dts;
+  for (double dt : a.dts) require_positive("--dt", dt);
+  if (a.periods != 0) {
+    require_positive("--periods", a.periods);
+    s.periods = a.periods;
+  }
+  if (a.t_end != 0) {
+    require_positive("--t-end", a.t_end);
+    s.t_end = a.t_end;
+  }
+  const auto problems = a.selection.load_problems();
+  const auto integrators = a.selection.load_integrators();
+  const RunControl rc = a.control.run_control();
+  prepare_output_dir(a.control.out);
+  const DriftResult r = run_drift(problems, integrators, s, rc);
+  const Table summary = r.summary_table(), series = r.series_table();
+  publish(a.control, {&summary, &series}, summary, make_manifest(problems, integrators, command_line));
+  return r.complete() ? 0 : kExitIncomplete;
+}
+
+}  // namespace
+
+void add_drift(CLI::App& app, Invocation& inv) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("drift", "Energy error over long runs: bounded, secular, exponential or diverged");
+  args->selection.add_options(*cmd);
+  args->control.add_options(*cmd);
+  cmd->add_option("--dt", args->dts, "Step sizes (default: the problem's drift dt)");
+  auto* periods = cmd->add_option("--periods", args->periods, "Span in periods (time scales)");
+  cmd->add_option("--t-end", args->t_end, "Span end time")->excludes(periods);
+  cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
+}
+
+}  // namespace odeval::cli

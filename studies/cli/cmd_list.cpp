@@ -1,0 +1,43 @@
+// odeval list: the built-in problems, integrators and references.
+#include "common.hpp"
+
+#include <odeval/reference/reference.hpp>
+
+#include <iomanip>
+#include <iostream>
+
+namespace odeval::cli {
+
+void add_list(CLI::App& app, Invocation& inv) {
+  auto* cmd = app.add_subcommand("list", "List the built-in problems, integrators and references");
+  auto what = std::make_shared<std::string>("all");
+  cmd->add_option("what", *what, "problems, integrators, references or all")
+      ->check(CLI::IsMember({"all", "problems", "integrators", "references"}));
+  cmd->callback([&inv, what] {
+    inv.action = [what] {
+      auto show = [&](const char* section) { return *what == "all" || *what == section; };
+      if (show("problems")) {
+        std::cout << "Problems:\n";
+        for (const auto& e : problem_catalog()) {
+          std::cout << "  " << std::left << std::setw(24) << e.name << e.description << "\n";
+        }
+      }
+      if (show("integrators")) {
+        std::cout << "Integrators:\n";
+        for (const auto& e : integrator_catalog()) {
+          std::cout << "  " << std::left << std::setw(24) << e.name << e.summary << "\n";
+        }
+      }
+      if (show("references")) {
+        std::cout << "References:\n  " << std::left << std::setw(24) << "closed-form"
+                  << "the exact solution, where the problem has one\n";
+        for (const auto& e : reference_catalog()) {
+          std::cout << "  " << std::left << std::setw(24) << e.name << e.summary << "\n";
+        }
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace odeval::cli

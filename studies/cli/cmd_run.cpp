@@ -1,0 +1,101 @@
+// odeval run: one trajectory as CSV, from an integrator or a reference.
+#include "common.hpp"
+
+#include <odeval/core/integrate.hpp>
+#include <odeval/problems/trajectory_csv.hpp>
+#include <odeval/studies/problem_reference.hpp>
+
+#include <cmath>
+#include <iostream>
+
+namespace odeval::cli {
+
+namespace {
+
+struct RunArgs {
+  Selection selection;
+  std::string integrator;
+  double dt = 0;
+  double t_end = 0;
+  std::string out;
+  long every = 1;
+};
+
+bool is_reference(const std::string& name) {
+  if (name == "closed-form") return true;
+  for (const auto& e : reference_catalog()) {
+    if (e.name == name) return true;
+  }
+  return false;
+}
+
+int run(const RunArgs& a) {
+  if (a.selection.problems.size() + a.selection.scenes.size() != 1) {
+    throw UsageError("run: expected exactly one --problem or --scene");
+  }
+  require_positive("--dt", a.dt);
+  if (a.every < 1) throw UsageError("--every: expected an integer >= 1, got " + std::to_string(a.every));
+  const Problem p = a.selection.load_problems().front();
+  const double t_end = a.t_end > 0 ? a.t_end : p.run.t_end;
+  require_positive("--t-end", t_end - p.t0);
+  const auto steps = static_cast<std::int64_t>(std::llround((t_end - p.t0) / a.dt));
+  if (steps < 1) throw UsageError("--dt: " + std::to_string(a.dt) + " is longer than the time span");
+  std::string csv = trajectory_csv_header(p.system.size());
+  if (is_reference(a.integrator)) {
+    std::vector<Real> times;
+    for (std::int64_t k = a.every; k <= steps; k += a.every) times.push_back(p.t0 + static_cast<Real>(k) * a.dt);
+    const ProblemReference ref = solve_problem_reference(p, times, a.integrator, false);
+    if (!ref.ok()) throw std::runtime_error(ref.failure);
+    append_trajectory_csv_row(csv, p.t0, p.initial, p.system.energy(p.initial, p.t0));
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      append_trajectory_csv_row(csv, times[k], ref.states[k], p.system.energy(ref.states[k], times[k]));
+    }
+    std::cerr << "odeval run: " << ref.name << " (" << ref.settings << "), " << ref.statistics.steps << " steps, "
+              << ref.statistics.rhs_evaluations << " RHS evaluations\n";
+  } else {
+    IntegratorChoice choice;
+    try {
+      choice = builtin_integrator(a.integrator);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("--integrator: " + std::string(e.what()) + ", or a reference: closed-form, " +
+                       reference_names());
+    }
+    auto integrator = choice.make();
+    State s = p.initial;
+    const auto outcome =
+        integrate(p.system, *integrator, s, p.t0, a.dt, steps, [&](std::int64_t k, Real t, const State& st) {
+          if (k % a.every == 0) {
+            append_trajectory_csv_row(csv, t, st, p.system.energy(st, t));
+          }
+          return true;
+        });
+    if (outcome.diverged) {
+      std::cerr << "odeval run: " << a.integrator << " diverged at t = " << outcome.time
+                << " (non-finite state); the trajectory stops there\n";
+    }
+  }
+  if (a.out.empty() || a.out == "-") {
+    std::cout << csv;
+  } else {
+    write_atomically(a.out, csv);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_run(CLI::App& app, Invocation& inv) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Integrate one problem or scene and write its trajectory as CSV");
+  args->selection.add_options(*cmd, false);
+  cmd->add_option("--integrator,-i", args->integrator,
+                  "Integrator, or a reference (closed-form, cvode-adams, gsl-rk8pd, ...)")
+      ->required();
+  cmd->add_option("--dt", args->dt, "Step size (references: the output spacing)")->required();
+  cmd->add_option("--t-end", args->t_end, "End time (default: the problem's span)");
+  cmd->add_option("--out,-o", args->out, "CSV file (default: stdout)");
+  cmd->add_option("--every", args->every, "Write every K-th step")->capture_default_str();
+  cmd->callback([&inv, args] { inv.action = [args] { return run(*args); }; });
+}
+
+}  // namespace odeval::cli

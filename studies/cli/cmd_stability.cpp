@@ -1,0 +1,44 @@
+// odeval stability: the largest stable dt beside the theoretical limit.
+#include "common.hpp"
+
+#include <odeval/studies/manifest.hpp>
+#include <odeval/studies/stability.hpp>
+
+namespace odeval::cli {
+
+namespace {
+
+struct Args {
+  Selection selection;
+  Control control;
+  double periods = 0;
+};
+
+int run(const Args& a, const std::string& command_line) {
+  StabilitySettings s;
+  if (a.periods != 0) {
+    require_positive("--periods", a.periods);
+    s.periods = a.periods;
+  }
+  const auto problems = a.selection.load_problems({"spring", "kepler-circular", "kepler-eccentric", "cloth"});
+  const auto integrators = a.selection.load_integrators();
+  const RunControl rc = a.control.run_control();
+  prepare_output_dir(a.control.out);
+  const StabilityResult r = run_stability(problems, integrators, s, rc);
+  const Table t = r.table();
+  publish(a.control, {&t}, t, make_manifest(problems, integrators, command_line));
+  return 0;
+}
+
+}  // namespace
+
+void add_stability(CLI::App& app, Invocation& inv) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("stability", "Largest stable dt by bisection, beside the theoretical limit");
+  args->selection.add_options(*cmd);
+  args->control.add_options(*cmd);
+  cmd->add_option("--periods", args->periods, "Span in periods (default: the problem's drift span)");
+  cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
+}
+
+}  // namespace odeval::cli

@@ -1,0 +1,81 @@
+// odeval study: the default main job. Convergence, drift, stability and
+// work-precision on the built-in catalog, then the report.
+#include "common.hpp"
+
+#include <odeval/studies/convergence.hpp>
+#include <odeval/studies/drift.hpp>
+#include <odeval/studies/manifest.hpp>
+#include <odeval/studies/stability.hpp>
+#include <odeval/studies/trajectories.hpp>
+#include <odeval/studies/workprecision.hpp>
+
+#include <chrono>
+#include <iostream>
+
+namespace odeval::cli {
+
+namespace {
+
+struct Args {
+  Selection selection;
+  Control control;
+  bool no_report = false;
+};
+
+std::vector<Problem> subset(const std::vector<Problem>& all, const std::vector<std::string>& names) {
+  std::vector<Problem> out;
+  for (const auto& p : all) {
+    for (const auto& n : names) {
+      if (p.name == n) out.push_back(p);
+    }
+  }
+  return out.empty() ? all : out;
+}
+
+int run(const Args& a, const std::string& command_line) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto problems = a.selection.load_problems();
+  const auto integrators = a.selection.load_integrators();
+  const RunControl rc = a.control.run_control();
+  prepare_output_dir(a.control.out);
+  nlohmann::json manifest = make_manifest(problems, integrators, command_line);
+
+  const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);
+  const DriftResult drift = run_drift(problems, integrators, {}, rc);
+  // Stability and work-precision on the problems where they say most.
+  const auto stab_problems =
+      subset(problems, {"spring", "spring-damped-under", "kepler-circular", "kepler-eccentric", "cloth"});
+  const StabilityResult stab = run_stability(stab_problems, integrators, {}, rc);
+  const auto wp_problems = subset(problems, {"spring", "kepler-eccentric"});
+  const ConvergenceResult wp_conv = run_convergence(wp_problems, integrators, {}, RunControl{rc.jobs, false, 0, 1});
+  const WorkPrecisionResult wp = run_workprecision(wp_problems, wp_conv, {}, rc);
+
+  const Table traj = trajectories_table(
+      subset(problems, {"spring", "kepler-eccentric", "kepler-circular", "figure-eight"}), integrators, 150, rc);
+
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  manifest["wall_seconds"] = wall;
+  const Table points = conv.points_table(), fits = conv.fits_table(), dsum = drift.summary_table(),
+              dser = drift.series_table(), st = stab.table();
+  publish(a.control, {&points, &fits, &dsum, &dser, &st, &wp.table, &traj}, fits, manifest);
+  if (a.control.format.empty()) std::cout << to_markdown(dsum) << "\n" << to_markdown(st) << "\n";
+  std::cerr << "odeval study: " << conv.cases.size() << " convergence, " << drift.cases.size() << " drift, "
+            << stab.cases.size() << " stability cases in " << wall << " s; tables in " << a.control.out << "/\n";
+  if (!a.no_report && build_report(a.control.out)) {
+    std::cerr << "odeval study: report in " << a.control.out << "/report/index.html\n";
+  }
+  return conv.complete() && drift.complete() && wp.complete ? 0 : kExitIncomplete;
+}
+
+}  // namespace
+
+void add_study(CLI::App& app, Invocation& inv) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("study", "The default study: convergence, drift, stability, work-precision, report");
+  args->selection.add_options(*cmd);
+  args->control.add_options(*cmd);
+  cmd->add_flag("--no-report", args->no_report, "Write the tables only");
+  cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
+}
+
+}  // namespace odeval::cli

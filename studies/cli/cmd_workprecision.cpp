@@ -1,0 +1,38 @@
+// odeval workprecision: error against force evaluations and wall time.
+#include "common.hpp"
+
+#include <odeval/studies/manifest.hpp>
+#include <odeval/studies/workprecision.hpp>
+
+namespace odeval::cli {
+
+namespace {
+
+struct Args {
+  Selection selection;
+  Control control;
+};
+
+int run(const Args& a, const std::string& command_line) {
+  const auto problems = a.selection.load_problems({"spring", "kepler-eccentric"});
+  const auto integrators = a.selection.load_integrators();
+  const RunControl rc = a.control.run_control();
+  prepare_output_dir(a.control.out);
+  const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);
+  const WorkPrecisionResult r = run_workprecision(problems, conv, {}, rc);
+  publish(a.control, {&r.table}, r.table, make_manifest(problems, integrators, command_line));
+  return r.complete && conv.complete() ? 0 : kExitIncomplete;
+}
+
+}  // namespace
+
+void add_workprecision(CLI::App& app, Invocation& inv) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("workprecision",
+                                 "Error against force evaluations and wall time, integrators and references together");
+  args->selection.add_options(*cmd);
+  args->control.add_options(*cmd);
+  cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
+}
+
+}  // namespace odeval::cli

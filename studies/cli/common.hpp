@@ -1,0 +1,82 @@
+#pragma once
+// What the subcommands share: problem and integrator selection, run control,
+// output folders and the table printed to stdout.
+
+#include <odeval/problems/catalog.hpp>
+#include <odeval/studies/output.hpp>
+#include <odeval/studies/study_inputs.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <stdexcept>
+
+#include <string>
+#include <vector>
+
+namespace odeval::cli {
+
+// Exit codes: 0 success; 1 a run-time failure; 2 bad usage or input;
+// 3 the study finished but is incomplete (a reference failed somewhere).
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitIncomplete = 3;
+
+// An error in what the user asked for: reported with exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Selection {
+  std::vector<std::string> problems;     // --problem (empty: the command's default)
+  std::vector<std::string> scenes;       // --scene
+  std::vector<std::string> integrators;  // --integrator (empty: all built-in)
+  int cloth_size = 16;
+  void add_options(CLI::App& app, bool with_integrators = true);
+  // Throws UsageError with the valid names on unknown ones.
+  [[nodiscard]] std::vector<Problem> load_problems(const std::vector<std::string>& defaults = {}) const;
+  [[nodiscard]] std::vector<IntegratorChoice> load_integrators() const;
+};
+
+struct Control {
+  unsigned jobs = 0;  // 0: all cores
+  bool quiet = false;
+  std::string shard;  // "K/N"
+  std::string out = "results";
+  std::string format;  // print one table to stdout: csv, md, json
+  void add_options(CLI::App& app);
+  [[nodiscard]] RunControl run_control() const;  // throws UsageError on a bad --shard
+};
+
+// What main hands every subcommand: the command line as typed (for
+// manifests), and the slot where the chosen subcommand leaves its action.
+struct Invocation {
+  std::string command_line;
+  std::function<int()> action;
+};
+
+// One registration function per subcommand (cmd_*.cpp).
+void add_list(CLI::App& app, Invocation& inv);
+void add_export(CLI::App& app, Invocation& inv);
+void add_run(CLI::App& app, Invocation& inv);
+void add_crosscheck(CLI::App& app, Invocation& inv);
+void add_convergence(CLI::App& app, Invocation& inv);
+void add_drift(CLI::App& app, Invocation& inv);
+void add_stability(CLI::App& app, Invocation& inv);
+void add_workprecision(CLI::App& app, Invocation& inv);
+void add_study(CLI::App& app, Invocation& inv);
+void add_report(CLI::App& app, Invocation& inv);
+
+// Runs the report script on a results folder; returns false (after saying
+// why on stderr) when no suitable Python was found at configure time.
+bool build_report(const std::string& dir);
+
+// Writes the tables to the output folder and prints `shown` to stdout in the
+// requested format (Markdown by default).
+void publish(const Control& control, const std::vector<const Table*>& tables, const Table& shown,
+             const nlohmann::json& manifest);
+
+// Throws UsageError naming the option when a value is not finite and > 0.
+void require_positive(const std::string& option, double value);
+
+}  // namespace odeval::cli

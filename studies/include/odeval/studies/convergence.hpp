@@ -1,0 +1,69 @@
+#pragma once
+// The convergence study (DESIGN.md section 6): for each problem and
+// integrator, a dt ladder, the global error of section 5 against a reference
+// (the maximum over output times common to the whole ladder), the observed
+// order between successive dt and the order fitted over the asymptotic range.
+
+#include <odeval/studies/fit.hpp>
+#include <odeval/studies/problem_reference.hpp>
+#include <odeval/studies/study_inputs.hpp>
+#include <odeval/studies/table.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace odeval {
+
+struct ConvergenceSettings {
+  std::string reference;       // empty: per problem (default_reference)
+  std::vector<Real> dts;       // explicit ladder (coarse to fine); empty: from below or the problem
+  std::optional<Real> dt_max;  // with levels: dt_max / 2^k
+  std::optional<int> levels;
+  std::optional<Real> t_end;  // span; default: the problem's
+  OrderFitRule fit;
+  long reference_max_steps = 0;  // cap on the reference solver's steps per output (0: default)
+};
+
+struct ConvergencePoint {
+  Real dt = 0;
+  std::int64_t steps = 0;
+  std::uint64_t force_evaluations = 0;
+  Real error_position = 0;
+  Real error_velocity = 0;
+  bool diverged = false;
+  Real diverged_at = 0;
+  Real wall_seconds = 0;
+};
+
+struct ConvergenceCase {
+  std::string problem;
+  std::string integrator;
+  int expected_order = 0;  // the theory of the scheme as implemented on this problem
+  std::vector<ConvergencePoint> points;
+  OrderFit fit_position;
+  OrderFit fit_velocity;
+  std::string reference_failure;  // non-empty: the case could not be measured
+  std::string reference;          // its name and settings
+  std::string second_reference;
+  Real reference_agreement = 0;   // scaled position error between the two references
+  Real reference_resolution = 0;  // error level the reference cannot resolve
+};
+
+struct ConvergenceResult {
+  std::vector<ConvergenceCase> cases;
+  std::vector<ProblemReference> references;  // one per problem, in problem order
+  [[nodiscard]] Table points_table() const;
+  [[nodiscard]] Table fits_table() const;
+  [[nodiscard]] bool complete() const;  // no reference failed
+};
+
+// The ladder a study uses for `p`; throws std::invalid_argument on dt <= 0 or
+// non-finite, dt above the span, levels < 2, or a dt that does not divide the
+// output interval.
+[[nodiscard]] std::vector<Real> convergence_ladder(const Problem& p, const ConvergenceSettings& s);
+
+[[nodiscard]] ConvergenceResult run_convergence(const std::vector<Problem>& problems,
+                                                const std::vector<IntegratorChoice>& integrators,
+                                                const ConvergenceSettings& settings, const RunControl& control);
+
+}  // namespace odeval

@@ -1,0 +1,81 @@
+#pragma once
+// The energy-drift study (DESIGN.md section 6): long runs, the relative
+// energy error (or, with damping or drag, the energy budget
+// |E(t) + W(t) - E(0)| / E_s) sampled at times that cannot alias with a
+// period, its maximum and final value, the growth of its envelope and a
+// class: bounded, secular (power law t^p), exponential (exp(r t)) or diverged.
+// Also the position error against time and the momentum drifts.
+
+#include <odeval/studies/problem_reference.hpp>
+#include <odeval/studies/study_inputs.hpp>
+#include <odeval/studies/table.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace odeval {
+
+struct DriftSettings {
+  std::vector<Real> dts;        // empty: the problem's drift_dt
+  std::optional<Real> periods;  // span in the problem's time scale
+  std::optional<Real> t_end;    // or an explicit span
+  int samples = 240;            // sample times per run
+  bool position_error = true;   // against the problem's reference
+  std::string reference;        // empty: default_reference
+};
+
+enum class DriftClass { bounded, secular, exponential, diverged };
+[[nodiscard]] const char* to_string(DriftClass c);
+
+struct DriftSample {
+  Real t;
+  Real energy_error;
+  Real position_error;  // NaN when not computed
+};
+
+struct EnvelopeFit {
+  DriftClass kind = DriftClass::bounded;
+  Real exponent = 0;  // power-law p of the envelope
+  Real rate = 0;      // exponential rate r (1 / time)
+};
+
+// Classifies an energy-error series (t > 0 increasing, finite).
+// The envelope is the maximum over 8 equal windows of the span; the first
+// window (the transient from E(0)) is left out of the fits. Bounded: the
+// envelope's power-law exponent is below 0.3. Exponential: the log of the
+// envelope is fitted better by a line in t than in log t, and grows by more
+// than e^3 over the span. Secular otherwise.
+[[nodiscard]] EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real>& error);
+
+struct DriftCase {
+  std::string problem;
+  std::string integrator;
+  Real dt = 0;
+  Real t_end = 0;
+  bool budget = false;  // dissipative: the energy budget is measured
+  std::vector<DriftSample> samples;
+  Real max_energy_error = 0;
+  Real final_energy_error = 0;
+  Real max_position_error = 0;
+  Real max_momentum_drift = 0;          // NaN where the problem does not conserve it
+  Real max_angular_momentum_drift = 0;  // likewise
+  EnvelopeFit fit;
+  bool diverged = false;
+  Real diverged_at = 0;
+  std::string reference_failure;
+  Real wall_seconds = 0;
+};
+
+struct DriftResult {
+  std::vector<DriftCase> cases;
+  [[nodiscard]] Table summary_table() const;
+  [[nodiscard]] Table series_table() const;  // every sample, for the plots
+  [[nodiscard]] bool complete() const;
+};
+
+// Throws std::invalid_argument on a bad dt or span.
+[[nodiscard]] DriftResult run_drift(const std::vector<Problem>& problems,
+                                    const std::vector<IntegratorChoice>& integrators, const DriftSettings& settings,
+                                    const RunControl& control);
+
+}  // namespace odeval

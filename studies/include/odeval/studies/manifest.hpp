@@ -1,0 +1,23 @@
+#pragma once
+// The manifest every output carries: what was run, on what, with what.
+
+#include <odeval/problems/problem.hpp>
+#include <odeval/studies/study_inputs.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace odeval {
+
+// The problems' parameters, the integrators, the library versions (SUNDIALS,
+// GSL, Eigen), the compiler, the git revision and the command line.
+[[nodiscard]] nlohmann::json make_manifest(const std::vector<Problem>& problems,
+                                           const std::vector<IntegratorChoice>& integrators,
+                                           const std::string& command_line);
+
+[[nodiscard]] std::string git_revision();
+[[nodiscard]] std::string library_versions();
+
+}  // namespace odeval

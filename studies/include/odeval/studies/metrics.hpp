@@ -1,0 +1,24 @@
+#pragma once
+// The error metrics of DESIGN.md section 5, defined once and used by every
+// study, table and gate.
+
+#include <odeval/problems/problem.hpp>
+
+namespace odeval {
+
+// max_i |x_i - x_ref,i| / L: an absolute error in scaled units (a
+// component-wise relative error breaks where a coordinate crosses zero).
+[[nodiscard]] Real position_error(const State& s, const State& ref, const Scales& scales);
+// max_i |v_i - v_ref,i| / V.
+[[nodiscard]] Real velocity_error(const State& s, const State& ref, const Scales& scales);
+
+// |P(t) - P(0)| / P_s and |L(t) - L(0)| / L_s.
+[[nodiscard]] Real momentum_drift(const Problem& p, const State& s);
+[[nodiscard]] Real angular_momentum_drift(const Problem& p, const State& s);
+
+// The largest excursion of the state from its initial value, in scales:
+// max(max_i |x_i - x_i(0)| / L, max_i |v_i| / V). Stability and divergence
+// are judged on it.
+[[nodiscard]] Real excursion(const Problem& p, const State& s);
+
+}  // namespace odeval

@@ -1,0 +1,50 @@
+#pragma once
+// The reference trajectory of a problem at a set of output times, computed
+// once and shared by every integrator and dt of a study, with its adequacy
+// margin: its agreement with a second, independent reference.
+
+#include <odeval/problems/problem.hpp>
+#include <odeval/reference/reference.hpp>
+
+#include <string>
+#include <vector>
+
+namespace odeval {
+
+struct ProblemReference {
+  std::string name;      // "closed-form", "gsl-rk8pd", ...
+  std::string settings;  // the solver's own description
+  std::vector<Real> times;
+  std::vector<State> states;
+  SolverStatistics statistics;
+  std::string failure;  // non-empty when the reference failed (names the solver's flag)
+  // Agreement with the second reference: max over times of the scaled
+  // position error (DESIGN.md section 5). NaN when not computed.
+  std::string second_name;
+  Real agreement = 0;
+  // The error level below which this reference cannot resolve an
+  // integrator's error: roundoff for a closed form, else `agreement`.
+  Real resolution = 0;
+  [[nodiscard]] bool ok() const { return failure.empty(); }
+};
+
+// The reference used when none is named: the closed form where there is one,
+// else GSL rk8pd for non-stiff problems (far more accurate than CVODE BDF on
+// orbits) and CVODE BDF for stiff ones.
+[[nodiscard]] std::string default_reference(const Problem& p);
+
+// Options for a numerical reference on this problem (tolerances scaled by the
+// problem's length and velocity scales).
+[[nodiscard]] ReferenceOptions reference_options(const Problem& p);
+
+// Solves `name` ("closed-form" or a catalog name; empty: default_reference)
+// at `times`; with `cross_check`, also the second reference and the agreement.
+// A failing solver is recorded in `failure`, never thrown.
+// `max_steps` (0: the solver's default) caps the numerical solvers' steps per output.
+[[nodiscard]] ProblemReference solve_problem_reference(const Problem& p, const std::vector<Real>& times,
+                                                       const std::string& name, bool cross_check, long max_steps = 0);
+
+// Output times t0 + k * interval for k = 1 .. floor((t_end - t0) / interval).
+[[nodiscard]] std::vector<Real> output_times(Real t0, Real t_end, Real interval);
+
+}  // namespace odeval

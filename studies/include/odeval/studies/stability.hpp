@@ -1,0 +1,51 @@
+#pragma once
+// The stability study (DESIGN.md section 5): the largest stable dt of each
+// integrator on each problem, found by bisection between a stable and an
+// unstable dt, beside the theoretical limit where one is known.
+//
+// Stable at dt: over the span, the state stays finite and within `factor` of
+// its initial scale (max_i |x_i - x_i(0)| / L and max_i |v_i| / V at most
+// `factor`). Bisection assumes one stable interval (0, dt*]; "none" means no
+// dt down to `dt_floor` periods was stable.
+
+#include <odeval/studies/study_inputs.hpp>
+#include <odeval/studies/table.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace odeval {
+
+struct StabilitySettings {
+  std::optional<Real> periods;  // span in the problem's time scale; default: the problem's drift span
+  Real factor = 10;
+  Real dt_floor = 1e-4;  // smallest dt tried, in periods (time scales)
+  Real relative_tolerance = 1e-3;
+};
+
+// The limit of h w on the undamped oscillator (DESIGN.md section 3), or
+// nothing for a scheme with no stable h (explicit Euler) or an unknown one.
+[[nodiscard]] std::optional<Real> oscillator_stability_limit(const std::string& integrator);
+
+struct StabilityCase {
+  std::string problem;
+  std::string integrator;
+  Real span = 0;
+  std::optional<Real> largest_stable_dt;  // empty: none
+  std::optional<Real> theoretical_dt;     // limit / max_frequency, undamped problems only
+  std::string theory_note;
+  int runs = 0;
+};
+
+struct StabilityResult {
+  std::vector<StabilityCase> cases;
+  [[nodiscard]] Table table() const;
+};
+
+[[nodiscard]] bool stable_at(const Problem& p, const IntegratorChoice& integrator, Real dt, Real span, Real factor);
+
+[[nodiscard]] StabilityResult run_stability(const std::vector<Problem>& problems,
+                                            const std::vector<IntegratorChoice>& integrators,
+                                            const StabilitySettings& settings, const RunControl& control);
+
+}  // namespace odeval

@@ -1,0 +1,35 @@
+#pragma once
+// What every study takes: the problems, the integrators (built-in ones by
+// name, or any factory: a test's deliberately wrong integrator, a user's own)
+// and how to run.
+
+#include <odeval/core/integrator_catalog.hpp>
+#include <odeval/problems/problem.hpp>
+
+#include <string>
+#include <vector>
+
+namespace odeval {
+
+struct IntegratorChoice {
+  std::string name;
+  IntegratorFactory make;
+};
+
+// Throws std::invalid_argument listing the valid names for an unknown name.
+[[nodiscard]] IntegratorChoice builtin_integrator(const std::string& name);
+[[nodiscard]] std::vector<IntegratorChoice> all_builtin_integrators();
+
+struct RunControl {
+  unsigned jobs = 1;
+  bool progress = false;  // draw a progress bar on stderr
+  // Deterministic slice of the cases: case c runs when c % shard_count == shard_index.
+  unsigned shard_index = 0;
+  unsigned shard_count = 1;
+};
+
+[[nodiscard]] inline bool in_shard(const RunControl& rc, std::size_t case_index) {
+  return case_index % rc.shard_count == rc.shard_index;
+}
+
+}  // namespace odeval

@@ -1,0 +1,26 @@
+#pragma once
+// The work-precision study: error against force (right-hand side)
+// evaluations and against wall time, for the integrators over their dt ladder
+// and for the numerical references over a range of tolerances.
+
+#include <odeval/studies/convergence.hpp>
+
+namespace odeval {
+
+struct WorkPrecisionSettings {
+  std::vector<std::string> references = {"cvode-adams", "cvode-bdf", "gsl-rk8pd"};
+  std::vector<Real> tolerances = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12};
+};
+
+struct WorkPrecisionResult {
+  Table table;
+  bool complete = true;
+};
+
+// `convergence` supplies the integrators' points (a study computes it once);
+// the references are measured against each problem's convergence reference.
+[[nodiscard]] WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems,
+                                                    const ConvergenceResult& convergence,
+                                                    const WorkPrecisionSettings& settings, const RunControl& control);
+
+}  // namespace odeval

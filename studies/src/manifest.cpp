@@ -1,0 +1,68 @@
+#include <odeval/studies/manifest.hpp>
+
+#include "odeval_git_revision.hpp"
+
+#include <Eigen/Core>
+
+namespace odeval {
+
+std::string git_revision() { return ODEVAL_GIT_REVISION; }
+
+std::string library_versions() {
+  return reference_library_versions() + ", Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
+         std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION);
+}
+
+namespace {
+
+nlohmann::json describe(const Problem& p) {
+  nlohmann::json forces = nlohmann::json::array();
+  for (const auto& f : p.system.forces()) forces.push_back(f->describe());
+  return {{"name", p.name},
+          {"description", p.description},
+          {"particles", p.system.size()},
+          {"pinned", p.system.pinned_count()},
+          {"forces", forces},
+          {"t0", p.t0},
+          {"scales",
+           {{"length", p.scales.length},
+            {"velocity", p.scales.velocity},
+            {"time", p.scales.time},
+            {"energy", p.scales.energy},
+            {"momentum", p.scales.momentum},
+            {"angular_momentum", p.scales.angular_momentum}}},
+          {"run",
+           {{"t_end", p.run.t_end},
+            {"output_interval", p.run.output_interval},
+            {"dt_max", p.run.dt_max},
+            {"levels", p.run.levels},
+            {"drift_t_end", p.run.drift_t_end},
+            {"drift_dt", p.run.drift_dt}}},
+          {"closed_form", static_cast<bool>(p.exact)}};
+}
+
+}  // namespace
+
+nlohmann::json make_manifest(const std::vector<Problem>& problems, const std::vector<IntegratorChoice>& integrators,
+                             const std::string& command_line) {
+  nlohmann::json ps = nlohmann::json::array();
+  for (const auto& p : problems) ps.push_back(describe(p));
+  nlohmann::json is = nlohmann::json::array();
+  for (const auto& i : integrators) {
+    const IntegratorTraits t = i.make()->traits();
+    is.push_back({{"name", i.name},
+                  {"order", t.order},
+                  {"order_velocity_dependent", t.order_velocity_dependent},
+                  {"symplectic", t.symplectic}});
+  }
+  return {{"tool", "odeval"},
+          {"git_revision", git_revision()},
+          {"libraries", library_versions()},
+          {"compiler", std::string(__VERSION__)},
+          {"command_line", command_line},
+          {"problems", ps},
+          {"integrators", is},
+          {"references", reference_names()}};
+}
+
+}  // namespace odeval

@@ -1,0 +1,81 @@
+#include <odeval/studies/metrics.hpp>
+#include <odeval/studies/problem_reference.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace odeval {
+
+std::string default_reference(const Problem& p) {
+  if (p.exact) return "closed-form";
+  return p.stiffness == Stiffness::stiff ? "cvode-bdf" : "gsl-rk8pd";
+}
+
+ReferenceOptions reference_options(const Problem& p) {
+  ReferenceOptions o;
+  o.length_scale = p.scales.length;
+  o.velocity_scale = p.scales.velocity;
+  return o;
+}
+
+namespace {
+
+// The second opinion: a solver of another family than the first.
+std::string second_reference(const std::string& first) {
+  if (first == "gsl-rk8pd") return "cvode-adams";
+  return "gsl-rk8pd";
+}
+
+std::unique_ptr<Reference> make_named(const Problem& p, const std::string& name, long max_steps = 0) {
+  if (name == "closed-form") {
+    if (!p.exact) throw std::invalid_argument("problem " + p.name + " has no closed form; use " + reference_names());
+    return make_closed_form_reference(p.exact);
+  }
+  ReferenceOptions options = reference_options(p);
+  options.max_steps = max_steps;
+  return make_reference(name, options);
+}
+
+}  // namespace
+
+std::vector<Real> output_times(Real t0, Real t_end, Real interval) {
+  std::vector<Real> times;
+  const auto n = static_cast<std::int64_t>(std::floor((t_end - t0) / interval * (1 + 1e-12)));
+  for (std::int64_t k = 1; k <= n; ++k) times.push_back(t0 + static_cast<Real>(k) * interval);
+  return times;
+}
+
+ProblemReference solve_problem_reference(const Problem& p, const std::vector<Real>& times, const std::string& name,
+                                         bool cross_check, long max_steps) {
+  ProblemReference out;
+  out.name = name.empty() ? default_reference(p) : name;
+  out.times = times;
+  out.agreement = std::numeric_limits<Real>::quiet_NaN();
+  const auto reference = make_named(p, out.name, max_steps);  // unknown names throw: a usage error
+  try {
+    ReferenceSolution sol = reference->solve(p.system, p.initial, p.t0, times);
+    out.settings = sol.settings;
+    out.states = std::move(sol.states);
+    out.statistics = sol.statistics;
+  } catch (const ReferenceFailure& e) {
+    out.failure = e.what();
+    return out;
+  }
+  out.resolution = out.name == "closed-form" ? Real{1e-14} : std::numeric_limits<Real>::quiet_NaN();
+  if (!cross_check) return out;
+  out.second_name = second_reference(out.name);
+  try {
+    const ReferenceSolution second = make_named(p, out.second_name)->solve(p.system, p.initial, p.t0, times);
+    Real worst = 0;
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      worst = std::max(worst, position_error(second.states[k], out.states[k], p.scales));
+    }
+    out.agreement = worst;
+  } catch (const ReferenceFailure& e) {
+    out.second_name += " (failed: " + std::string(e.what()) + ")";
+  }
+  if (out.name != "closed-form") out.resolution = out.agreement;
+  return out;
+}
+
+}  // namespace odeval

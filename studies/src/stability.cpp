@@ -1,0 +1,160 @@
+#include <odeval/core/integrate.hpp>
+#include <odeval/studies/metrics.hpp>
+#include <odeval/studies/parallel.hpp>
+#include <odeval/studies/progress.hpp>
+#include <odeval/studies/stability.hpp>
+
+#include <cmath>
+
+namespace odeval {
+
+namespace {
+
+// The one-step map of velocity Verlet on xi'' = -xi with step tau, as (xi, v)
+// -> M (xi, v); the composition is stable while |trace| <= 2 (det = 1).
+Mat3 verlet_map(Real tau) {
+  Mat3 m = Mat3::Identity();
+  m(0, 0) = 1 - tau * tau / 2;
+  m(0, 1) = tau;
+  m(1, 0) = -tau * (1 - tau * tau / 4);
+  m(1, 1) = 1 - tau * tau / 2;
+  return m;
+}
+
+// The first h w where the Forest-Ruth composition's map leaves |trace| <= 2,
+// by a scan then bisection (its substeps alone would give 2 (2 - 2^{1/3}) =
+// 1.48, but the product stays stable a little beyond).
+Real forest_ruth_limit() {
+  const Real c = std::cbrt(2.0), w1 = 1 / (2 - c), w0 = -c / (2 - c);
+  auto unstable = [&](Real h) {
+    const Mat3 m = verlet_map(w1 * h) * verlet_map(w0 * h) * verlet_map(w1 * h);
+    return std::abs(m(0, 0) + m(1, 1)) > 2;
+  };
+  Real lo = 0.01;
+  while (!unstable(lo + 0.01)) lo += 0.01;
+  Real hi = lo + 0.01;
+  for (int i = 0; i < 60; ++i) {
+    const Real mid = (lo + hi) / 2;
+    (unstable(mid) ? hi : lo) = mid;
+  }
+  return lo;
+}
+
+}  // namespace
+
+std::optional<Real> oscillator_stability_limit(const std::string& integrator) {
+  // |eigenvalues of the one-step map| <= 1 on xi'' = -w^2 xi, as h w grows:
+  if (integrator == "symplectic-euler" || integrator == "symplectic-euler-x" || integrator == "velocity-verlet") {
+    return 2.0;
+  }
+  if (integrator == "rk4") return 2 * std::sqrt(2.0);
+  if (integrator == "forest-ruth") return forest_ruth_limit();
+  return std::nullopt;
+}
+
+bool stable_at(const Problem& p, const IntegratorChoice& choice, Real dt, Real span, Real factor) {
+  auto integrator = choice.make();
+  State s = p.initial;
+  const auto steps = static_cast<std::int64_t>(std::ceil(span / dt));
+  bool ok = true;
+  const auto out = integrate(p.system, *integrator, s, p.t0, dt, steps, [&](std::int64_t, Real, const State& st) {
+    if (excursion(p, st) > factor) ok = false;
+    return ok;
+  });
+  return ok && !out.diverged;
+}
+
+namespace {
+
+StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const StabilitySettings& s) {
+  StabilityCase c;
+  c.problem = p.name;
+  c.integrator = choice.name;
+  c.span = s.periods ? *s.periods * p.scales.time : p.run.drift_t_end - p.t0;
+  const Real T = p.scales.time;
+  auto stable = [&](Real dt) {
+    ++c.runs;
+    return stable_at(p, choice, dt, c.span, s.factor);
+  };
+  // Bracket: from T/10, halve until stable (or the floor), double until unstable.
+  Real lo = 0, hi = 0, dt = T / 10;
+  if (stable(dt)) {
+    lo = dt;
+    for (hi = 2 * dt; stable(hi) && hi < c.span; hi *= 2) lo = hi;
+  } else {
+    hi = dt;
+    for (dt = hi / 2; dt >= s.dt_floor * T; dt /= 2) {
+      if (stable(dt)) {
+        lo = dt;
+        break;
+      }
+      hi = dt;
+    }
+  }
+  if (lo > 0 && hi > lo) {
+    while (hi - lo > s.relative_tolerance * lo) {
+      const Real mid = (lo + hi) / 2;
+      (stable(mid) ? lo : hi) = mid;
+    }
+  }
+  if (lo > 0) c.largest_stable_dt = lo;
+  const auto limit = oscillator_stability_limit(choice.name);
+  if (p.max_frequency && p.conserves_energy) {
+    if (limit) {
+      c.theoretical_dt = *limit / *p.max_frequency;
+    } else if (choice.name == "explicit-euler") {
+      c.theory_note = "none: unstable for every h > 0 (the finite-span value shrinks as the span grows)";
+    }
+  } else if (limit) {
+    c.theory_note = "no linear limit stated (damped or nonlinear problem)";
+  }
+  return c;
+}
+
+}  // namespace
+
+StabilityResult run_stability(const std::vector<Problem>& problems, const std::vector<IntegratorChoice>& integrators,
+                              const StabilitySettings& settings, const RunControl& control) {
+  std::vector<std::pair<std::size_t, std::size_t>> jobs;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    for (std::size_t j = 0; j < integrators.size(); ++j) {
+      if (in_shard(control, i * integrators.size() + j)) jobs.emplace_back(i, j);
+    }
+  }
+  StabilityResult result;
+  result.cases.resize(jobs.size());
+  Progress progress("stability", jobs.size(), control.progress);
+  parallel_for(jobs.size(), control.jobs, [&](std::size_t n) {
+    result.cases[n] = run_case(problems[jobs[n].first], integrators[jobs[n].second], settings);
+    progress.advance();
+  });
+  return result;
+}
+
+Table StabilityResult::table() const {
+  Table t;
+  t.name = "stability";
+  t.title = "Stability: largest stable dt";
+  t.columns = {"problem", "integrator", "span", "largest_stable_dt", "theoretical_dt", "ratio", "theory_note", "runs"};
+  for (const auto& c : cases) {
+    std::vector<Cell> row = {c.problem, c.integrator, c.span};
+    if (c.largest_stable_dt) {
+      row.emplace_back(*c.largest_stable_dt);
+    } else {
+      row.emplace_back(std::string("none"));
+    }
+    row.emplace_back(c.theoretical_dt ? Cell{*c.theoretical_dt} : Cell{});
+    row.emplace_back((c.largest_stable_dt && c.theoretical_dt) ? Cell{*c.largest_stable_dt / *c.theoretical_dt}
+                                                               : Cell{});
+    row.emplace_back(c.theory_note);
+    row.emplace_back(static_cast<std::int64_t>(c.runs));
+    t.rows.push_back(std::move(row));
+  }
+  t.notes.push_back(
+      "Stable: over the span the state stays finite and within 10 of its initial scale; bisection to "
+      "0.1%. theoretical_dt = (h w)_max / w_max on undamped springs: 2 for the symplectic Eulers and "
+      "Verlet, 2 sqrt(2) for rk4, 1.5734 for forest-ruth.");
+  return t;
+}
+
+}  // namespace odeval

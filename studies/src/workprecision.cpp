@@ -1,0 +1,86 @@
+#include <odeval/studies/metrics.hpp>
+#include <odeval/studies/parallel.hpp>
+#include <odeval/studies/progress.hpp>
+#include <odeval/studies/workprecision.hpp>
+
+#include <chrono>
+#include <cmath>
+
+namespace odeval {
+
+WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, const ConvergenceResult& convergence,
+                                      const WorkPrecisionSettings& settings, const RunControl& control) {
+  WorkPrecisionResult result;
+  Table& t = result.table;
+  t.name = "workprecision";
+  t.title = "Work-precision: error against cost";
+  t.columns = {"problem",           "method",         "kind",         "dt",    "tolerance",
+               "force_evaluations", "error_position", "wall_seconds", "status"};
+  for (const auto& c : convergence.cases) {
+    for (const auto& pt : c.points) {
+      t.rows.push_back({c.problem,
+                        c.integrator,
+                        "integrator",
+                        pt.dt,
+                        {},
+                        static_cast<std::int64_t>(pt.force_evaluations),
+                        pt.diverged ? Cell{} : Cell{pt.error_position},
+                        pt.wall_seconds,
+                        pt.diverged ? "diverged" : "ok"});
+    }
+  }
+  struct Job {
+    std::size_t problem;
+    std::string reference;
+    Real tolerance;
+  };
+  std::vector<Job> jobs;
+  std::size_t index = 0;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    for (const auto& r : settings.references) {
+      for (Real tol : settings.tolerances) {
+        if (in_shard(control, index++)) jobs.push_back({i, r, tol});
+      }
+    }
+  }
+  std::vector<std::vector<Cell>> rows(jobs.size());
+  std::vector<bool> failed(jobs.size(), false);
+  Progress progress("workprecision", jobs.size(), control.progress);
+  parallel_for(jobs.size(), control.jobs, [&](std::size_t n) {
+    const Job& job = jobs[n];
+    const Problem& p = problems[job.problem];
+    const ProblemReference& truth = convergence.references[job.problem];
+    ReferenceOptions options = reference_options(p);
+    options.relative_tolerance = job.tolerance;
+    options.absolute_tolerance = job.tolerance;
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<Cell> row = {p.name, job.reference, "reference", {}, job.tolerance};
+    try {
+      if (!truth.ok()) throw ReferenceFailure(truth.name, "reference-failed", 0, truth.failure);
+      const ReferenceSolution sol =
+          make_reference(job.reference, options)->solve(p.system, p.initial, p.t0, truth.times);
+      Real worst = 0;
+      for (std::size_t k = 0; k < truth.times.size(); ++k) {
+        worst = std::max(worst, position_error(sol.states[k], truth.states[k], p.scales));
+      }
+      const Real wall = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
+      row.insert(row.end(), {static_cast<std::int64_t>(sol.statistics.rhs_evaluations), worst, wall, "ok"});
+    } catch (const ReferenceFailure& e) {
+      failed[n] = true;
+      row.insert(row.end(), {Cell{}, Cell{}, Cell{}, std::string("failed: ") + e.what()});
+    }
+    rows[n] = std::move(row);
+    progress.advance();
+  });
+  for (std::size_t n = 0; n < rows.size(); ++n) {
+    t.rows.push_back(std::move(rows[n]));
+    if (failed[n]) result.complete = false;
+  }
+  t.notes.push_back(
+      "Integrators: the convergence ladder. References: rtol = atol (scaled by L and V) = tolerance; "
+      "errors against the problem's convergence reference; force_evaluations = RHS evaluations "
+      "(difference-quotient Jacobian evaluations, if any, excluded).");
+  return result;
+}
+
+}  // namespace odeval

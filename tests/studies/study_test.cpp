@@ -1,0 +1,164 @@
+// The studies on small problems: orders, determinism across jobs and shards,
+// diverged runs and failed references as rows.
+#include <odeval/core/forces/springs.hpp>
+#include <odeval/problems/catalog.hpp>
+#include <odeval/studies/convergence.hpp>
+#include <odeval/studies/drift.hpp>
+#include <odeval/studies/stability.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+namespace odeval {
+namespace {
+
+// The theory of each scheme (DESIGN.md section 3), written here, not read
+// from the code.
+const std::map<std::string, int> kTheoryPositionOnly = {
+    {"explicit-euler", 1}, {"symplectic-euler", 1}, {"symplectic-euler-x", 1}, {"velocity-verlet", 2}, {"rk4", 4},
+    {"forest-ruth", 4}};
+
+// A tabular copy with the wall-time column blanked: everything else must be
+// bit-identical between runs.
+std::string without_wall_time(Table t) {
+  const std::size_t c = column(t, "wall_seconds");
+  for (auto& row : t.rows) row[c] = Cell{};
+  return to_csv(t);
+}
+
+class OrdersOn : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OrdersOn, FittedOrdersMatchTheoryWithinATenth) {
+  const std::vector<Problem> problems = {make_problem(GetParam())};
+  const ConvergenceResult r = run_convergence(problems, all_builtin_integrators(), {}, RunControl{2});
+  ASSERT_TRUE(r.complete());
+  for (const auto& c : r.cases) {
+    ASSERT_TRUE(c.fit_position.ok) << c.integrator << ": " << c.fit_position.why;
+    EXPECT_NEAR(c.fit_position.order, kTheoryPositionOnly.at(c.integrator), 0.1)
+        << GetParam() << " " << c.integrator << " (" << c.fit_position.why << ")";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, OrdersOn, ::testing::Values("spring", "kepler-eccentric"), [](const auto& info) {
+  std::string n = info.param;
+  for (char& ch : n) ch = ch == '-' ? '_' : ch;
+  return n;
+});
+
+TEST(Convergence, TablesAreIdenticalForOneAndTwoJobs) {
+  const std::vector<Problem> problems = {make_problem("spring"), make_problem("spring-pair")};
+  const auto integrators = all_builtin_integrators();
+  const ConvergenceResult one = run_convergence(problems, integrators, {}, RunControl{1});
+  const ConvergenceResult two = run_convergence(problems, integrators, {}, RunControl{2});
+  EXPECT_EQ(without_wall_time(one.points_table()), without_wall_time(two.points_table()));
+  EXPECT_EQ(to_csv(one.fits_table()), to_csv(two.fits_table()));
+}
+
+TEST(Convergence, ShardsPartitionTheCasesOfTheFullRun) {
+  const std::vector<Problem> problems = {make_problem("spring"), make_problem("free-fall")};
+  const auto integrators = all_builtin_integrators();
+  const ConvergenceResult full = run_convergence(problems, integrators, {}, RunControl{2});
+  std::map<std::string, std::string> merged;
+  for (unsigned k = 0; k < 3; ++k) {
+    const ConvergenceResult part = run_convergence(problems, integrators, {}, RunControl{1, false, k, 3});
+    for (const auto& c : part.cases) {
+      ConvergenceResult one;
+      one.cases = {c};
+      EXPECT_TRUE(merged.emplace(c.problem + "/" + c.integrator, without_wall_time(one.points_table())).second);
+    }
+  }
+  ASSERT_EQ(merged.size(), full.cases.size());
+  for (const auto& c : full.cases) {
+    ConvergenceResult one;
+    one.cases = {c};
+    EXPECT_EQ(merged.at(c.problem + "/" + c.integrator), without_wall_time(one.points_table()));
+  }
+}
+
+TEST(Convergence, ADivergedRunIsARowThatSaysWhereAndIsLeftOutOfTheFit) {
+  Problem p = make_problem("spring");
+  const Real w = *p.max_frequency;
+  ConvergenceSettings s;
+  // Ten steps per output interval at h w > 2 (unstable for symplectic Euler),
+  // then a stable ladder.
+  const Real interval = p.run.output_interval;
+  std::int64_t k = 1;
+  while (interval / static_cast<Real>(k + 1) * w > 2.5) ++k;
+  s.dts = {interval / static_cast<Real>(k), interval / 64, interval / 128, interval / 256};
+  const ConvergenceResult r = run_convergence({p}, {builtin_integrator("symplectic-euler")}, s, RunControl{1});
+  ASSERT_EQ(r.cases.size(), 1u);
+  const auto& c = r.cases[0];
+  ASSERT_TRUE(c.points[0].diverged) << "dt " << c.points[0].dt << " h w " << c.points[0].dt * w;
+  EXPECT_FALSE(c.fit_position.used[0]);
+  EXPECT_TRUE(c.fit_position.ok);
+  const Table t = r.points_table();
+  const std::string status = std::get<std::string>(t.rows[0][column(t, "status")]);
+  EXPECT_EQ(status.rfind("diverged at t = ", 0), 0u) << status;
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(t.rows[0][column(t, "error_position")]));
+}
+
+TEST(Convergence, AFailedReferenceIsARowNamingTheSolversFlag) {
+  ConvergenceSettings s;
+  s.reference = "cvode-adams";
+  s.reference_max_steps = 2;
+  const ConvergenceResult r =
+      run_convergence({make_problem("kepler-eccentric")}, {builtin_integrator("rk4")}, s, RunControl{1});
+  EXPECT_FALSE(r.complete());
+  const Table t = r.points_table();
+  const std::string status = std::get<std::string>(t.rows[0][column(t, "status")]);
+  EXPECT_NE(status.find("CV_TOO_MUCH_WORK"), std::string::npos) << status;
+}
+
+TEST(Convergence, RejectsBadLaddersBeforeRunning) {
+  const Problem p = make_problem("spring");
+  auto message = [&](ConvergenceSettings s) {
+    try {
+      (void)convergence_ladder(p, s);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  ConvergenceSettings s;
+  s.dts = {-0.1};
+  EXPECT_NE(message(s).find("--dt: expected a finite value > 0"), std::string::npos);
+  s.dts = {std::nan("")};
+  EXPECT_NE(message(s).find("--dt: expected a finite value > 0"), std::string::npos);
+  s.dts = {10 * p.run.t_end};
+  EXPECT_NE(message(s).find("longer than the time span"), std::string::npos);
+  s.dts = {p.run.output_interval / 3.7};
+  EXPECT_NE(message(s).find("does not divide"), std::string::npos);
+  s.dts = {};
+  s.levels = 1;
+  EXPECT_NE(message(s).find("--levels: expected at least 2"), std::string::npos);
+}
+
+TEST(Drift, SymplecticIsBoundedAndExplicitEulerGrowsOnTheSpring) {
+  const auto r = run_drift({make_problem("spring")},
+                           {builtin_integrator("symplectic-euler"), builtin_integrator("velocity-verlet"),
+                            builtin_integrator("explicit-euler")},
+                           {}, RunControl{2});
+  ASSERT_EQ(r.cases.size(), 3u);
+  EXPECT_EQ(r.cases[0].fit.kind, DriftClass::bounded);
+  EXPECT_EQ(r.cases[1].fit.kind, DriftClass::bounded);
+  EXPECT_NE(r.cases[2].fit.kind, DriftClass::bounded);
+}
+
+TEST(Stability, SymplecticEulerAndRk4MatchTheOscillatorLimits) {
+  const auto r = run_stability(
+      {make_problem("spring")},
+      {builtin_integrator("symplectic-euler"), builtin_integrator("rk4"), builtin_integrator("forest-ruth")}, {},
+      RunControl{2});
+  // h w < 2, 2 sqrt(2) and 1.5734 (DESIGN.md section 3), to the bisection's 0.1%.
+  const Real w = *make_problem("spring").max_frequency;
+  const Real expected[] = {2.0, 2 * std::sqrt(2.0), 1.5734};
+  for (std::size_t i = 0; i < 3; ++i) {
+    ASSERT_TRUE(r.cases[i].largest_stable_dt) << r.cases[i].integrator;
+    EXPECT_NEAR(*r.cases[i].largest_stable_dt * w, expected[i], 0.01 * expected[i]) << r.cases[i].integrator;
+  }
+}
+
+}  // namespace
+}  // namespace odeval
