@@ -16,12 +16,14 @@ sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 try:
-    from odeval_report.cli import main, make_report  # noqa: E402,F401
+    from odeval_report.cli import main, make_report  # noqa: E402
 except ImportError as error:  # e.g. a python3 without Debian's python3-matplotlib
     if __name__ != "__main__":
         raise
     sys.exit(f"odeval report: error: {sys.executable} cannot import {error.name or error}; "
              "the report needs matplotlib and numpy (Debian: /usr/bin/python3 with python3-matplotlib)")
+
+__all__ = ["main", "make_report"]
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -29,8 +29,9 @@ def kind_of(problem):
     return "orbit"
 
 
-def column(rows, name):
-    return [finite_number(r.get(name)) for r in rows]
+def column(rows, name, scale=1.0):
+    values = [finite_number(r.get(name)) for r in rows]
+    return [v / scale if v is not None else None for v in values]
 
 
 def most_moving_particle(rows, particles):
@@ -45,9 +46,10 @@ def most_moving_particle(rows, particles):
     return max(range(particles), key=lambda i: (motion(i), -i))
 
 
-def curve(rows, x_name, y_name):
+def curve(rows, x_name, y_name, x_scale, y_scale):
     """Points with both coordinates finite; a diverged run just ends where it left the finite numbers."""
-    pairs = [(x, y) for x, y in zip(column(rows, x_name), column(rows, y_name)) if x is not None and y is not None]
+    pairs = [(x, y) for x, y in zip(column(rows, x_name, x_scale), column(rows, y_name, y_scale))
+             if x is not None and y is not None]
     return [p[0] for p in pairs], [p[1] for p in pairs]
 
 
@@ -63,12 +65,12 @@ def rows_for(rows, integrator, dt):
     return sorted(mine, key=lambda r: finite_number(r.get("t")) or 0.0)
 
 
-def draw_lines(ax, rows, reference_rows, style, pairs):
+def draw_lines(ax, rows, reference_rows, style, pairs, scales):
     for x_name, y_name in pairs:
         if reference_rows:
-            ax.plot(*curve(reference_rows, x_name, y_name), zorder=1, **REFERENCE_TRACE)
+            ax.plot(*curve(reference_rows, x_name, y_name, *scales), zorder=1, **REFERENCE_TRACE)
         if rows is not None:
-            xs, ys = curve(rows, x_name, y_name)
+            xs, ys = curve(rows, x_name, y_name, *scales)
             ax.plot(xs, ys, color=style["color"], linestyle=style["linestyle"], linewidth=1.2, zorder=2)
             if xs:  # mark the end point: where the method got to
                 ax.plot(xs[-1:], ys[-1:], marker=style["marker"], color=style["color"], markeredgecolor="black",
@@ -82,7 +84,7 @@ def frame_times(rows):
     return [times[0], times[len(times) // 2], times[-1]]
 
 
-def draw_frames(ax, rows, reference_rows, style, particles, times):
+def draw_frames(ax, rows, reference_rows, style, particles, times, length):
     for marker, t in zip(FRAME_MARKERS, times):
         for source, colour, size in ((reference_rows, "#BBBBBB", 30), (rows, style["color"], 10)):
             frame = [r for r in source or [] if finite_number(r.get("t")) == t]
@@ -90,7 +92,7 @@ def draw_frames(ax, rows, reference_rows, style, particles, times):
                 continue
             xs = [finite_number(frame[0].get(f"x{i}")) for i in range(particles)]
             ys = [finite_number(frame[0].get(f"y{i}")) for i in range(particles)]
-            keep = [(x, y) for x, y in zip(xs, ys) if x is not None and y is not None]
+            keep = [(x / length, y / length) for x, y in zip(xs, ys) if x is not None and y is not None]
             ax.scatter([p[0] for p in keep], [p[1] for p in keep], s=size, marker=marker, color=colour,
                        edgecolors="none", zorder=2 if source is rows else 1)
 
@@ -108,21 +110,28 @@ def trajectory_figure(problem, table, scales, styles, folder):
     columns = min(3, len(panels))
     fig, axes = new_figure(len(panels), width_per_panel=4.4, height=4.0, columns=columns, suptitle=True,
                            left_inches=1.0)
+    # Scaled units, as everywhere in the report: positions / L and velocities / V.
+    length = scales.scale(problem, "length")
+    velocity = scales.scale(problem, "velocity")
+    x_unit = " / L" if length else ""
     if kind == "phase":
         moving = most_moving_particle(reference_rows or rows, particles)
         pairs = [(f"x{moving}", f"vx{moving}")]
-        x_label, y_label = f"x{moving} (position of particle {moving})", f"vx{moving} (velocity)"
+        axis_scales = (length or 1.0, velocity or 1.0)
+        x_label = f"x{x_unit} (particle {moving})"
+        y_label = f"v_x{' / V' if velocity else ''} (particle {moving})"
     else:
         pairs = [(f"x{i}", f"y{i}") for i in range(particles)]
-        x_label, y_label = "x", "y"
+        axis_scales = (length or 1.0, length or 1.0)
+        x_label, y_label = f"x{x_unit}", f"y{x_unit}"
     times = frame_times(reference_rows or rows)
     for ax, method in zip(axes, panels):
         style = styles.integrator(method) if method != REFERENCE else dict(color="black", linestyle="-", marker="o")
         mine = rows_for(rows, method, dt) if method != REFERENCE else None
         if kind == "frames":
-            draw_frames(ax, mine, reference_rows, style, particles, times)
+            draw_frames(ax, mine, reference_rows, style, particles, times, length or 1.0)
         else:
-            draw_lines(ax, mine, reference_rows, style, pairs)
+            draw_lines(ax, mine, reference_rows, style, pairs, axis_scales)
         if kind != "phase":
             ax.set_aspect("equal", adjustable="datalim")
         ax.set_title(method, fontsize=11)

@@ -39,6 +39,11 @@ class Scales:
         scales = (self._problems.get(problem) or {}).get("scales") or {}
         return positive_number(scales.get("time"))
 
+    def scale(self, problem, name):
+        """A stated scale (length, velocity, ...) or None."""
+        scales = (self._problems.get(problem) or {}).get("scales") or {}
+        return positive_number(scales.get(name))
+
     def description(self, problem):
         return (self._problems.get(problem) or {}).get("description") or ""
 

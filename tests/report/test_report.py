@@ -10,6 +10,7 @@ Two kinds of input, same checks:
 Run: /usr/bin/python3 -m pytest -q tests/report
 """
 
+import html
 import html.parser
 import json
 import math
@@ -233,8 +234,11 @@ class LinkCollector(html.parser.HTMLParser):
                 self.links.append(value)
 
 
-def run_script(*args):
-    return subprocess.run([sys.executable, SCRIPT, *args], capture_output=True, text=True, timeout=120)
+def run_script(*args, jobs=None):
+    env = dict(os.environ)
+    if jobs is not None:
+        env["ODEVAL_REPORT_JOBS"] = str(jobs)
+    return subprocess.run([sys.executable, SCRIPT, *args], capture_output=True, text=True, timeout=300, env=env)
 
 
 def report_bytes(report):
@@ -264,7 +268,7 @@ def test_every_json_table_appears_in_the_html(built):
     for name in tables:
         assert f'id="table-{name}"' in page, f"table {name} has no section in index.html"
         title = load(results_dir, name)["title"]
-        assert title.split("/")[0].strip().replace("&", "&amp;").replace("<", "&lt;") in page
+        assert html.escape(title) in page, f"the title of {name} is not in index.html"
 
 
 def test_html_has_summary_before_tables_figures_and_manifest(built):
@@ -300,10 +304,11 @@ def test_summary_md_lists_the_verdicts(built):
 
 
 def test_two_runs_give_identical_figures(built):
-    """The second run is the script as a program (as `odeval report` runs it), in a fresh process."""
+    """The second run is the script as a program (as `odeval report` runs it), in a fresh process,
+    drawing every figure itself: the worker processes of the first run must not change a byte."""
     results_dir, report, page = built
     first = report_bytes(report)
-    done = run_script(results_dir)
+    done = run_script(results_dir, jobs=1)
     assert done.returncode == 0, done.stderr
     second = report_bytes(report)
     assert sorted(first) == sorted(second)
