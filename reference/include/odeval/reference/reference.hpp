@@ -45,7 +45,13 @@ struct ReferenceSolution {
   std::string settings;         // e.g. "CVODE BDF, dense, rtol 1e-12, atol 1e-12 x (L, V)"
 };
 
-// Options common to the numerical references. Zero means "the solver's default".
+// Options common to the numerical references. Zero means "the reference's
+// default" (reference/src/defaults.hpp: CVODE rtol = atol = 1e-14, GSL rk8pd
+// 1e-13, rkf45 and msbdf 1e-12, 1e6 steps per output interval). An option a
+// reference does not have (linear_solver, max_order for GSL; linear_solver for
+// Adams) is ignored, so one options struct can serve a whole cross-check.
+// Invalid values (negative, non-finite, unknown solver, order out of range)
+// make the factory throw std::invalid_argument.
 struct ReferenceOptions {
   Real relative_tolerance = 0;
   // Absolute tolerance per component, as a fraction of the problem's scales:
