@@ -1,0 +1,46 @@
+#pragma once
+// The factories of the built-in problems (one file each) and the helpers
+// they share. Names and descriptions are set by the catalog.
+
+#include <odeval/problems/catalog.hpp>
+
+namespace odeval::builtin {
+
+Problem spring(const ProblemOptions&);
+Problem spring_damped_under(const ProblemOptions&);
+Problem spring_damped_critical(const ProblemOptions&);
+Problem spring_damped_over(const ProblemOptions&);
+Problem spring_pair(const ProblemOptions&);
+Problem rope(const ProblemOptions&);
+Problem cloth(const ProblemOptions&);
+Problem free_fall(const ProblemOptions&);
+Problem projectile_drag(const ProblemOptions&);
+Problem kepler_circular(const ProblemOptions&);
+Problem kepler_eccentric(const ProblemOptions&);
+Problem figure_eight(const ProblemOptions&);
+Problem outer_solar_system(const ProblemOptions&);
+
+// Run settings for a problem with period (or time scale) T:
+//   output_interval = 0.137 T, t_end = 10 output intervals = 1.37 T (not
+//   commensurate with T, DESIGN.md section 5), dt_max = output_interval / 2^j
+//   (so every ladder dt divides the output interval exactly in binary
+//   floating point), 8 levels, drift over 300 T with step drift_dt.
+RunSettings periodic_run(Real period, int j, Real drift_dt);
+
+// The smallest j >= 0 such that (output_interval / 2^j) * frequency <= h_w.
+int halvings_for(Real output_interval, Real frequency, Real h_w);
+
+// Sets problem.closed_form and problem.exact from `form`.
+void attach_closed_form(Problem& problem, const ClosedForm& form);
+
+// A mass on a spring (k = 1, rest length 1) to a pinned anchor at the origin,
+// started at displacement 0.3 with velocity 0.4 along x (amplitude 0.5,
+// w0 = 1), with damping c; closed form by Oscillator1D.
+Problem spring_on_anchor(Real damping);
+
+// Two bodies of mass 1/2 (G = 1) in the barycentric frame whose relative
+// orbit has eccentricity e, semi-major axis 1, period 2 pi, started at
+// pericentre; closed form by KeplerOrbit.
+Problem two_body(Real eccentricity);
+
+}  // namespace odeval::builtin

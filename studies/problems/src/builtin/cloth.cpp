@@ -1,0 +1,89 @@
+#include <odeval/core/forces/springs.hpp>
+#include <odeval/core/forces/uniform_gravity.hpp>
+#include <odeval/problems/frequency_bound.hpp>
+
+#include "builtin.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace odeval::builtin {
+
+namespace {
+
+constexpr Real kSide = 1;         // m
+constexpr Real kTotalMass = 0.5;  // kg
+constexpr Real kStiffness = 50;   // N/m, structural and shear
+constexpr Real kBendStiffness = 10;
+constexpr Real kDamping = 0.02;  // N s/m: damping ratio ~0.05 on the fastest modes
+
+}  // namespace
+
+// An n x n grid laid flat in the x-z plane, pinned at the two corners of its
+// z = 0 edge and released at rest: it falls and swings under gravity like a
+// flag on two hooks (the course's animation case).
+Problem cloth(const ProblemOptions& options) {
+  const int n = options.cloth_size;
+  if (n < 2 || n > 1000) {
+    throw std::invalid_argument("cloth size: expected an integer in [2, 1000], got " + std::to_string(n));
+  }
+  const auto at = [n](int i, int j) { return static_cast<Index>(j) * n + i; };
+  const Index count = static_cast<Index>(n) * n;
+  const Real spacing = kSide / static_cast<Real>(n - 1);
+  const Real m = kTotalMass / static_cast<Real>(count);
+  std::vector<bool> pinned(static_cast<std::size_t>(count), false);
+  pinned[static_cast<std::size_t>(at(0, 0))] = true;
+  pinned[static_cast<std::size_t>(at(n - 1, 0))] = true;
+
+  Problem p;
+  p.system = ParticleSystem(VectorX::Constant(count, m), pinned);
+  p.initial = State(count);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) p.initial.x().col(at(i, j)) = Vec3(spacing * i, 0, spacing * j);
+  }
+  std::vector<Spring> springs;
+  const auto link = [&](Index a, Index b, Real k) {
+    springs.push_back({a, b, k, (p.initial.x().col(b) - p.initial.x().col(a)).norm(), kDamping});
+  };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      if (i + 1 < n) link(at(i, j), at(i + 1, j), kStiffness);  // structural
+      if (j + 1 < n) link(at(i, j), at(i, j + 1), kStiffness);
+      if (i + 1 < n && j + 1 < n) {  // shear
+        link(at(i, j), at(i + 1, j + 1), kStiffness);
+        link(at(i + 1, j), at(i, j + 1), kStiffness);
+      }
+      if (options.cloth_bending) {
+        if (i + 2 < n) link(at(i, j), at(i + 2, j), kBendStiffness);
+        if (j + 2 < n) link(at(i, j), at(i, j + 2), kBendStiffness);
+      }
+    }
+  }
+  p.system.add(std::make_shared<SpringNetwork>(std::move(springs), count));
+  p.system.add(std::make_shared<UniformGravity>());
+
+  const Real g = -UniformGravity::standard().y();
+  const Real free_mass = m * static_cast<Real>(count - 2);
+  const Real w_max = max_frequency_bound(p.system, p.initial);
+  p.scales.length = kSide;
+  p.scales.velocity = std::sqrt(g * kSide);
+  p.scales.time = 2 * std::numbers::pi * std::sqrt(kSide / g);
+  p.scales.energy = free_mass * g * kSide;
+  p.scales.momentum = free_mass * p.scales.velocity;
+  p.scales.angular_momentum = p.scales.momentum * kSide;
+  // The first eighth of the fall, sampled 5 times, on a short ladder: the
+  // cloth is the costliest problem (hundreds of particles, thousands of springs).
+  p.run.output_interval = p.scales.time / 40;
+  p.run.t_end = 5 * p.run.output_interval;
+  p.run.dt_max = std::ldexp(p.run.output_interval, -halvings_for(p.run.output_interval, w_max, 0.2));
+  p.run.levels = 5;
+  p.run.drift_t_end = 2 * p.scales.time;
+  p.run.drift_dt = Real{0.3} / w_max;
+  p.stiffness = Stiffness::stiff;
+  p.max_frequency = w_max;
+  return p;
+}
+
+}  // namespace odeval::builtin

@@ -1,0 +1,158 @@
+#include "json_node.hpp"
+
+#include <odeval/problems/scene.hpp>
+
+#include "did_you_mean.hpp"
+#include "number_text.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace odeval::detail {
+
+namespace {
+
+using nlohmann::json;
+
+std::string value_text(const json& v) {
+  std::string text = v.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return text;
+}
+
+}  // namespace
+
+std::string pointer_append(const std::string& pointer, std::string_view key) {
+  std::string out = pointer + "/";
+  for (char c : key) {
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+void Node::fail(const std::string& what) const {
+  throw SceneError(std::string(source_) + ": " + where() + ": " + what);
+}
+
+void Node::fail_expected(const std::string& expected) const { fail("expected " + expected + ", found " + describe()); }
+
+std::string Node::describe() const {
+  const json& v = *value_;
+  if (v.is_number()) return "the number " + value_text(v);
+  if (v.is_string()) return "a string (" + value_text(v) + ")";
+  if (v.is_boolean()) return std::string("the boolean ") + (v.get<bool>() ? "true" : "false");
+  if (v.is_null()) return "null";
+  if (v.is_array()) return "an array of " + std::to_string(v.size()) + " (" + value_text(v) + ")";
+  return "an object (" + value_text(v) + ")";
+}
+
+void Node::expect_object(std::initializer_list<std::string_view> allowed) const {
+  if (!value_->is_object()) fail_expected("an object");
+  const std::vector<std::string_view> keys(allowed);
+  for (const auto& item : value_->items()) {
+    bool known = false;
+    for (std::string_view k : keys) known = known || k == item.key();
+    if (!known) {
+      throw SceneError(std::string(source_) + ": " + pointer_append(pointer_, item.key()) + ": unknown key '" +
+                       item.key() + "'" + did_you_mean(item.key(), keys) + " (expected one of: " + join_names(keys) +
+                       ")");
+    }
+  }
+}
+
+bool Node::has(std::string_view key) const { return value_->contains(key); }
+
+Node Node::at(std::string_view key) const {
+  const auto it = value_->find(key);
+  if (it == value_->end()) fail("missing required key '" + std::string(key) + "'");
+  return {*it, source_, pointer_append(pointer_, key)};
+}
+
+std::optional<Node> Node::find(std::string_view key) const {
+  const auto it = value_->find(key);
+  if (it == value_->end()) return std::nullopt;
+  return Node(*it, source_, pointer_append(pointer_, key));
+}
+
+void Node::expect_array() const {
+  if (!value_->is_array()) fail_expected("an array");
+}
+
+std::size_t Node::size() const {
+  expect_array();
+  return value_->size();
+}
+
+Node Node::operator[](std::size_t i) const { return {(*value_)[i], source_, pointer_ + "/" + std::to_string(i)}; }
+
+Real Node::finite() const {
+  if (!value_->is_number()) fail_expected("a number");
+  const Real x = value_->get<Real>();
+  if (!std::isfinite(x)) fail_expected("a finite number");
+  return x;
+}
+
+Real Node::positive() const {
+  if (!value_->is_number()) fail_expected("a finite number > 0");
+  const Real x = value_->get<Real>();
+  if (!std::isfinite(x) || x <= 0) fail_expected("a finite number > 0");
+  return x;
+}
+
+Real Node::non_negative() const {
+  if (!value_->is_number()) fail_expected("a finite number >= 0");
+  const Real x = value_->get<Real>();
+  if (!std::isfinite(x) || x < 0) fail_expected("a finite number >= 0");
+  return x;
+}
+
+Vec3 Node::vec3() const {
+  if (!value_->is_array() || value_->size() != 3) fail_expected("an array of 3 numbers [x, y, z]");
+  Vec3 out;
+  for (std::size_t c = 0; c < 3; ++c) out[static_cast<Index>(c)] = (*this)[c].finite();
+  return out;
+}
+
+long long Node::integer() const {
+  if (!value_->is_number_integer()) fail_expected("an integer");
+  return value_->get<long long>();
+}
+
+Index Node::index(Index count, std::string_view what) const {
+  const std::string expected = std::string(what) + " (an integer in [0, " + std::to_string(count) + "))";
+  if (!value_->is_number_integer()) fail_expected(expected);
+  const long long i = value_->get<long long>();
+  if (i < 0 || i >= count) fail_expected(expected);
+  return static_cast<Index>(i);
+}
+
+bool Node::boolean() const {
+  if (!value_->is_boolean()) fail_expected("true or false");
+  return value_->get<bool>();
+}
+
+std::string Node::string() const {
+  if (!value_->is_string()) fail_expected("a string");
+  return value_->get<std::string>();
+}
+
+std::string Node::choice(std::initializer_list<std::string_view> choices) const {
+  const std::vector<std::string_view> all(choices);
+  std::string list;
+  for (std::string_view c : all) list += (list.empty() ? "\"" : ", \"") + std::string(c) + "\"";
+  const std::string s = value_->is_string() ? value_->get<std::string>() : std::string();
+  for (std::string_view c : all) {
+    if (value_->is_string() && c == s) return s;
+  }
+  if (value_->is_string())
+    fail("unknown value '" + s + "'" + did_you_mean(s, all) + " (expected one of: " + list + ")");
+  fail_expected("one of " + list);
+}
+
+}  // namespace odeval::detail

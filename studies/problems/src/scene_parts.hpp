@@ -1,0 +1,44 @@
+#pragma once
+// The pieces of the scene reader and writer (SCENE_FORMAT.md), one section
+// of the format each. Scene-internal.
+
+#include <odeval/core/force.hpp>
+#include <odeval/problems/closed_form.hpp>
+
+#include "json_node.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+namespace odeval::detail {
+
+// Particles as they are read, before the ParticleSystem is built.
+struct SceneParticles {
+  std::vector<Real> mass;
+  std::vector<bool> pinned;
+  std::vector<Vec3> position;
+  std::vector<Vec3> velocity;
+  [[nodiscard]] Index size() const { return static_cast<Index>(mass.size()); }
+};
+
+// /particles: appends every particle.
+void read_particles(const Node& particles, SceneParticles& out);
+
+// /mesh: appends the OBJ file's vertices as particles and returns the spring
+// network of its edges. Relative paths are taken from `base_directory`.
+[[nodiscard]] std::shared_ptr<const Force> read_mesh(const Node& mesh, const std::filesystem::path& base_directory,
+                                                     SceneParticles& out);
+
+// /forces/k.
+[[nodiscard]] std::shared_ptr<const Force> read_force(const Node& force, const SceneParticles& particles);
+[[nodiscard]] nlohmann::ordered_json force_json(const Force& force);
+
+// /closed_form.
+[[nodiscard]] ClosedForm read_closed_form(const Node& form, Index particles);
+[[nodiscard]] nlohmann::ordered_json closed_form_json(const ClosedForm& form);
+
+// "(x, y, z)" for messages.
+[[nodiscard]] std::string point_text(const Vec3& p);
+
+}  // namespace odeval::detail

@@ -1,0 +1,131 @@
+// Export -> parse gives back an identical problem: same bits in the state,
+// the masses and every force parameter, hence bit-identical trajectories.
+#include <odeval/core/integrate.hpp>
+#include <odeval/core/integrator_catalog.hpp>
+#include <odeval/problems/catalog.hpp>
+#include <odeval/problems/scene.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+
+namespace odeval {
+namespace {
+
+bool same_bits(const VectorX& a, const VectorX& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(Real) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+void expect_identical(const Problem& a, const Problem& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.description, b.description);
+  EXPECT_EQ(a.t0, b.t0);
+  EXPECT_TRUE(same_bits(a.initial.data(), b.initial.data()));
+  EXPECT_TRUE(same_bits(a.system.masses(), b.system.masses()));
+  EXPECT_TRUE(same_bits(a.system.inverse_masses(), b.system.inverse_masses()));
+  EXPECT_EQ(a.system.forces().size(), b.system.forces().size());
+  EXPECT_EQ(a.scales.length, b.scales.length);
+  EXPECT_EQ(a.scales.velocity, b.scales.velocity);
+  EXPECT_EQ(a.scales.time, b.scales.time);
+  EXPECT_EQ(a.scales.energy, b.scales.energy);
+  EXPECT_EQ(a.scales.momentum, b.scales.momentum);
+  EXPECT_EQ(a.scales.angular_momentum, b.scales.angular_momentum);
+  EXPECT_EQ(a.run.t_end, b.run.t_end);
+  EXPECT_EQ(a.run.output_interval, b.run.output_interval);
+  EXPECT_EQ(a.run.dt_max, b.run.dt_max);
+  EXPECT_EQ(a.run.levels, b.run.levels);
+  EXPECT_EQ(a.run.drift_t_end, b.run.drift_t_end);
+  EXPECT_EQ(a.run.drift_dt, b.run.drift_dt);
+  EXPECT_EQ(a.stiffness, b.stiffness);
+  EXPECT_EQ(a.conserves_energy, b.conserves_energy);
+  EXPECT_EQ(a.conserves_momentum, b.conserves_momentum);
+  EXPECT_EQ(a.conserves_angular_momentum, b.conserves_angular_momentum);
+  EXPECT_EQ(a.max_frequency, b.max_frequency);
+  EXPECT_EQ(a.closed_form.has_value(), b.closed_form.has_value());
+  EXPECT_EQ(static_cast<bool>(a.exact), static_cast<bool>(b.exact));
+}
+
+State run(const Problem& p, int steps) {
+  const auto integrator = make_integrator("symplectic-euler");
+  State s = p.initial;
+  const auto outcome = integrate(p.system, *integrator, s, p.t0, p.run.dt_max, steps);
+  EXPECT_FALSE(outcome.diverged);
+  return s;
+}
+
+class SceneRoundTrip : public testing::TestWithParam<std::string_view> {};
+
+TEST_P(SceneRoundTrip, ExportedSceneReadsBackIdentical) {
+  const Problem original = make_problem(GetParam());
+  const std::string text = write_scene(original);
+  const Problem back = parse_scene(text, "exported.json");
+  expect_identical(original, back);
+  // Every force parameter came back: writing again gives the same text.
+  EXPECT_EQ(write_scene(back), text);
+  // Trajectories agree bit for bit.
+  EXPECT_TRUE(same_bits(run(original, 300).data(), run(back, 300).data()));
+  if (original.exact) {
+    const Real t = original.t0 + 0.77 * original.scales.time;
+    EXPECT_TRUE(same_bits(original.exact(t).data(), back.exact(t).data()));
+  }
+}
+
+std::vector<std::string_view> catalog_names() {
+  std::vector<std::string_view> names;
+  for (const auto& e : problem_catalog()) names.push_back(e.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryProblem, SceneRoundTrip, testing::ValuesIn(catalog_names()),
+                         [](const testing::TestParamInfo<std::string_view>& info) {
+                           std::string name(info.param);
+                           for (char& c : name) {
+                             if (c == '-') c = '_';
+                           }
+                           return name;
+                         });
+
+TEST(SceneWriter, WritesOneParticlePerLineWithTheSchemaVersion) {
+  const std::string text = write_scene(make_problem("spring"));
+  EXPECT_EQ(text.rfind("{\n  \"schema_version\": 1,\n", 0), 0u) << text;
+  EXPECT_NE(text.find("{\"mass\": 1.0, \"position\": [1.3, 0.0, 0.0], \"velocity\": [0.4, 0.0, 0.0]}"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\"kind\": \"oscillator\""), std::string::npos) << text;
+  EXPECT_EQ(text.back(), '\n');
+}
+
+TEST(SceneReader, DefaultsFollowTheForcesWhenTheSceneIsSilent) {
+  const Problem p = parse_scene(R"({"schema_version": 1,
+    "particles": [{"mass": 1, "position": [0, 0, 0]}, {"mass": 2, "position": [1, 0, 0], "velocity": [0, 1, 0]}],
+    "forces": [{"type": "springs", "springs": [{"i": 0, "j": 1, "k": 3}]}]})",
+                                "two.json");
+  EXPECT_EQ(p.name, "two");
+  EXPECT_TRUE(p.conserves_energy);
+  EXPECT_TRUE(p.conserves_momentum);
+  EXPECT_TRUE(p.conserves_angular_momentum);
+  EXPECT_FALSE(p.exact);
+  EXPECT_FALSE(p.max_frequency);
+  EXPECT_EQ(p.stiffness, Stiffness::nonstiff);
+  EXPECT_EQ(p.run.levels, RunSettings{}.levels);
+  EXPECT_EQ(p.scales.length, 1);
+  // Rest length defaults to the initial distance; damping to zero.
+  EXPECT_DOUBLE_EQ(p.system.potential_energy(p.initial), 0);
+  const Problem dragged = parse_scene(R"({"schema_version": 1,
+    "particles": [{"mass": 1, "position": [0, 0, 0]}], "forces": [{"type": "drag", "c": 0.5}, {"type": "uniform-gravity"}]})",
+                                      "drag.json");
+  EXPECT_FALSE(dragged.conserves_energy);
+  EXPECT_FALSE(dragged.conserves_momentum);
+}
+
+TEST(SceneReader, ZeroDampingIsValid) {
+  EXPECT_NO_THROW((void)parse_scene(R"({"schema_version": 1,
+    "particles": [{"mass": 1, "position": [0, 0, 0]}, {"mass": 1, "position": [1, 0, 0]}],
+    "forces": [{"type": "springs", "springs": [{"i": 0, "j": 1, "k": 1, "nu": 0}]}, {"type": "drag", "c": 0}]})",
+                                    "zero.json"));
+}
+
+}  // namespace
+}  // namespace odeval
