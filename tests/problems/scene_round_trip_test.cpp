@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace odeval {
@@ -118,6 +120,23 @@ TEST(SceneReader, DefaultsFollowTheForcesWhenTheSceneIsSilent) {
                                       "drag.json");
   EXPECT_FALSE(dragged.conserves_energy);
   EXPECT_FALSE(dragged.conserves_momentum);
+}
+
+TEST(SceneReader, TheDocumentedExampleIsAValidScene) {
+  std::ifstream in(std::string(ODEVAL_PROBLEMS_SOURCE_DIR) + "/SCENE_FORMAT.md");
+  ASSERT_TRUE(in);
+  std::ostringstream doc;
+  doc << in.rdbuf();
+  const std::string text = doc.str();
+  const std::size_t begin = text.find("```json\n");
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = text.find("```", begin + 8);
+  const Problem p = parse_scene(text.substr(begin + 8, end - begin - 8), "SCENE_FORMAT.md");
+  EXPECT_EQ(p.name, "anchored-spring");
+  EXPECT_NEAR(p.system.energy(p.initial), 0.125, 1e-15);
+  ASSERT_TRUE(p.exact);
+  // The same problem as the built-in spring, so the same exact solution.
+  EXPECT_LE((p.exact(2.5).data() - make_problem("spring").exact(2.5).data()).cwiseAbs().maxCoeff(), 0);
 }
 
 TEST(SceneReader, ZeroDampingIsValid) {

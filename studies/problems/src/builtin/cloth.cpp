@@ -73,11 +73,12 @@ Problem cloth(const ProblemOptions& options) {
   p.scales.energy = free_mass * g * kSide;
   p.scales.momentum = free_mass * p.scales.velocity;
   p.scales.angular_momentum = p.scales.momentum * kSide;
-  // The first eighth of the fall, sampled 5 times, on a short ladder: the
-  // cloth is the costliest problem (hundreds of particles, thousands of springs).
+  // The first eighth of the fall, sampled 5 times, on a short ladder from
+  // h w_max <= 0.25: the cloth is the costliest problem (hundreds of
+  // particles, about a thousand springs).
   p.run.output_interval = p.scales.time / 40;
   p.run.t_end = 5 * p.run.output_interval;
-  p.run.dt_max = std::ldexp(p.run.output_interval, -halvings_for(p.run.output_interval, w_max, 0.2));
+  p.run.dt_max = std::ldexp(p.run.output_interval, -halvings_for(p.run.output_interval, w_max, 0.25));
   p.run.levels = 5;
   p.run.drift_t_end = 2 * p.scales.time;
   p.run.drift_dt = Real{0.3} / w_max;
