@@ -29,3 +29,4 @@ odeval_test(core_tests
 add_subdirectory(reference)
 add_subdirectory(problems)
 add_subdirectory(studies)
+add_subdirectory(report)

@@ -84,6 +84,12 @@ OrderFit fit_of(const ConvergenceCase& c, bool velocity, const OrderFitRule& rul
   return fit_order(dts, errors, valid, rule);
 }
 
+// The floor the fit used for this case (see run_convergence).
+Real rule_floor(const ConvergenceCase& c) {
+  const Real base = OrderFitRule{}.floor;
+  return std::isfinite(c.reference_resolution) ? std::max(base, 100 * c.reference_resolution) : base;
+}
+
 }  // namespace
 
 std::vector<Real> convergence_ladder(const Problem& p, const ConvergenceSettings& s) {
@@ -249,7 +255,13 @@ Table ConvergenceResult::fits_table() const {
                  number(smallest);
     }
     std::string verdict;
-    if (!f.ok) {
+    bool all_at_floor = !c.points.empty();
+    for (const auto& pt : c.points) all_at_floor = all_at_floor && !pt.diverged && pt.error_position < rule_floor(c);
+    if (!f.ok && all_at_floor && c.reference_resolution <= 1e-13) {
+      verdict = "exact to roundoff at every dt";
+    } else if (!f.ok && all_at_floor) {
+      verdict = "below what the reference resolves";
+    } else if (!f.ok) {
       verdict = "no asymptotic range";
     } else if (std::abs(f.order - c.expected_order) <= 0.3) {
       verdict = "as theory";
@@ -264,7 +276,8 @@ Table ConvergenceResult::fits_table() const {
   t.notes.push_back(
       "order: least-squares slope of log error_position against log dt over the asymptotic range. Left out: diverged "
       "runs; points below the roundoff floor (max(1e-11, 100 x the reference's resolution)); points with an error "
-      "above 0.05 of the scale; then the coarsest while its local order differs by more than 0.5 from the finest's.");
+      "above 0.05 of the scale; then the coarsest while its local order differs by more than 0.5 from the finest's; "
+      "then at most the 4 finest are fitted.");
   t.notes.push_back(
       "expected_order: the theory of the scheme as implemented (DESIGN.md section 3): with "
       "velocity-dependent forces the explicit kicks of the splitting methods make them first order.");

@@ -57,6 +57,10 @@ OrderFit fit_order(const std::vector<Real>& dts, const std::vector<Real>& errors
     pre.push_back(a);
     kept.erase(kept.begin());
   }
+  while (kept.size() > rule.max_points) {
+    pre.push_back(kept.front());
+    kept.erase(kept.begin());
+  }
   std::ostringstream why;
   auto note = [&](const char* what, const std::vector<std::size_t>& idx) {
     if (idx.empty()) return;

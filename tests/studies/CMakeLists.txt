@@ -2,3 +2,40 @@ odeval_test(studies_tests
   SOURCES fit_test.cpp table_test.cpp study_test.cpp
   LIBS odeval::studies
   LABELS unit)
+
+# Bad command lines: a clear message naming the input, exit code 2, nothing written.
+set(_expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
+set(_out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
+function(odeval_cli_failure name code regex)
+  add_test(NAME cli.${name} COMMAND ${_expect} ${code} ${regex} ${_out}/${name} -- $<TARGET_FILE:odeval> ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+odeval_cli_failure(unknown_problem 2 "unknown problem 'sprng'.*spring" convergence --problem sprng --out ${_out}/unknown_problem)
+odeval_cli_failure(unknown_integrator 2 "unknown integrator 'leapfrog'.*expected one of: explicit-euler" convergence -p spring -i leapfrog --out ${_out}/unknown_integrator)
+odeval_cli_failure(negative_dt 2 "--dt: expected a finite value > 0, got -0.1" convergence -p spring --dt -0.1 --out ${_out}/negative_dt)
+odeval_cli_failure(nan_dt 2 "--dt: expected a finite value > 0" convergence -p spring --dt nan --out ${_out}/nan_dt)
+odeval_cli_failure(dt_above_span 2 "longer than the time span" convergence -p spring --dt 1000 --out ${_out}/dt_above_span)
+odeval_cli_failure(levels_below_two 2 "--levels: expected at least 2, got 1" convergence -p spring --dt-max 0.1 --levels 1 --out ${_out}/levels_below_two)
+odeval_cli_failure(unwritable_out 1 "output folder /proc/odeval-test" convergence -p spring --out /proc/odeval-test)
+odeval_cli_failure(bad_shard 2 "--shard: expected K/N" convergence -p spring --shard 3/2 --out ${_out}/bad_shard)
+odeval_cli_failure(drift_bad_periods 2 "--periods: expected a finite value > 0" drift -p spring --periods -3 --out ${_out}/drift_bad_periods)
+odeval_cli_failure(run_needs_one_problem 2 "expected exactly one --problem or --scene" run -i rk4 --dt 0.1 --out ${_out}/run_needs_one_problem/t.csv)
+odeval_cli_failure(missing_scene 2 "no-such-scene.json" run --scene ${_out}/no-such-scene.json -i rk4 --dt 0.1 --out ${_out}/missing_scene/t.csv)
+
+# Every command answers --help.
+foreach(cmd list export run crosscheck convergence drift stability workprecision study report)
+  add_test(NAME cli.help.${cmd} COMMAND $<TARGET_FILE:odeval> ${cmd} --help)
+  set_tests_properties(cli.help.${cmd} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "Usage")
+endforeach()
+
+# The reference cross-check must pass its bars on the closed-form problems.
+add_test(NAME cli.crosscheck COMMAND $<TARGET_FILE:odeval> crosscheck -p spring -p spring-damped-under
+         -p spring-damped-critical -p spring-damped-over -p free-fall -p projectile-drag -p kepler-eccentric
+         -p kepler-circular --out ${_out}/crosscheck -q)
+set_tests_properties(cli.crosscheck PROPERTIES LABELS cli TIMEOUT 300)
+
+# A small study whose outputs the report tests read (a fixture, not committed files).
+set(ODEVAL_TEST_RESULTS ${CMAKE_BINARY_DIR}/test-results CACHE INTERNAL "")
+add_test(NAME study.small COMMAND $<TARGET_FILE:odeval> study -p spring -p spring-damped-under -p kepler-eccentric
+         -p cloth --size 6 --no-report -q --out ${ODEVAL_TEST_RESULTS})
+set_tests_properties(study.small PROPERTIES LABELS study FIXTURES_SETUP study_results TIMEOUT 600)

@@ -23,15 +23,18 @@ TEST(OrderFit, RecoversAPurePowerLaw) {
   const OrderFit f = fit_order(dts, e, std::vector<bool>(6, true));
   ASSERT_TRUE(f.ok);
   EXPECT_NEAR(f.order, 3.0, 1e-12);
-  EXPECT_EQ(f.why, "");
+  EXPECT_EQ(f.why, "pre-asymptotic: 0,1");  // only the 4 finest are fitted
 }
 
 TEST(OrderFit, LeavesOutTheRoundoffFloorAndSaysSo) {
-  // Fourth order down to a plateau at 2e-13.
+  // Fourth order down to a plateau at 5e-10, with the floor at 1e-9: the
+  // three finest points (5.9e-10 and the plateau) are out.
   const auto dts = ladder(8);
   std::vector<Real> e;
-  for (Real h : dts) e.push_back(std::max(100 * std::pow(h, 4), 2e-13));
-  const OrderFit f = fit_order(dts, e, std::vector<bool>(8, true));
+  for (Real h : dts) e.push_back(std::max(100 * std::pow(h, 4), 5e-10));
+  OrderFitRule rule;
+  rule.floor = 1e-9;
+  const OrderFit f = fit_order(dts, e, std::vector<bool>(8, true), rule);
   ASSERT_TRUE(f.ok);
   EXPECT_NEAR(f.order, 4.0, 1e-9);
   EXPECT_NE(f.why.find("at the roundoff floor"), std::string::npos) << f.why;

@@ -19,11 +19,15 @@ namespace odeval {
 //   4. While at least three points remain, the coarsest is dropped when the
 //      order between the two coarsest points differs from the order between
 //      the two finest by more than `order_tolerance`.
+//   5. Of what remains, the `max_points` finest are kept: the asymptotic
+//      range is the small-dt end, where higher-order terms have died out
+//      (rk4 on an eccentric orbit approaches 4 from above: 4.4, 4.25, 4.14 ...).
 // The order is the least-squares slope over what remains (two points at least).
 struct OrderFitRule {
   Real floor = 1e-11;
   Real ceiling = 0.05;
   Real order_tolerance = 0.5;
+  std::size_t max_points = 4;
 };
 
 struct OrderFit {
