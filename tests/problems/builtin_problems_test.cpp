@@ -38,7 +38,7 @@ TEST(SpringProblem, ExactSolutionIsTheHarmonicOscillator) {
   const Problem p = make_problem("spring");
   const Real t = 1.3;
   const State s = p.exact(t);
-  EXPECT_NEAR(s.x()(0, 1), 1 + 0.3 * std::cos(t) + 0.4 * std::sin(t), kTight);
+  EXPECT_NEAR(s.x()(0, 1), 10 + 0.3 * std::cos(t) + 0.4 * std::sin(t), kTight);
   EXPECT_NEAR(s.v()(0, 1), -0.3 * std::sin(t) + 0.4 * std::cos(t), kTight);
   EXPECT_EQ(s.x().col(0), p.initial.x().col(0));  // the anchor stays
 }

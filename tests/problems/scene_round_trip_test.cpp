@@ -92,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(EveryProblem, SceneRoundTrip, testing::ValuesIn(catalog
 TEST(SceneWriter, WritesOneParticlePerLineWithTheSchemaVersion) {
   const std::string text = write_scene(make_problem("spring"));
   EXPECT_EQ(text.rfind("{\n  \"schema_version\": 1,\n", 0), 0u) << text;
-  EXPECT_NE(text.find("{\"mass\": 1.0, \"position\": [1.3, 0.0, 0.0], \"velocity\": [0.4, 0.0, 0.0]}"),
+  EXPECT_NE(text.find("{\"mass\": 1.0, \"position\": [10.3, 0.0, 0.0], \"velocity\": [0.4, 0.0, 0.0]}"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("\"kind\": \"oscillator\""), std::string::npos) << text;

@@ -150,17 +150,33 @@ TEST(Drift, SymplecticIsBoundedAndExplicitEulerGrowsOnTheSpring) {
   EXPECT_NE(r.cases[2].fit.kind, DriftClass::bounded);
 }
 
-TEST(Stability, SymplecticEulerAndForestRuthMatchTheOscillatorLimits) {
-  const auto r =
-      run_stability({make_problem("spring")},
-                    {builtin_integrator("symplectic-euler"), builtin_integrator("forest-ruth")}, {}, RunControl{2});
-  // h w < 2 and 1.5734 (DESIGN.md section 3), to 1%.
+TEST(Stability, LargestStableDtMatchesTheOscillatorLimits) {
+  const auto r = run_stability({make_problem("spring")},
+                               {builtin_integrator("symplectic-euler"), builtin_integrator("symplectic-euler-x"),
+                                builtin_integrator("velocity-verlet"), builtin_integrator("rk4"),
+                                builtin_integrator("forest-ruth"), builtin_integrator("explicit-euler")},
+                               {}, RunControl{2});
+  // Linear limits of h w (DESIGN.md section 3): 2, 2, 2, 2 sqrt(2), 1.5734.
+  // Never above the limit (bisection to 0.1%); at most 3% below it, because
+  // the factor-10 bound is met a little early as the discrete orbit's
+  // invariant ellipse elongates near the limit.
   const Real w = *make_problem("spring").max_frequency;
-  const Real expected[] = {2.0, 1.5734};
-  for (std::size_t i = 0; i < 2; ++i) {
+  const Real limits[] = {2.0, 2.0, 2.0, 2 * std::sqrt(2.0), 1.5734};
+  for (std::size_t i = 0; i < 5; ++i) {
     ASSERT_TRUE(r.cases[i].largest_stable_dt) << r.cases[i].integrator;
-    EXPECT_NEAR(*r.cases[i].largest_stable_dt * w, expected[i], 0.01 * expected[i]) << r.cases[i].integrator;
+    const Real hw = *r.cases[i].largest_stable_dt * w;
+    EXPECT_LE(hw, limits[i] * 1.001) << r.cases[i].integrator;
+    EXPECT_GE(hw, limits[i] * 0.97) << r.cases[i].integrator;
   }
+  // Explicit Euler has no stable h in theory; over a finite span S it stays
+  // within the bound while its amplitude growth exp(h w^2 S / 2) stays below
+  // 9 to 10 (|x - x0| <= 10 L is met when the amplitude reaches 9 L, |v| <=
+  // 10 V at 10 L): h w^2 S between ln 81 and ln 100, with 5% margin.
+  ASSERT_TRUE(r.cases[5].largest_stable_dt);
+  const Real growth = *r.cases[5].largest_stable_dt * w * w * r.cases[5].span;
+  EXPECT_GE(growth, std::log(81.0) * 0.95);
+  EXPECT_LE(growth, std::log(100.0) * 1.05);
+  EXPECT_FALSE(r.cases[5].theoretical_dt);
 }
 
 }  // namespace

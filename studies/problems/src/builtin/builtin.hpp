@@ -33,7 +33,7 @@ int halvings_for(Real output_interval, Real frequency, Real h_w);
 // Sets problem.closed_form and problem.exact from `form`.
 void attach_closed_form(Problem& problem, const ClosedForm& form);
 
-// A mass on a spring (k = 1, rest length 1) to a pinned anchor at the origin,
+// A mass on a spring (k = 1, rest length 10) to a pinned anchor at the origin,
 // started at displacement 0.3 with velocity 0.4 along x (amplitude 0.5,
 // w0 = 1), with damping c; closed form by Oscillator1D.
 Problem spring_on_anchor(Real damping);

@@ -10,7 +10,10 @@ namespace odeval::builtin {
 Problem spring_on_anchor(Real damping) {
   constexpr Real k = 1;
   constexpr Real m = 1;
-  constexpr Real rest = 1;
+  // Long against the amplitude (0.5): the motion stays linear (the mass never
+  // reaches the anchor) even at the stability study's bound of 10 length
+  // scales, so the measured limits are those of the linear oscillator.
+  constexpr Real rest = 10;
   constexpr Real xi0 = 0.3;
   constexpr Real v0 = 0.4;
   const Real w0 = std::sqrt(k / m);
