@@ -12,6 +12,12 @@ std::string format_number(Real x) {
   return {buffer, result.ptr};
 }
 
+std::string tolerance_text(Real rtol, Real atol, const ReferenceOptions& options, long max_steps) {
+  return ", rtol " + format_number(rtol) + ", atol " + format_number(atol) +
+         " x (L = " + format_number(options.length_scale) + ", V = " + format_number(options.velocity_scale) +
+         "), max " + std::to_string(max_steps) + " steps per output";
+}
+
 void check_output_times(Real t0, std::span<const Real> times) {
   if (!std::isfinite(t0)) throw std::invalid_argument("reference: t0 must be finite");
   Real previous = t0;

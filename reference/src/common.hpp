@@ -30,4 +30,8 @@ void check_common_options(const ReferenceOptions& options, std::string_view refe
 // Shortest round-trip text of a number, e.g. "1e-14", "0.5".
 [[nodiscard]] std::string format_number(Real x);
 
+// ", rtol R, atol A x (L = ..., V = ...), max N steps per output": the
+// tolerance part of every numerical reference's settings text.
+[[nodiscard]] std::string tolerance_text(Real rtol, Real atol, const ReferenceOptions& options, long max_steps);
+
 }  // namespace odeval::detail

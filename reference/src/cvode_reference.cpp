@@ -301,7 +301,6 @@ ReferenceSolution CvodeIntegration::solve(std::span<const Real> times) {
 }
 
 std::string CvodeIntegration::describe() const {
-  using detail::format_number;
   std::string s = "CVODE " SUNDIALS_VERSION " ";
   if (settings_.method == Method::adams) {
     s += "Adams-Moulton, fixed-point iteration";
@@ -323,10 +322,7 @@ std::string CvodeIntegration::describe() const {
   }
   const int max_order = settings_.max_order > 0 ? settings_.max_order : (settings_.method == Method::adams ? 12 : 5);
   s += ", max order " + std::to_string(max_order);
-  s += ", rtol " + format_number(settings_.rtol) + ", atol " + format_number(settings_.atol) +
-       " x (L = " + format_number(settings_.options.length_scale) +
-       ", V = " + format_number(settings_.options.velocity_scale) + ")";
-  s += ", max " + std::to_string(settings_.max_steps) + " steps per output";
+  s += detail::tolerance_text(settings_.rtol, settings_.atol, settings_.options, settings_.max_steps);
   return s;
 }
 

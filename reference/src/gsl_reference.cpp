@@ -227,13 +227,9 @@ ReferenceSolution GslIntegration::solve(std::span<const Real> times) {
 }
 
 std::string GslIntegration::describe() const {
-  using detail::format_number;
   std::string s = std::string("GSL ") + GSL_VERSION + " odeiv2 driver, " + gsl_odeiv2_step_name(driver_->s);
   if (settings_.stepper == Stepper::msbdf) s += " (analytic dense Jacobian)";
-  s += ", rtol " + format_number(settings_.rtol) + ", atol " + format_number(settings_.atol) +
-       " x (L = " + format_number(settings_.options.length_scale) +
-       ", V = " + format_number(settings_.options.velocity_scale) + ")";
-  s += ", max " + std::to_string(settings_.max_steps) + " steps per output";
+  s += detail::tolerance_text(settings_.rtol, settings_.atol, settings_.options, settings_.max_steps);
   return s;
 }
 

@@ -27,9 +27,10 @@ int run(const Args& a, const std::string& command_line) {
   if (a.dt_max != 0) s.dt_max = a.dt_max;
   if (a.levels != 0) s.levels = a.levels;
   if (a.t_end != 0) s.t_end = a.t_end;
-  const auto problems = a.selection.load_problems();
-  const auto integrators = a.selection.load_integrators();
-  const RunControl rc = a.control.run_control();
+  const StudyInputs in = load_study_inputs(a.selection, a.control);
+  const auto& problems = in.problems;
+  const auto& integrators = in.integrators;
+  const RunControl& rc = in.control;
   for (const auto& p : problems) (void)convergence_ladder(p, s);  // bad arguments fail before any output
   prepare_output_dir(a.control.out);
   const ConvergenceResult r = run_convergence(problems, integrators, s, rc);

@@ -28,9 +28,10 @@ int run(const Args& a, const std::string& command_line) {
     require_positive("--t-end", a.t_end);
     s.t_end = a.t_end;
   }
-  const auto problems = a.selection.load_problems();
-  const auto integrators = a.selection.load_integrators();
-  const RunControl rc = a.control.run_control();
+  const StudyInputs in = load_study_inputs(a.selection, a.control);
+  const auto& problems = in.problems;
+  const auto& integrators = in.integrators;
+  const RunControl& rc = in.control;
   prepare_output_dir(a.control.out);
   const DriftResult r = run_drift(problems, integrators, s, rc);
   const Table summary = r.summary_table(), series = r.series_table();

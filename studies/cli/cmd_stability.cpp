@@ -20,9 +20,11 @@ int run(const Args& a, const std::string& command_line) {
     require_positive("--periods", a.periods);
     s.periods = a.periods;
   }
-  const auto problems = a.selection.load_problems({"spring", "kepler-circular", "kepler-eccentric", "cloth"});
-  const auto integrators = a.selection.load_integrators();
-  const RunControl rc = a.control.run_control();
+  const StudyInputs in =
+      load_study_inputs(a.selection, a.control, {"spring", "kepler-circular", "kepler-eccentric", "cloth"});
+  const auto& problems = in.problems;
+  const auto& integrators = in.integrators;
+  const RunControl& rc = in.control;
   prepare_output_dir(a.control.out);
   const StabilityResult r = run_stability(problems, integrators, s, rc);
   const Table t = r.table();

@@ -34,9 +34,10 @@ std::vector<Problem> subset(const std::vector<Problem>& all, const std::vector<s
 
 int run(const Args& a, const std::string& command_line) {
   const auto start = std::chrono::steady_clock::now();
-  const auto problems = a.selection.load_problems();
-  const auto integrators = a.selection.load_integrators();
-  const RunControl rc = a.control.run_control();
+  const StudyInputs in = load_study_inputs(a.selection, a.control);
+  const auto& problems = in.problems;
+  const auto& integrators = in.integrators;
+  const RunControl& rc = in.control;
   prepare_output_dir(a.control.out);
   nlohmann::json manifest = make_manifest(problems, integrators, command_line);
 

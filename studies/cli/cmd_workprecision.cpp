@@ -14,9 +14,10 @@ struct Args {
 };
 
 int run(const Args& a, const std::string& command_line) {
-  const auto problems = a.selection.load_problems({"spring", "kepler-eccentric"});
-  const auto integrators = a.selection.load_integrators();
-  const RunControl rc = a.control.run_control();
+  const StudyInputs in = load_study_inputs(a.selection, a.control, {"spring", "kepler-eccentric"});
+  const auto& problems = in.problems;
+  const auto& integrators = in.integrators;
+  const RunControl& rc = in.control;
   prepare_output_dir(a.control.out);
   const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);
   const WorkPrecisionResult r = run_workprecision(problems, conv, {}, rc);

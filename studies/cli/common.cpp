@@ -76,6 +76,11 @@ RunControl Control::run_control() const {
   return rc;
 }
 
+StudyInputs load_study_inputs(const Selection& selection, const Control& control,
+                              const std::vector<std::string>& default_problems) {
+  return {selection.load_problems(default_problems), selection.load_integrators(), control.run_control()};
+}
+
 void publish(const Control& control, const std::vector<const Table*>& tables, const Table& shown,
              const nlohmann::json& manifest) {
   for (const Table* t : tables) write_table(control.out, *t, manifest);

@@ -30,6 +30,15 @@ RunSettings periodic_run(Real period, int j, Real drift_dt);
 // The smallest j >= 0 such that (output_interval / 2^j) * frequency <= h_w.
 int halvings_for(Real output_interval, Real frequency, Real h_w);
 
+// Scales and run settings of a spring network swinging down under gravity
+// (rope, cloth), with `free_mass` the mass that moves and `length` its size:
+// L = length, V = sqrt(g L), T = 2 pi sqrt(L / g) (a pendulum of that
+// length), E_s = M g L, P_s = M V, L_s = M V L. Outputs every T / 40, over
+// `outputs` intervals; the ladder starts at h w_max <= `h_w` (w_max: the
+// computed frequency bound, which makes the problem stiff) with `levels`
+// levels; drift over 2 T at h w_max = 0.3.
+void set_swinging_network_scales(Problem& p, Real free_mass, Real length, int outputs, Real h_w, int levels);
+
 // Sets problem.closed_form and problem.exact from `form`.
 void attach_closed_form(Problem& problem, const ClosedForm& form);
 

@@ -1,11 +1,9 @@
 #include <odeval/core/forces/springs.hpp>
 #include <odeval/core/forces/uniform_gravity.hpp>
-#include <odeval/problems/frequency_bound.hpp>
 
 #include "builtin.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -64,26 +62,10 @@ Problem cloth(const ProblemOptions& options) {
   p.system.add(std::make_shared<SpringNetwork>(std::move(springs), count));
   p.system.add(std::make_shared<UniformGravity>());
 
-  const Real g = -UniformGravity::standard().y();
-  const Real free_mass = m * static_cast<Real>(count - 2);
-  const Real w_max = max_frequency_bound(p.system, p.initial);
-  p.scales.length = kSide;
-  p.scales.velocity = std::sqrt(g * kSide);
-  p.scales.time = 2 * std::numbers::pi * std::sqrt(kSide / g);
-  p.scales.energy = free_mass * g * kSide;
-  p.scales.momentum = free_mass * p.scales.velocity;
-  p.scales.angular_momentum = p.scales.momentum * kSide;
   // The first eighth of the fall, sampled 5 times, on a short ladder from
   // h w_max <= 0.25: the cloth is the costliest problem (hundreds of
   // particles, about a thousand springs).
-  p.run.output_interval = p.scales.time / 40;
-  p.run.t_end = 5 * p.run.output_interval;
-  p.run.dt_max = std::ldexp(p.run.output_interval, -halvings_for(p.run.output_interval, w_max, 0.25));
-  p.run.levels = 5;
-  p.run.drift_t_end = 2 * p.scales.time;
-  p.run.drift_dt = Real{0.3} / w_max;
-  p.stiffness = Stiffness::stiff;
-  p.max_frequency = w_max;
+  set_swinging_network_scales(p, m * static_cast<Real>(count - 2), kSide, 5, 0.25, 5);
   return p;
 }
 

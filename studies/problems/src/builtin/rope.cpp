@@ -1,11 +1,7 @@
 #include <odeval/core/forces/springs.hpp>
 #include <odeval/core/forces/uniform_gravity.hpp>
-#include <odeval/problems/frequency_bound.hpp>
 
 #include "builtin.hpp"
-
-#include <cmath>
-#include <numbers>
 
 namespace odeval::builtin {
 
@@ -31,26 +27,9 @@ Problem rope(const ProblemOptions& /*options*/) {
   p.system.add(std::make_shared<SpringNetwork>(std::move(springs), n));
   p.system.add(std::make_shared<UniformGravity>());
 
-  const Real g = -UniformGravity::standard().y();
-  const Real length = spacing * static_cast<Real>(n - 1);
-  const Real free_mass = m * static_cast<Real>(n - 1);
-  const Real w_max = max_frequency_bound(p.system, p.initial);
-  p.scales.length = length;
-  p.scales.velocity = std::sqrt(g * length);
-  p.scales.time = 2 * std::numbers::pi * std::sqrt(length / g);  // a pendulum of the rope's length
-  p.scales.energy = free_mass * g * length;
-  p.scales.momentum = free_mass * p.scales.velocity;
-  p.scales.angular_momentum = p.scales.momentum * length;
   // A quarter swing, sampled 10 times; the ladder starts at h w_max <= 0.2,
   // where the springs' fastest mode is resolved.
-  p.run.output_interval = p.scales.time / 40;
-  p.run.t_end = 10 * p.run.output_interval;
-  p.run.dt_max = std::ldexp(p.run.output_interval, -halvings_for(p.run.output_interval, w_max, 0.2));
-  p.run.levels = 8;
-  p.run.drift_t_end = 2 * p.scales.time;
-  p.run.drift_dt = Real{0.3} / w_max;
-  p.stiffness = Stiffness::stiff;
-  p.max_frequency = w_max;
+  set_swinging_network_scales(p, m * static_cast<Real>(n - 1), spacing * static_cast<Real>(n - 1), 10, 0.2, 8);
   return p;
 }
 
