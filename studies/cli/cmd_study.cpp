@@ -47,9 +47,11 @@ int run(const Args& a, const std::string& command_line) {
   const auto stab_problems =
       subset(problems, {"spring", "spring-damped-under", "kepler-circular", "kepler-eccentric", "cloth"});
   const StabilityResult stab = run_stability(stab_problems, integrators, {}, rc);
-  const auto wp_problems = subset(problems, {"spring", "kepler-eccentric"});
-  const ConvergenceResult wp_conv = run_convergence(wp_problems, integrators, {}, RunControl{rc.jobs, false, 0, 1});
-  const WorkPrecisionResult wp = run_workprecision(wp_problems, wp_conv, {}, rc);
+  // Work-precision reuses the convergence runs; the references are swept
+  // over their tolerances on two problems.
+  WorkPrecisionSettings wps;
+  wps.reference_problems = {"spring", "kepler-eccentric"};
+  const WorkPrecisionResult wp = run_workprecision(problems, conv, wps, rc);
 
   const Table traj = trajectories_table(
       subset(problems, {"spring", "kepler-eccentric", "kepler-circular", "figure-eight"}), integrators, 150, rc);

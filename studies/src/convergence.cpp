@@ -34,13 +34,11 @@ std::int64_t steps_in(Real interval, Real dt) {
   return (n >= 1 && std::abs(ratio - n) <= 1e-9 * n) ? static_cast<std::int64_t>(n) : 0;
 }
 
-ConvergencePoint run_point(const Problem& p, const IntegratorChoice& choice, Real dt, Real t_end,
-                           const ProblemReference& ref) {
+ConvergencePoint run_point(const Problem& p, const IntegratorChoice& choice, Real dt, const ProblemReference& ref) {
   ConvergencePoint pt;
   pt.dt = dt;
   const std::int64_t every = steps_in(p.run.output_interval, dt);
   const std::int64_t steps = every * static_cast<std::int64_t>(ref.times.size());
-  (void)t_end;
   auto integrator = choice.make();
   State s = p.initial;
   const auto start = std::chrono::steady_clock::now();
@@ -162,7 +160,7 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
     if (!ref.ok()) {
       c.reference_failure = ref.failure;
     } else {
-      for (Real dt : ladders[jobs[n].problem]) c.points.push_back(run_point(p, choice, dt, span_end(p, settings), ref));
+      for (Real dt : ladders[jobs[n].problem]) c.points.push_back(run_point(p, choice, dt, ref));
       OrderFitRule rule = settings.fit;
       // The fit never reaches below what the reference can resolve.
       if (std::isfinite(ref.resolution)) rule.floor = std::max(rule.floor, 100 * ref.resolution);

@@ -36,7 +36,15 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   };
   std::vector<Job> jobs;
   std::size_t index = 0;
+  auto swept = [&](const std::string& name) {
+    if (settings.reference_problems.empty()) return true;
+    for (const auto& n : settings.reference_problems) {
+      if (n == name) return true;
+    }
+    return false;
+  };
   for (std::size_t i = 0; i < problems.size(); ++i) {
+    if (!swept(problems[i].name)) continue;
     for (const auto& r : settings.references) {
       for (Real tol : settings.tolerances) {
         if (in_shard(control, index++)) jobs.push_back({i, r, tol});

@@ -10,6 +10,9 @@ namespace odeval {
 struct WorkPrecisionSettings {
   std::vector<std::string> references = {"cvode-adams", "cvode-bdf", "gsl-rk8pd"};
   std::vector<Real> tolerances = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12};
+  // Problems whose references are swept over the tolerances (empty: all);
+  // the integrators' points come from the convergence result for every problem.
+  std::vector<std::string> reference_problems;
 };
 
 struct WorkPrecisionResult {
