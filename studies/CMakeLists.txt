@@ -23,6 +23,7 @@ add_library(odeval_studies
   src/stability.cpp
   src/workprecision.cpp
   src/trajectories.cpp
+  src/merge.cpp
   src/manifest.cpp)
 add_library(odeval::studies ALIAS odeval_studies)
 add_dependencies(odeval_studies odeval_git_revision)

@@ -78,6 +78,7 @@ void add_stability(CLI::App& app, Invocation& inv);
 void add_workprecision(CLI::App& app, Invocation& inv);
 void add_study(CLI::App& app, Invocation& inv);
 void add_report(CLI::App& app, Invocation& inv);
+void add_merge(CLI::App& app, Invocation& inv);
 
 // Runs the report script on a results folder; returns false (after saying
 // why on stderr) when no suitable Python was found at configure time.

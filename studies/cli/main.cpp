@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add_workprecision(app, inv);
   add_study(app, inv);
   add_report(app, inv);
+  add_merge(app, inv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

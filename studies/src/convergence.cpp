@@ -144,12 +144,14 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
     }
   }
   result.cases.resize(jobs.size());
+  result.total_cases = static_cast<std::int64_t>(problems.size() * integrators.size());
   Progress progress("convergence", jobs.size(), control.progress);
   parallel_for(jobs.size(), control.jobs, [&](std::size_t n) {
     const Problem& p = problems[jobs[n].problem];
     const IntegratorChoice& choice = integrators[jobs[n].integrator];
     const ProblemReference& ref = result.references[jobs[n].problem];
     ConvergenceCase& c = result.cases[n];
+    c.case_index = static_cast<std::int64_t>(jobs[n].problem * integrators.size() + jobs[n].integrator);
     c.problem = p.name;
     c.integrator = choice.name;
     c.expected_order = choice.make()->order_on(p.system);
@@ -187,8 +189,8 @@ Table ConvergenceResult::points_table() const {
                "error_velocity", "local_order", "in_fit", "status", "wall_seconds"};
   for (const auto& c : cases) {
     if (!c.reference_failure.empty()) {
-      t.rows.push_back(
-          {c.problem, c.integrator, {}, {}, {}, {}, {}, {}, false, "reference failed: " + c.reference_failure, {}});
+      add_row(t, c.case_index,
+              {c.problem, c.integrator, {}, {}, {}, {}, {}, {}, false, "reference failed: " + c.reference_failure, {}});
       continue;
     }
     for (std::size_t k = 0; k < c.points.size(); ++k) {
@@ -199,9 +201,10 @@ Table ConvergenceResult::points_table() const {
         local = std::log(c.points[k - 1].error_position / pt.error_position) / std::log(c.points[k - 1].dt / pt.dt);
       }
       const std::string status = pt.diverged ? "diverged at t = " + number(pt.diverged_at) : "ok";
-      t.rows.push_back({c.problem, c.integrator, pt.dt, pt.steps, static_cast<std::int64_t>(pt.force_evaluations),
-                        pt.diverged ? Cell{} : Cell{pt.error_position}, pt.diverged ? Cell{} : Cell{pt.error_velocity},
-                        local, static_cast<bool>(c.fit_position.used[k]), status, pt.wall_seconds});
+      add_row(t, c.case_index,
+              {c.problem, c.integrator, pt.dt, pt.steps, static_cast<std::int64_t>(pt.force_evaluations),
+               pt.diverged ? Cell{} : Cell{pt.error_position}, pt.diverged ? Cell{} : Cell{pt.error_velocity}, local,
+               static_cast<bool>(c.fit_position.used[k]), status, pt.wall_seconds});
     }
   }
   t.notes.push_back("Errors are the maximum over the output times of max_i |x_i - x_ref,i| / L (and |v - v_ref| / V).");
@@ -218,18 +221,19 @@ Table ConvergenceResult::fits_table() const {
                "second_reference", "reference_agreement", "adequacy", "verdict"};
   for (const auto& c : cases) {
     if (!c.reference_failure.empty()) {
-      t.rows.push_back({c.problem,
-                        c.integrator,
-                        {},
-                        static_cast<std::int64_t>(c.expected_order),
-                        {},
-                        {},
-                        {},
-                        c.reference,
-                        c.second_reference,
-                        {},
-                        "reference failed: " + c.reference_failure,
-                        "not measured"});
+      add_row(t, c.case_index,
+              {c.problem,
+               c.integrator,
+               {},
+               static_cast<std::int64_t>(c.expected_order),
+               {},
+               {},
+               {},
+               c.reference,
+               c.second_reference,
+               {},
+               "reference failed: " + c.reference_failure,
+               "not measured"});
       continue;
     }
     const OrderFit& f = c.fit_position;
@@ -266,10 +270,10 @@ Table ConvergenceResult::fits_table() const {
     } else {
       verdict = "DIFFERS from theory";
     }
-    t.rows.push_back({c.problem, c.integrator, f.ok ? Cell{f.order} : Cell{},
-                      static_cast<std::int64_t>(c.expected_order),
-                      c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used, f.why, c.reference,
-                      c.second_reference, c.reference_agreement, adequacy, verdict});
+    add_row(t, c.case_index,
+            {c.problem, c.integrator, f.ok ? Cell{f.order} : Cell{}, static_cast<std::int64_t>(c.expected_order),
+             c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used, f.why, c.reference, c.second_reference,
+             c.reference_agreement, adequacy, verdict});
   }
   t.notes.push_back(
       "order: least-squares slope of log error_position against log dt over the asymptotic range. Left out: diverged "

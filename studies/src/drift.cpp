@@ -209,6 +209,7 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
   struct Job {
     std::size_t problem, integrator;
     Real dt;
+    std::int64_t index;
   };
   std::vector<Job> jobs;
   std::size_t index = 0;
@@ -222,7 +223,8 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
         throw std::invalid_argument("--dt: expected a finite value > 0, got " + number(dt));
       if (dt > span) throw std::invalid_argument("--dt: " + number(dt) + " is longer than the span " + number(span));
       for (std::size_t j = 0; j < integrators.size(); ++j) {
-        if (in_shard(control, index++)) jobs.push_back({i, j, dt});
+        if (in_shard(control, index)) jobs.push_back({i, j, dt, static_cast<std::int64_t>(index)});
+        ++index;
       }
     }
   }
@@ -248,6 +250,7 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
     const Job& job = jobs[n];
     const ProblemReference* ref = settings.position_error ? &refs.at({job.problem, job.dt}) : nullptr;
     result.cases[n] = run_case(problems[job.problem], integrators[job.integrator], job.dt, settings, ref);
+    result.cases[n].case_index = job.index;
     progress.advance();
   });
   return result;
@@ -283,11 +286,12 @@ Table DriftResult::summary_table() const {
     const bool d = c.diverged;
     std::string status = d ? "diverged at t = " + number(c.diverged_at) : "ok";
     if (!c.reference_failure.empty()) status += "; reference failed: " + c.reference_failure;
-    t.rows.push_back({c.problem, c.integrator, c.dt, c.t_end, c.budget ? "budget |E+W-E0|/Es" : "|E-E0|/Es",
-                      d ? Cell{} : Cell{c.max_energy_error}, d ? Cell{} : Cell{c.final_energy_error},
-                      to_string(c.fit.kind), d ? Cell{} : Cell{c.fit.exponent}, d ? Cell{} : Cell{c.fit.rate},
-                      d ? Cell{} : Cell{c.max_position_error}, d ? Cell{} : Cell{c.max_momentum_drift},
-                      d ? Cell{} : Cell{c.max_angular_momentum_drift}, status, c.wall_seconds});
+    add_row(t, c.case_index,
+            {c.problem, c.integrator, c.dt, c.t_end, c.budget ? "budget |E+W-E0|/Es" : "|E-E0|/Es",
+             d ? Cell{} : Cell{c.max_energy_error}, d ? Cell{} : Cell{c.final_energy_error}, to_string(c.fit.kind),
+             d ? Cell{} : Cell{c.fit.exponent}, d ? Cell{} : Cell{c.fit.rate}, d ? Cell{} : Cell{c.max_position_error},
+             d ? Cell{} : Cell{c.max_momentum_drift}, d ? Cell{} : Cell{c.max_angular_momentum_drift}, status,
+             c.wall_seconds});
   }
   t.notes.push_back(
       "class: bounded (envelope exponent < 0.3), secular (power law t^p, p = growth_exponent), "
@@ -305,7 +309,7 @@ Table DriftResult::series_table() const {
   t.columns = {"problem", "integrator", "dt", "t", "rel_energy_error", "position_error"};
   for (const auto& c : cases) {
     for (const auto& s : c.samples)
-      t.rows.push_back({c.problem, c.integrator, c.dt, s.t, s.energy_error, s.position_error});
+      add_row(t, c.case_index, {c.problem, c.integrator, c.dt, s.t, s.energy_error, s.position_error});
   }
   return t;
 }

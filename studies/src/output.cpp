@@ -42,7 +42,8 @@ void write_atomically(const fs::path& path, const std::string& content) {
 
 nlohmann::json to_json(const Table& t, const nlohmann::json& manifest) {
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& row : t.rows) {
+  for (std::size_t n = 0; n < t.rows.size(); ++n) {
+    const auto& row = t.rows[n];
     nlohmann::json r = nlohmann::json::object();
     for (std::size_t c = 0; c < row.size(); ++c) {
       r[t.columns[c]] = std::visit(
@@ -59,12 +60,15 @@ nlohmann::json to_json(const Table& t, const nlohmann::json& manifest) {
           },
           row[c]);
     }
+    if (!t.case_index.empty()) r["case"] = t.case_index[n];
     rows.push_back(std::move(r));
   }
+  std::vector<std::string> columns = t.columns;
+  if (!t.case_index.empty()) columns.push_back("case");
   return {{"schema_version", kSchemaVersion},
           {"table", t.name},
           {"title", t.title},
-          {"columns", t.columns},
+          {"columns", columns},
           {"rows", rows},
           {"notes", t.notes},
           {"manifest", manifest}};

@@ -126,6 +126,7 @@ StabilityResult run_stability(const std::vector<Problem>& problems, const std::v
   Progress progress("stability", jobs.size(), control.progress);
   parallel_for(jobs.size(), control.jobs, [&](std::size_t n) {
     result.cases[n] = run_case(problems[jobs[n].first], integrators[jobs[n].second], settings);
+    result.cases[n].case_index = static_cast<std::int64_t>(jobs[n].first * integrators.size() + jobs[n].second);
     progress.advance();
   });
   return result;
@@ -148,7 +149,7 @@ Table StabilityResult::table() const {
                                                                : Cell{});
     row.emplace_back(c.theory_note);
     row.emplace_back(static_cast<std::int64_t>(c.runs));
-    t.rows.push_back(std::move(row));
+    add_row(t, c.case_index, std::move(row));
   }
   t.notes.push_back(
       "Stable: over the span the state stays finite and within 10 of its initial scale; bisection to "

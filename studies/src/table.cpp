@@ -56,6 +56,11 @@ std::string md_field(const std::string& s) {
 
 }  // namespace
 
+void add_row(Table& t, std::int64_t case_index, std::vector<Cell> row) {
+  t.rows.push_back(std::move(row));
+  t.case_index.push_back(case_index);
+}
+
 std::string to_csv(const Table& t) {
   std::string out;
   // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "," + std::string.
@@ -63,11 +68,18 @@ std::string to_csv(const Table& t) {
     if (c) out += ',';
     out += csv_field(t.columns[c]);
   }
+  const bool cases = !t.case_index.empty();
+  if (cases) out += ",case";
   out += '\n';
-  for (const auto& row : t.rows) {
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const auto& row = t.rows[r];
     for (std::size_t c = 0; c < row.size(); ++c) {
       if (c) out += ',';
       out += csv_field(text(row[c], true, ""));
+    }
+    if (cases) {
+      out += ',';
+      out += std::to_string(t.case_index[r]);
     }
     out += '\n';
   }

@@ -18,21 +18,23 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
                "force_evaluations", "error_position", "wall_seconds", "status"};
   for (const auto& c : convergence.cases) {
     for (const auto& pt : c.points) {
-      t.rows.push_back({c.problem,
-                        c.integrator,
-                        "integrator",
-                        pt.dt,
-                        {},
-                        static_cast<std::int64_t>(pt.force_evaluations),
-                        pt.diverged ? Cell{} : Cell{pt.error_position},
-                        pt.wall_seconds,
-                        pt.diverged ? "diverged" : "ok"});
+      add_row(t, c.case_index,
+              {c.problem,
+               c.integrator,
+               "integrator",
+               pt.dt,
+               {},
+               static_cast<std::int64_t>(pt.force_evaluations),
+               pt.diverged ? Cell{} : Cell{pt.error_position},
+               pt.wall_seconds,
+               pt.diverged ? "diverged" : "ok"});
     }
   }
   struct Job {
     std::size_t problem;
     std::string reference;
     Real tolerance;
+    std::int64_t index;
   };
   std::vector<Job> jobs;
   std::size_t index = 0;
@@ -47,7 +49,10 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
     if (!swept(problems[i].name)) continue;
     for (const auto& r : settings.references) {
       for (Real tol : settings.tolerances) {
-        if (in_shard(control, index++)) jobs.push_back({i, r, tol});
+        // Numbered after the convergence cases, whose rows come first.
+        if (in_shard(control, index))
+          jobs.push_back({i, r, tol, convergence.total_cases + static_cast<std::int64_t>(index)});
+        ++index;
       }
     }
   }
@@ -81,7 +86,7 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
     progress.advance();
   });
   for (std::size_t n = 0; n < rows.size(); ++n) {
-    t.rows.push_back(std::move(rows[n]));
+    add_row(t, jobs[n].index, std::move(rows[n]));
     if (failed[n]) result.complete = false;
   }
   t.notes.push_back(

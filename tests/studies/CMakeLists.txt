@@ -39,3 +39,13 @@ set(ODEVAL_TEST_RESULTS ${CMAKE_BINARY_DIR}/test-results CACHE INTERNAL "")
 add_test(NAME study.small COMMAND $<TARGET_FILE:odeval> study -p spring -p spring-damped-under -p kepler-eccentric
          -p cloth --size 6 --no-report -q --out ${ODEVAL_TEST_RESULTS})
 set_tests_properties(study.small PROPERTIES LABELS study FIXTURES_SETUP study_results TIMEOUT 600)
+
+# The study's JSON validates against the committed schema.
+if(ODEVAL_PYTHON)
+  add_test(NAME study.schema
+           COMMAND ${ODEVAL_PYTHON} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_schema.py)
+  set_tests_properties(study.schema PROPERTIES
+    LABELS study FIXTURES_REQUIRED study_results TIMEOUT 300
+    ENVIRONMENT "ODEVAL_RESULTS_DIR=${ODEVAL_TEST_RESULTS};PYTHONDONTWRITEBYTECODE=1")
+endif()
+

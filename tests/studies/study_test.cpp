@@ -4,11 +4,14 @@
 #include <odeval/problems/catalog.hpp>
 #include <odeval/studies/convergence.hpp>
 #include <odeval/studies/drift.hpp>
+#include <odeval/studies/merge.hpp>
+#include <odeval/studies/output.hpp>
 #include <odeval/studies/stability.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 namespace odeval {
@@ -79,6 +82,42 @@ TEST(Convergence, ShardsPartitionTheCasesOfTheFullRun) {
     one.cases = {c};
     EXPECT_EQ(merged.at(c.problem + "/" + c.integrator), without_wall_time(one.points_table()));
   }
+}
+
+TEST(Merge, ShardOutputsMergeIntoTheUnshardedTables) {
+  namespace fs = std::filesystem;
+  const std::vector<Problem> problems = {make_problem("spring"), make_problem("free-fall")};
+  const auto integrators = all_builtin_integrators();
+  const ConvergenceResult full = run_convergence(problems, integrators, {}, RunControl{2});
+  const DriftResult full_drift = run_drift(problems, integrators, {}, RunControl{2});
+  const fs::path root = fs::temp_directory_path() / "odeval-merge-test";
+  fs::remove_all(root);
+  std::vector<fs::path> dirs;
+  for (unsigned k = 0; k < 3; ++k) {
+    const RunControl rc{1, false, k, 3};
+    const ConvergenceResult part = run_convergence(problems, integrators, {}, rc);
+    const DriftResult drift = run_drift(problems, integrators, {}, rc);
+    dirs.push_back(root / ("shard" + std::to_string(k)));
+    prepare_output_dir(dirs.back());
+    write_table(dirs.back(), part.points_table(), {});
+    write_table(dirs.back(), part.fits_table(), {});
+    write_table(dirs.back(), drift.summary_table(), {});
+  }
+  const MergedResults merged = merge_results(dirs);
+  ASSERT_EQ(merged.tables.size(), 3u);
+  std::map<std::string, std::string> by_name;
+  for (const auto& t : merged.tables) by_name[t.name] = t.name == "convergence_fits" ? to_csv(t) : without_wall_time(t);
+  EXPECT_EQ(by_name.at("convergence"), without_wall_time(full.points_table()));
+  EXPECT_EQ(by_name.at("drift"), without_wall_time(full_drift.summary_table()));
+  EXPECT_EQ(by_name.at("convergence_fits"), to_csv(full.fits_table()));
+  // The same shard twice is refused, naming the case and both files.
+  try {
+    (void)merge_results({dirs[0], dirs[0]});
+    FAIL() << "overlapping shards were merged";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("overlapping shards"), std::string::npos) << e.what();
+  }
+  fs::remove_all(root);
 }
 
 TEST(Convergence, ADivergedRunIsARowThatSaysWhereAndIsLeftOutOfTheFit) {

@@ -36,6 +36,7 @@ struct ConvergencePoint {
 };
 
 struct ConvergenceCase {
+  std::int64_t case_index = 0;  // problem * integrators + integrator, in the unsharded run
   std::string problem;
   std::string integrator;
   int expected_order = 0;  // the theory of the scheme as implemented on this problem
@@ -52,6 +53,7 @@ struct ConvergenceCase {
 struct ConvergenceResult {
   std::vector<ConvergenceCase> cases;
   std::vector<ProblemReference> references;  // one per problem, in problem order
+  std::int64_t total_cases = 0;              // in the unsharded run
   [[nodiscard]] Table points_table() const;
   [[nodiscard]] Table fits_table() const;
   [[nodiscard]] bool complete() const;  // no reference failed

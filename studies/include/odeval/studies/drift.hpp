@@ -48,6 +48,7 @@ struct EnvelopeFit {
 [[nodiscard]] EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real>& error);
 
 struct DriftCase {
+  std::int64_t case_index = 0;  // in the unsharded run
   std::string problem;
   std::string integrator;
   Real dt = 0;

@@ -28,6 +28,7 @@ struct StabilitySettings {
 [[nodiscard]] std::optional<Real> oscillator_stability_limit(const std::string& integrator);
 
 struct StabilityCase {
+  std::int64_t case_index = 0;  // problem * integrators + integrator, in the unsharded run
   std::string problem;
   std::string integrator;
   Real span = 0;

@@ -22,7 +22,15 @@ struct Table {
   std::vector<std::string> columns;
   std::vector<std::vector<Cell>> rows;
   std::vector<std::string> notes;  // printed under the Markdown table
+  // For the tables of sharded studies: the index of the case each row belongs
+  // to in the unsharded run (written as a last column "case" in CSV and
+  // JSON), so that `odeval merge` can restore the unsharded order. Empty for
+  // tables that every shard writes whole.
+  std::vector<std::int64_t> case_index;
 };
+
+// Appends a row of case `case_index`.
+void add_row(Table& t, std::int64_t case_index, std::vector<Cell> row);
 
 [[nodiscard]] std::string to_csv(const Table& t);
 [[nodiscard]] std::string to_markdown(const Table& t);

@@ -1,0 +1,49 @@
+"""Every JSON table the C++ study wrote (ODEVAL_RESULTS_DIR) validates against
+the committed schema, and the schema rejects what it must."""
+import copy
+import json
+import os
+import pathlib
+
+import jsonschema
+import pytest
+
+SCHEMA = json.loads((pathlib.Path(__file__).parents[2] / "studies" / "schema" / "table.schema.json").read_text())
+RESULTS = os.environ.get("ODEVAL_RESULTS_DIR")
+
+
+def tables():
+    if not RESULTS:
+        pytest.skip("ODEVAL_RESULTS_DIR is not set (ctest sets it to the study fixture's folder)")
+    files = sorted(pathlib.Path(RESULTS).glob("*.json"))
+    assert files, f"no JSON tables in {RESULTS}"
+    return files
+
+
+def test_the_schema_itself_is_valid():
+    jsonschema.Draft202012Validator.check_schema(SCHEMA)
+
+
+def test_every_table_validates():
+    names = set()
+    for path in tables():
+        doc = json.loads(path.read_text())
+        jsonschema.validate(doc, SCHEMA, cls=jsonschema.Draft202012Validator)
+        names.add(doc["table"])
+    assert {"convergence", "convergence_fits", "drift"} <= names
+
+
+def test_the_schema_rejects_a_bad_drift_class_and_a_missing_error():
+    drift = next(p for p in tables() if p.name == "drift.json")
+    doc = json.loads(drift.read_text())
+    bad = copy.deepcopy(doc)
+    bad["rows"][0]["class"] = "wobbly"
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(bad, SCHEMA, cls=jsonschema.Draft202012Validator)
+    conv = json.loads(next(p for p in tables() if p.name == "convergence.json").read_text())
+    del conv["rows"][0]["error_position"]
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(conv, SCHEMA, cls=jsonschema.Draft202012Validator)
+    wrong_version = dict(doc, schema_version=2)
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(wrong_version, SCHEMA, cls=jsonschema.Draft202012Validator)
