@@ -35,7 +35,9 @@ int run(const Args& a, const std::string& command_line) {
   prepare_output_dir(a.control.out);
   const ConvergenceResult r = run_convergence(problems, integrators, s, rc);
   const Table points = r.points_table(), fits = r.fits_table();
-  publish(a.control, {&points, &fits}, fits, make_manifest(problems, integrators, command_line));
+  nlohmann::json manifest = make_manifest(problems, integrators, command_line);
+  manifest["references_used"] = describe_references(r.references, problems);
+  publish(a.control, {&points, &fits}, fits, manifest);
   return r.complete() ? 0 : kExitIncomplete;
 }
 

@@ -58,6 +58,7 @@ int run(const Args& a, const std::string& command_line) {
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest["wall_seconds"] = wall;
+  manifest["references_used"] = describe_references(conv.references, problems);
   const Table points = conv.points_table(), fits = conv.fits_table(), dsum = drift.summary_table(),
               dser = drift.series_table(), st = stab.table();
   publish(a.control, {&points, &fits, &dsum, &dser, &st, &wp.table, &traj}, fits, manifest);

@@ -21,7 +21,9 @@ int run(const Args& a, const std::string& command_line) {
   prepare_output_dir(a.control.out);
   const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);
   const WorkPrecisionResult r = run_workprecision(problems, conv, {}, rc);
-  publish(a.control, {&r.table}, r.table, make_manifest(problems, integrators, command_line));
+  nlohmann::json manifest = make_manifest(problems, integrators, command_line);
+  manifest["references_used"] = describe_references(conv.references, problems);
+  publish(a.control, {&r.table}, r.table, manifest);
   return r.complete && conv.complete() ? 0 : kExitIncomplete;
 }
 

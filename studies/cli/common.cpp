@@ -82,7 +82,12 @@ StudyInputs load_study_inputs(const Selection& selection, const Control& control
 }
 
 void publish(const Control& control, const std::vector<const Table*>& tables, const Table& shown,
-             const nlohmann::json& manifest) {
+             const nlohmann::json& manifest_in) {
+  nlohmann::json manifest = manifest_in;
+  if (!manifest.contains("wall_seconds")) {
+    manifest["wall_seconds"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - control.started).count();
+  }
   for (const Table* t : tables) write_table(control.out, *t, manifest);
   if (control.format == "csv") {
     std::cout << to_csv(shown);

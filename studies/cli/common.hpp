@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <functional>
 #include <stdexcept>
 
@@ -44,6 +45,8 @@ struct Control {
   std::string shard;  // "K/N"
   std::string out = "results";
   std::string format;  // print one table to stdout: csv, md, json
+  // When the command started (the subcommands are registered as main starts).
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   void add_options(CLI::App& app);
   [[nodiscard]] RunControl run_control() const;  // throws UsageError on a bad --shard
 };
@@ -85,7 +88,8 @@ void add_merge(CLI::App& app, Invocation& inv);
 bool build_report(const std::string& dir);
 
 // Writes the tables to the output folder and prints `shown` to stdout in the
-// requested format (Markdown by default).
+// requested format (Markdown by default). The manifest gains the wall time
+// since the command started, unless it has one.
 void publish(const Control& control, const std::vector<const Table*>& tables, const Table& shown,
              const nlohmann::json& manifest);
 

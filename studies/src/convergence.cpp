@@ -257,12 +257,14 @@ Table ConvergenceResult::fits_table() const {
                  number(smallest);
     }
     std::string verdict;
-    bool all_at_floor = !c.points.empty();
-    for (const auto& pt : c.points) all_at_floor = all_at_floor && !pt.diverged && pt.error_position < rule_floor(c);
-    if (!f.ok && all_at_floor && c.reference_resolution <= 1e-13) {
+    std::size_t at_floor = 0;
+    for (const auto& pt : c.points) at_floor += !pt.diverged && pt.error_position < rule_floor(c);
+    const bool exact_reference = c.reference_resolution <= 1e-13;
+    if (!f.ok && at_floor == c.points.size() && exact_reference) {
       verdict = "exact to roundoff at every dt";
-    } else if (!f.ok && all_at_floor) {
-      verdict = "below what the reference resolves";
+    } else if (!f.ok && at_floor > 0 && !exact_reference) {
+      verdict = "below what the reference resolves at " + std::to_string(at_floor) + " of " +
+                std::to_string(c.points.size()) + " dt";
     } else if (!f.ok) {
       verdict = "no asymptotic range";
     } else if (std::abs(f.order - c.expected_order) <= 0.3) {

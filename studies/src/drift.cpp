@@ -19,6 +19,10 @@ namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
 constexpr Real kBlowUp = 1e3;  // excursion beyond 1000 scales: blown up
+// An energy error of half the energy scale means the motion is no longer the
+// problem's (explicit Euler's Kepler orbit has spiralled out towards E = 0,
+// where |E - E0| / |E0| saturates at 1 and would pass for "bounded").
+constexpr Real kEnergyBlowUp = 0.5;
 
 std::string number(Real x) {
   std::ostringstream out;
@@ -171,7 +175,7 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
         if (p.conserves_angular_momentum) {
           c.max_angular_momentum_drift = std::max(c.max_angular_momentum_drift, angular_momentum_drift(p, st));
         }
-        if (!std::isfinite(smp.energy_error) || excursion(p, st) > kBlowUp) {
+        if (!std::isfinite(smp.energy_error) || smp.energy_error > kEnergyBlowUp || excursion(p, st) > kBlowUp) {
           blown = true;
           return false;
         }
@@ -182,7 +186,9 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
     c.diverged = true;
     c.diverged_at = out.time;
     c.fit.kind = DriftClass::diverged;
-    if (!c.samples.empty() && !std::isfinite(c.samples.back().energy_error)) c.samples.pop_back();
+    // The series stops at the last sample still in range: no infinities, no
+    // saturated tail on the plots.
+    if (!c.samples.empty() && !(c.samples.back().energy_error <= kEnergyBlowUp)) c.samples.pop_back();
   }
   for (const auto& smp : c.samples) {
     c.max_energy_error = std::max(c.max_energy_error, smp.energy_error);
@@ -191,13 +197,15 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
   if (!c.samples.empty()) c.final_energy_error = c.samples.back().energy_error;
   if (!ref || !ref->ok()) c.max_position_error = kNaN;
   if (ref && !ref->ok()) c.reference_failure = ref->failure;
+  std::vector<Real> t, e;
+  for (const auto& smp : c.samples) {
+    t.push_back(smp.t - p.t0);
+    e.push_back(smp.energy_error);
+  }
   if (!c.diverged) {
-    std::vector<Real> t, e;
-    for (const auto& smp : c.samples) {
-      t.push_back(smp.t - p.t0);
-      e.push_back(smp.energy_error);
-    }
     c.fit = classify_envelope(t, e);
+  } else if (t.size() >= 16) {
+    c.growth_before_divergence = classify_envelope(t, e);
   }
   return c;
 }
@@ -285,6 +293,11 @@ Table DriftResult::summary_table() const {
   for (const auto& c : cases) {
     const bool d = c.diverged;
     std::string status = d ? "diverged at t = " + number(c.diverged_at) : "ok";
+    if (const auto& g = c.growth_before_divergence) {
+      status += std::string("; before it: ") + to_string(g->kind);
+      if (g->kind == DriftClass::secular) status += " (t^" + number(g->exponent) + ")";
+      if (g->kind == DriftClass::exponential) status += " (rate " + number(g->rate) + ")";
+    }
     if (!c.reference_failure.empty()) status += "; reference failed: " + c.reference_failure;
     add_row(t, c.case_index,
             {c.problem, c.integrator, c.dt, c.t_end, c.budget ? "budget |E+W-E0|/Es" : "|E-E0|/Es",

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 namespace odeval {
 
 std::string git_revision() { return ODEVAL_GIT_REVISION; }
@@ -42,6 +44,21 @@ nlohmann::json describe(const Problem& p) {
 }
 
 }  // namespace
+
+nlohmann::json describe_references(const std::vector<ProblemReference>& references,
+                                   const std::vector<Problem>& problems) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < references.size() && i < problems.size(); ++i) {
+    const ProblemReference& r = references[i];
+    out.push_back({{"problem", problems[i].name},
+                   {"reference", r.name},
+                   {"settings", r.settings},
+                   {"second_reference", r.second_name},
+                   {"agreement", std::isfinite(r.agreement) ? nlohmann::json(r.agreement) : nlohmann::json()},
+                   {"failure", r.failure}});
+  }
+  return out;
+}
 
 nlohmann::json make_manifest(const std::vector<Problem>& problems, const std::vector<IntegratorChoice>& integrators,
                              const std::string& command_line) {

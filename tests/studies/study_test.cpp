@@ -35,11 +35,7 @@ class OrdersOn : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(OrdersOn, FittedOrdersMatchTheoryWithinATenth) {
   const std::vector<Problem> problems = {make_problem(GetParam())};
-  // On the eccentric orbit explicit Euler needs dt far below the default
-  // ladder's finest to reach its asymptotic range: extend the ladder.
-  ConvergenceSettings s;
-  if (GetParam() == "kepler-eccentric") s.levels = 13;
-  const ConvergenceResult r = run_convergence(problems, all_builtin_integrators(), s, RunControl{2});
+  const ConvergenceResult r = run_convergence(problems, all_builtin_integrators(), {}, RunControl{2});
   ASSERT_TRUE(r.complete());
   for (const auto& c : r.cases) {
     ASSERT_TRUE(c.fit_position.ok) << c.integrator << ": " << c.fit_position.why;
@@ -187,6 +183,33 @@ TEST(Drift, SymplecticIsBoundedAndExplicitEulerGrowsOnTheSpring) {
   EXPECT_EQ(r.cases[0].fit.kind, DriftClass::bounded);
   EXPECT_EQ(r.cases[1].fit.kind, DriftClass::bounded);
   EXPECT_NE(r.cases[2].fit.kind, DriftClass::bounded);
+}
+
+TEST(Drift, ExplicitEulerOnTheSpringIsSecularWhileHW2TIsSmall) {
+  // Its energy is E0 (1 + h^2 w^2)^n ~ E0 e^{h w^2 t}: with x = h w^2 t <= 0.4
+  // over the span, e^x - 1 has log-log slope x e^x / (e^x - 1) in [1, 1.21].
+  DriftSettings s;
+  const Problem p = make_problem("spring");
+  const Real w = *p.max_frequency;
+  s.dts = {0.0002 / w};
+  const auto r = run_drift({p}, {builtin_integrator("explicit-euler")}, s, RunControl{1});
+  ASSERT_EQ(r.cases.size(), 1u);
+  ASSERT_LE(s.dts[0] * w * w * (r.cases[0].t_end - p.t0), 0.4);
+  EXPECT_EQ(r.cases[0].fit.kind, DriftClass::secular);
+  EXPECT_GE(r.cases[0].fit.exponent, 0.9);
+  EXPECT_LE(r.cases[0].fit.exponent, 1.3);
+}
+
+TEST(Drift, AnEnergyErrorOfHalfTheScaleIsADivergenceNotABound) {
+  // Explicit Euler's Kepler orbit spirals out towards E = 0, where
+  // |E - E0| / |E0| would saturate at 1 and look bounded.
+  const auto r =
+      run_drift({make_problem("kepler-circular")}, {builtin_integrator("explicit-euler")}, {}, RunControl{1});
+  ASSERT_EQ(r.cases.size(), 1u);
+  EXPECT_EQ(r.cases[0].fit.kind, DriftClass::diverged);
+  const Table t = r.summary_table();
+  EXPECT_EQ(std::get<std::string>(t.rows[0][column(t, "status")]).rfind("diverged at t = ", 0), 0u);
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(t.rows[0][column(t, "max_rel_energy_error")]));
 }
 
 TEST(Stability, LargestStableDtMatchesTheOscillatorLimits) {

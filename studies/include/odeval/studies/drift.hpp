@@ -61,6 +61,9 @@ struct DriftCase {
   Real max_momentum_drift = 0;          // NaN where the problem does not conserve it
   Real max_angular_momentum_drift = 0;  // likewise
   EnvelopeFit fit;
+  // For a diverged run with enough samples before it: how the error grew
+  // until then (explicit Euler: secular, t^1, as e^{h w^2 t} - 1 starts).
+  std::optional<EnvelopeFit> growth_before_divergence;
   bool diverged = false;
   Real diverged_at = 0;
   std::string reference_failure;

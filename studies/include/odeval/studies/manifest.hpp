@@ -2,6 +2,7 @@
 // The manifest every output carries: what was run, on what, with what.
 
 #include <odeval/problems/problem.hpp>
+#include <odeval/studies/problem_reference.hpp>
 #include <odeval/studies/study_inputs.hpp>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +17,11 @@ namespace odeval {
 [[nodiscard]] nlohmann::json make_manifest(const std::vector<Problem>& problems,
                                            const std::vector<IntegratorChoice>& integrators,
                                            const std::string& command_line);
+
+// The references a study used, per problem, with their settings (method,
+// tolerances) and their agreement with the second reference.
+[[nodiscard]] nlohmann::json describe_references(const std::vector<ProblemReference>& references,
+                                                 const std::vector<Problem>& problems);
 
 [[nodiscard]] std::string git_revision();
 [[nodiscard]] std::string library_versions();

@@ -29,6 +29,11 @@ Problem figure_eight(const ProblemOptions& /*options*/) {
   p.scales.momentum = 3 * p.scales.velocity;
   p.scales.angular_momentum = p.scales.momentum * p.scales.length;
   p.run = periodic_run(period, 3, Real{0.01} * period);
+  // 12 levels: explicit Euler's error on an orbit stays above 5% of the
+  // length scale down to dt_max / 2^7; four more halvings bring it into its
+  // asymptotic range (the higher-order methods reach the roundoff floor there
+  // and those points are left out of their fits).
+  p.run.levels = 12;
   p.conserves_energy = true;
   p.conserves_momentum = true;
   p.conserves_angular_momentum = true;

@@ -65,6 +65,11 @@ Problem outer_solar_system(const ProblemOptions& /*options*/) {
   // dt_max = 0.137 T / 8 ~ 74 days (h w ~ 0.11 for Jupiter); drift with
   // h w = 0.1 for Jupiter over 300 of its periods.
   p.run = periodic_run(period, 3, Real{0.1} * period / (2 * std::numbers::pi));
+  // 12 levels: explicit Euler's error on an orbit stays above 5% of the
+  // length scale down to dt_max / 2^7; four more halvings bring it into its
+  // asymptotic range (the higher-order methods reach the roundoff floor there
+  // and those points are left out of their fits).
+  p.run.levels = 12;
   p.conserves_energy = true;
   p.conserves_momentum = true;
   p.conserves_angular_momentum = true;

@@ -36,6 +36,11 @@ Problem two_body(Real e) {
   // the eccentric orbit starts its ladder one halving finer.
   const int j = e > 0.3 ? 4 : 3;
   p.run = periodic_run(period, j, Real{0.1} * std::pow(1 - e, Real{1.5}) / std::sqrt(1 + e));
+  // 12 levels: explicit Euler's error on an orbit stays above 5% of the
+  // length scale down to dt_max / 2^7; four more halvings bring it into its
+  // asymptotic range (the higher-order methods reach the roundoff floor there
+  // and those points are left out of their fits).
+  p.run.levels = 12;
   p.conserves_energy = true;
   p.conserves_momentum = true;
   p.conserves_angular_momentum = true;
