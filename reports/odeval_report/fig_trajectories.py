@@ -151,11 +151,28 @@ def trajectory_figure(problem, table, scales, styles, folder):
     return FigureRecord("trajectory", problem, f"{problem}: {what}", caption, png, svg)
 
 
+# The study writes the light problems' paths to "trajectories" and the
+# cloth's few frames (hundreds of particles) to a table of their own.
+TRAJECTORY_TABLES = ("trajectories", "cloth_frames")
+
+
+def table_of(problem, results):
+    for name in TRAJECTORY_TABLES:
+        table = results.get(name)
+        if table is not None and problem in problems_of(table):
+            return table
+    return None
+
+
 def problems(results):
-    table = results.get("trajectories")
-    return problems_of(table) if table is not None else []
+    found = []
+    for name in TRAJECTORY_TABLES:
+        table = results.get(name)
+        if table is not None:
+            found += [p for p in problems_of(table) if p not in found]
+    return found
 
 
 def draw(problem, results, scales, styles, folder):
-    record = trajectory_figure(problem, results.get("trajectories"), scales, styles, folder)
+    record = trajectory_figure(problem, table_of(problem, results), scales, styles, folder)
     return [record] if record else []

@@ -23,6 +23,7 @@ REQUIRED_COLUMNS = {
     "workprecision": ["problem", "method", "kind", "force_evaluations", "error_position", "wall_seconds"],
     "crosscheck": ["problem", "reference", "against", "error_position", "verdict"],
     "trajectories": ["problem", "integrator", "dt", "t"],
+    "cloth_frames": ["problem", "integrator", "dt", "t"],
 }
 
 # The tables a full study writes, in reading order; used to say what is missing.

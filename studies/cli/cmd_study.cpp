@@ -29,7 +29,7 @@ std::vector<Problem> subset(const std::vector<Problem>& all, const std::vector<s
       if (p.name == n) out.push_back(p);
     }
   }
-  return out.empty() ? all : out;
+  return out;
 }
 
 int run(const Args& a, const std::string& command_line) {
@@ -55,13 +55,20 @@ int run(const Args& a, const std::string& command_line) {
 
   const Table traj = trajectories_table(
       subset(problems, {"spring", "kepler-eccentric", "kepler-circular", "figure-eight"}), integrators, 150, rc);
+  // Three frames of the cloth, in a table of its own: its hundreds of
+  // particles would widen every other trajectory's rows.
+  const std::vector<Problem> cloth = subset(problems, {"cloth"});
+  const bool has_cloth = !cloth.empty();
+  const Table frames = has_cloth ? trajectories_table(cloth, integrators, 3, rc, "cloth_frames") : Table{};
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest["wall_seconds"] = wall;
   manifest["references_used"] = describe_references(conv.references, problems);
   const Table points = conv.points_table(), fits = conv.fits_table(), dsum = drift.summary_table(),
               dser = drift.series_table(), st = stab.table();
-  publish(a.control, {&points, &fits, &dsum, &dser, &st, &wp.table, &traj}, fits, manifest);
+  std::vector<const Table*> tables = {&points, &fits, &dsum, &dser, &st, &wp.table, &traj};
+  if (has_cloth) tables.push_back(&frames);
+  publish(a.control, tables, fits, manifest);
   if (a.control.format.empty()) std::cout << to_markdown(dsum) << "\n" << to_markdown(st) << "\n";
   std::cerr << "odeval study: " << conv.cases.size() << " convergence, " << drift.cases.size() << " drift, "
             << stab.cases.size() << " stability cases in " << wall << " s; tables in " << a.control.out << "/\n";

@@ -19,9 +19,9 @@ void append_state(std::vector<Cell>& row, const State& s, Index particles) {
 }  // namespace
 
 Table trajectories_table(const std::vector<Problem>& problems, const std::vector<IntegratorChoice>& integrators,
-                         int samples, const RunControl& control) {
+                         int samples, const RunControl& control, const std::string& name) {
   Table t;
-  t.name = "trajectories";
+  t.name = name;
   t.title = "Sampled trajectories";
   t.columns = {"problem", "integrator", "dt", "t"};
   Index widest = 0;

@@ -15,6 +15,6 @@ namespace odeval {
 // integrators differ visibly).
 [[nodiscard]] Table trajectories_table(const std::vector<Problem>& problems,
                                        const std::vector<IntegratorChoice>& integrators, int samples,
-                                       const RunControl& control);
+                                       const RunControl& control, const std::string& name = "trajectories");
 
 }  // namespace odeval
