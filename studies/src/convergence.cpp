@@ -281,7 +281,7 @@ Table ConvergenceResult::fits_table() const {
       "order: least-squares slope of log error_position against log dt over the asymptotic range. Left out: diverged "
       "runs; points below the roundoff floor (max(1e-11, 100 x the reference's resolution)); points with an error "
       "above 0.05 of the scale; then the coarsest while its local order differs by more than 0.5 from the finest's; "
-      "then at most the 4 finest are fitted.");
+      "then at most the 4 finest are fitted (the others are listed as coarser than the 4 finest).");
   t.notes.push_back(
       "expected_order: the theory of the scheme as implemented (DESIGN.md section 3): with "
       "velocity-dependent forces the explicit kicks of the splitting methods make them first order.");

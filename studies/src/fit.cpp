@@ -35,7 +35,7 @@ OrderFit fit_order(const std::vector<Real>& dts, const std::vector<Real>& errors
                    const OrderFitRule& rule) {
   OrderFit fit;
   fit.used.assign(dts.size(), false);
-  std::vector<std::size_t> kept, diverged, floor, pre;
+  std::vector<std::size_t> kept, diverged, floor, pre, coarse;
   for (std::size_t k = 0; k < dts.size(); ++k) {
     if (!valid[k] || !std::isfinite(errors[k])) {
       diverged.push_back(k);
@@ -58,7 +58,7 @@ OrderFit fit_order(const std::vector<Real>& dts, const std::vector<Real>& errors
     kept.erase(kept.begin());
   }
   while (kept.size() > rule.max_points) {
-    pre.push_back(kept.front());
+    coarse.push_back(kept.front());
     kept.erase(kept.begin());
   }
   std::ostringstream why;
@@ -70,6 +70,8 @@ OrderFit fit_order(const std::vector<Real>& dts, const std::vector<Real>& errors
   note("diverged:", diverged);
   note("at the roundoff floor:", floor);
   note("pre-asymptotic:", pre);
+  const std::string finest = "coarser than the " + std::to_string(rule.max_points) + " finest:";
+  note(finest.c_str(), coarse);
   fit.why = why.str();
   if (kept.size() < 2) {
     fit.order = std::numeric_limits<Real>::quiet_NaN();

@@ -23,7 +23,7 @@ TEST(OrderFit, RecoversAPurePowerLaw) {
   const OrderFit f = fit_order(dts, e, std::vector<bool>(6, true));
   ASSERT_TRUE(f.ok);
   EXPECT_NEAR(f.order, 3.0, 1e-12);
-  EXPECT_EQ(f.why, "pre-asymptotic: 0,1");  // only the 4 finest are fitted
+  EXPECT_EQ(f.why, "coarser than the 4 finest: 0,1");
 }
 
 TEST(OrderFit, LeavesOutTheRoundoffFloorAndSaysSo) {
