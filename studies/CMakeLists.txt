@@ -10,6 +10,12 @@ add_custom_target(odeval_git_revision
   BYPRODUCTS "${ODEVAL_GENERATED_DIR}/odeval_git_revision.hpp"
   COMMENT "Recording the git revision")
 
+# The default gates, compiled in so that `odeval gate` needs no file at run
+# time; editing gates.json re-runs the configure step.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/gates.json" ODEVAL_DEFAULT_GATES_JSON)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gates.json")
+configure_file(src/default_gates.hpp.in "${ODEVAL_GENERATED_DIR}/odeval_default_gates.hpp" @ONLY)
+
 add_library(odeval_studies
   src/metrics.cpp
   src/fit.cpp
@@ -24,12 +30,17 @@ add_library(odeval_studies
   src/workprecision.cpp
   src/trajectories.cpp
   src/merge.cpp
-  src/manifest.cpp)
+  src/manifest.cpp
+  src/gate_file.cpp
+  src/gate_run.cpp)
 add_library(odeval::studies ALIAS odeval_studies)
 add_dependencies(odeval_studies odeval_git_revision)
 target_include_directories(odeval_studies
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${ODEVAL_GENERATED_DIR})
+  PRIVATE ${ODEVAL_GENERATED_DIR}
+          # The scene reader's JSON helpers (json_node.hpp, did_you_mean.hpp),
+          # reused by the gates-file reader.
+          ${CMAKE_CURRENT_SOURCE_DIR}/problems/src)
 find_package(Threads REQUIRED)
 target_link_libraries(odeval_studies PUBLIC odeval::problems odeval::reference nlohmann_json::nlohmann_json
                                             Threads::Threads)

@@ -12,7 +12,8 @@ add_executable(odeval
   cmd_workprecision.cpp
   cmd_study.cpp
   cmd_report.cpp
-  cmd_merge.cpp)
+  cmd_merge.cpp
+  cmd_gate.cpp)
 target_link_libraries(odeval PRIVATE odeval::studies CLI11::CLI11)
 target_compile_definitions(odeval PRIVATE
   ODEVAL_PYTHON="${ODEVAL_PYTHON}"

@@ -65,11 +65,7 @@ int run(const Args& a, const std::string& command_line) {
             {p.name, name, truth_name, {}, {}, b, {}, {}, "FAILED: " + (r.ok() ? truth.failure : r.failure)});
         continue;
       }
-      Real ep = 0, ev = 0;
-      for (std::size_t k = 0; k < times.size(); ++k) {
-        ep = std::max(ep, position_error(r.states[k], truth.states[k], p.scales));
-        ev = std::max(ev, velocity_error(r.states[k], truth.states[k], p.scales));
-      }
+      const auto [ep, ev] = reference_difference(r, truth, p.scales);
       const bool pass = ep <= b && ev <= b;
       all_pass = all_pass && pass;
       t.rows.push_back({p.name, name, truth_name, ep, ev, b, static_cast<std::int64_t>(r.statistics.steps),

@@ -82,6 +82,7 @@ void add_workprecision(CLI::App& app, Invocation& inv);
 void add_study(CLI::App& app, Invocation& inv);
 void add_report(CLI::App& app, Invocation& inv);
 void add_merge(CLI::App& app, Invocation& inv);
+void add_gate(CLI::App& app, Invocation& inv);
 
 // Runs the report script on a results folder; returns false (after saying
 // why on stderr) when no suitable Python was found at configure time.

@@ -3,6 +3,7 @@
 
 #include <odeval/problems/scene.hpp>
 #include <odeval/reference/reference.hpp>
+#include <odeval/studies/gates.hpp>
 
 #include <iostream>
 
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   add_study(app, inv);
   add_report(app, inv);
   add_merge(app, inv);
+  add_gate(app, inv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -45,6 +47,9 @@ int main(int argc, char** argv) {
     std::cerr << "odeval: " << e.what() << "\n";
     return kExitUsage;
   } catch (const odeval::SceneError& e) {
+    std::cerr << "odeval: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const odeval::GateFileError& e) {
     std::cerr << "odeval: " << e.what() << "\n";
     return kExitUsage;
   } catch (const std::invalid_argument& e) {

@@ -1,8 +1,10 @@
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/problem_reference.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace odeval {
 
@@ -76,6 +78,16 @@ ProblemReference solve_problem_reference(const Problem& p, const std::vector<Rea
   }
   if (out.name != "closed-form") out.resolution = out.agreement;
   return out;
+}
+
+ReferenceDifference reference_difference(const ProblemReference& a, const ProblemReference& b, const Scales& scales) {
+  if (a.states.size() != b.states.size()) throw std::invalid_argument("reference_difference: different output times");
+  ReferenceDifference d;
+  for (std::size_t k = 0; k < a.states.size(); ++k) {
+    d.position = std::max(d.position, position_error(a.states[k], b.states[k], scales));
+    d.velocity = std::max(d.velocity, velocity_error(a.states[k], b.states[k], scales));
+  }
+  return d;
 }
 
 }  // namespace odeval

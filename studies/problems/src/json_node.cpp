@@ -6,6 +6,7 @@
 #include "number_text.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace odeval::detail {
@@ -36,9 +37,49 @@ std::string pointer_append(const std::string& pointer, std::string_view key) {
   return out;
 }
 
-void Node::fail(const std::string& what) const {
-  throw SceneError(std::string(source_) + ": " + where() + ": " + what);
+std::string text_position(std::string_view text, std::string_view source, std::size_t offset) {
+  std::size_t line = 1;
+  std::size_t column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    column = text[i] == '\n' ? 1 : column + 1;
+    line += text[i] == '\n' ? 1 : 0;
+  }
+  return std::string(source) + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
+
+nlohmann::json parse_json(std::string_view text, std::string_view source, RaiseError raise) {
+  try {
+    return nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::parse_error& e) {
+    // nlohmann reports the byte after the offending token; keep its
+    // explanation of what it found and what it expected.
+    std::string why = e.what();
+    const std::size_t cut = why.find(": ", why.find("parse error"));
+    if (cut != std::string::npos) why = why.substr(cut + 2);
+    raise(text_position(text, source, e.byte == 0 ? 0 : e.byte - 1) + ": malformed JSON: " + why);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond the range of a double (1e999): nlohmann names the
+    // literal but not its place, so find it in the text.
+    std::string why = e.what();
+    const std::size_t open = why.find('\'');
+    const std::size_t close = why.rfind('\'');
+    const std::string literal = open < close ? why.substr(open + 1, close - open - 1) : std::string();
+    const std::size_t at = literal.empty() ? std::string_view::npos : text.find(literal);
+    raise((at == std::string_view::npos ? std::string(source) : text_position(text, source, at)) +
+          ": number out of range: expected a finite number (a double), found " + (literal.empty() ? why : literal));
+  }
+  throw std::logic_error("input error not raised");  // unreachable: raise throws
+}
+
+void raise_scene_error(const std::string& message) { throw SceneError(message); }
+
+void Node::raise(const std::string& message) const {
+  raise_(message);
+  // A raise function that returns is a bug in the reader that passed it.
+  throw std::logic_error("input error not raised: " + message);
+}
+
+void Node::fail(const std::string& what) const { raise(std::string(source_) + ": " + where() + ": " + what); }
 
 void Node::fail_expected(const std::string& expected) const { fail("expected " + expected + ", found " + describe()); }
 
@@ -59,9 +100,8 @@ void Node::expect_object(std::initializer_list<std::string_view> allowed) const 
     bool known = false;
     for (std::string_view k : keys) known = known || k == item.key();
     if (!known) {
-      throw SceneError(std::string(source_) + ": " + pointer_append(pointer_, item.key()) + ": unknown key '" +
-                       item.key() + "'" + did_you_mean(item.key(), keys) + " (expected one of: " + join_names(keys) +
-                       ")");
+      raise(std::string(source_) + ": " + pointer_append(pointer_, item.key()) + ": unknown key '" + item.key() + "'" +
+            did_you_mean(item.key(), keys) + " (expected one of: " + join_names(keys) + ")");
     }
   }
 }
@@ -71,13 +111,13 @@ bool Node::has(std::string_view key) const { return value_->contains(key); }
 Node Node::at(std::string_view key) const {
   const auto it = value_->find(key);
   if (it == value_->end()) fail("missing required key '" + std::string(key) + "'");
-  return {*it, source_, pointer_append(pointer_, key)};
+  return {*it, source_, pointer_append(pointer_, key), raise_};
 }
 
 std::optional<Node> Node::find(std::string_view key) const {
   const auto it = value_->find(key);
   if (it == value_->end()) return std::nullopt;
-  return Node(*it, source_, pointer_append(pointer_, key));
+  return Node(*it, source_, pointer_append(pointer_, key), raise_);
 }
 
 void Node::expect_array() const {
@@ -89,7 +129,9 @@ std::size_t Node::size() const {
   return value_->size();
 }
 
-Node Node::operator[](std::size_t i) const { return {(*value_)[i], source_, pointer_ + "/" + std::to_string(i)}; }
+Node Node::operator[](std::size_t i) const {
+  return {(*value_)[i], source_, pointer_ + "/" + std::to_string(i), raise_};
+}
 
 Real Node::finite() const {
   if (!value_->is_number()) fail_expected("a number");

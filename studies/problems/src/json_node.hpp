@@ -1,7 +1,8 @@
 #pragma once
 // A JSON value together with where it sits (a JSON pointer) and in which
-// file, so that every check on a scene can say where it failed, what it found
-// and what it expected. Scene-reader internal.
+// file, so that every check on an input file can say where it failed, what it
+// found and what it expected. Used by the scene reader and, through a private
+// include path, by the gates-file reader; each passes the exception it throws.
 
 #include <odeval/core/real.hpp>
 
@@ -14,10 +15,15 @@
 
 namespace odeval::detail {
 
+// Throws the reader's own exception type with the full message.
+using RaiseError = void (*)(const std::string& message);
+[[noreturn]] void raise_scene_error(const std::string& message);
+
 class Node {
  public:
-  Node(const nlohmann::json& value, std::string_view source, std::string pointer = "")
-      : value_(&value), source_(source), pointer_(std::move(pointer)) {}
+  Node(const nlohmann::json& value, std::string_view source, std::string pointer = "",
+       RaiseError raise = raise_scene_error)
+      : value_(&value), source_(source), pointer_(std::move(pointer)), raise_(raise) {}
 
   [[nodiscard]] const nlohmann::json& value() const { return *value_; }
   [[nodiscard]] std::string_view source() const { return source_; }
@@ -26,7 +32,7 @@ class Node {
   // The pointer as shown in messages ("/" for the root).
   [[nodiscard]] std::string where() const { return pointer_.empty() ? "/" : pointer_; }
 
-  // Throws SceneError: "<source>: <pointer>: <what>".
+  // Throws through `raise`: "<source>: <pointer>: <what>".
   [[noreturn]] void fail(const std::string& what) const;
   // "expected <expected>, found <what this value is>".
   [[noreturn]] void fail_expected(const std::string& expected) const;
@@ -61,7 +67,17 @@ class Node {
   const nlohmann::json* value_;
   std::string_view source_;
   std::string pointer_;
+  RaiseError raise_;
+  [[noreturn]] void raise(const std::string& message) const;
 };
+
+// "<source>:<line>:<column>" of a byte offset into the text.
+[[nodiscard]] std::string text_position(std::string_view text, std::string_view source, std::size_t offset);
+
+// Parses a JSON document; malformed JSON and numbers beyond a double are
+// raised with the line and column.
+[[nodiscard]] nlohmann::json parse_json(std::string_view text, std::string_view source,
+                                        RaiseError raise = raise_scene_error);
 
 // Appends a key to a JSON pointer, escaping '~' and '/' (RFC 6901).
 [[nodiscard]] std::string pointer_append(const std::string& pointer, std::string_view key);

@@ -15,43 +15,9 @@ namespace odeval {
 namespace {
 
 using detail::Node;
+using detail::parse_json;
 using detail::SceneParticles;
 using nlohmann::json;
-
-// "<source>:<line>:<column>" of a byte offset into the text.
-std::string text_position(std::string_view text, std::string_view source, std::size_t offset) {
-  std::size_t line = 1;
-  std::size_t column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    column = text[i] == '\n' ? 1 : column + 1;
-    line += text[i] == '\n' ? 1 : 0;
-  }
-  return std::string(source) + ":" + std::to_string(line) + ":" + std::to_string(column);
-}
-
-json parse_json(std::string_view text, std::string_view source) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // nlohmann reports the byte after the offending token; keep its
-    // explanation of what it found and what it expected.
-    std::string why = e.what();
-    const std::size_t cut = why.find(": ", why.find("parse error"));
-    if (cut != std::string::npos) why = why.substr(cut + 2);
-    throw SceneError(text_position(text, source, e.byte == 0 ? 0 : e.byte - 1) + ": malformed JSON: " + why);
-  } catch (const json::out_of_range& e) {
-    // A number beyond the range of a double (1e999): nlohmann names the
-    // literal but not its place, so find it in the text.
-    std::string why = e.what();
-    const std::size_t open = why.find('\'');
-    const std::size_t close = why.rfind('\'');
-    const std::string literal = open < close ? why.substr(open + 1, close - open - 1) : std::string();
-    const std::size_t at = literal.empty() ? std::string_view::npos : text.find(literal);
-    throw SceneError((at == std::string_view::npos ? std::string(source) : text_position(text, source, at)) +
-                     ": number out of range: expected a finite number (a double), found " +
-                     (literal.empty() ? why : literal));
-  }
-}
 
 RunSettings read_run(const Node& node) {
   node.expect_object({"t_end", "output_interval", "dt_max", "levels", "drift_t_end", "drift_dt"});

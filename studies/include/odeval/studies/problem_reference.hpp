@@ -44,6 +44,16 @@ struct ProblemReference {
 [[nodiscard]] ProblemReference solve_problem_reference(const Problem& p, const std::vector<Real>& times,
                                                        const std::string& name, bool cross_check, long max_steps = 0);
 
+// How far apart two solutions of one problem at the same times are: the
+// maximum over the times of the scaled position and velocity errors of `a`
+// against `b` (DESIGN.md section 5).
+struct ReferenceDifference {
+  Real position = 0;
+  Real velocity = 0;
+};
+[[nodiscard]] ReferenceDifference reference_difference(const ProblemReference& a, const ProblemReference& b,
+                                                       const Scales& scales);
+
 // Output times t0 + k * interval for k = 1 .. floor((t_end - t0) / interval).
 [[nodiscard]] std::vector<Real> output_times(Real t0, Real t_end, Real interval);
 

@@ -1,0 +1,105 @@
+// odeval gate: run the accuracy gates of a gates file (default: the built-in
+// studies/gates.json) and say which pass.
+#include "common.hpp"
+
+#include <odeval/studies/gate_run.hpp>
+#include <odeval/studies/parallel.hpp>
+
+#include <iostream>
+
+namespace odeval::cli {
+
+namespace {
+
+struct Args {
+  std::string gates;  // empty: the built-in default gates
+  std::string junit;
+  std::vector<std::string> only;
+  bool list = false;
+  unsigned jobs = 0;
+  std::string format;
+};
+
+GateFile selected(GateFile file, const std::vector<std::string>& only) {
+  if (only.empty()) return file;
+  std::vector<Gate> kept;
+  for (auto& g : file.gates) {
+    for (const auto& part : only) {
+      if (g.name.find(part) != std::string::npos) {
+        kept.push_back(std::move(g));
+        break;
+      }
+    }
+  }
+  if (kept.empty()) throw UsageError("--only: no gate name in " + file.source + " contains the given text");
+  file.gates = std::move(kept);
+  return file;
+}
+
+void print(const Table& t, const std::string& format) {
+  if (format == "csv") {
+    std::cout << to_csv(t);
+  } else if (format == "json") {
+    std::cout << to_json(t, nlohmann::json::object()).dump(2) << "\n";
+  } else {
+    std::cout << to_markdown(t);
+  }
+}
+
+int run(const Args& a) {
+  GateFile file = selected(a.gates.empty() ? default_gates() : read_gates(a.gates), a.only);
+  const GateEnvironment env = builtin_gate_environment();
+  check_gates(file, env);  // a bad file fails before any output is prepared
+  if (a.list) {
+    Table t;
+    t.name = "gates";
+    t.title = "Gates in " + file.source;
+    t.columns = {"gate", "problem", "subject", "metric", "why"};
+    for (const auto& g : file.gates) {
+      t.rows.push_back(
+          {g.name, g.problem, g.integrator.empty() ? g.reference : g.integrator, to_string(g.metric), g.why});
+    }
+    print(t, a.format);
+    return 0;
+  }
+  if (!a.junit.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(a.junit).parent_path();
+    if (!parent.empty()) prepare_output_dir(parent);
+  }
+  RunControl rc;
+  rc.jobs = a.jobs == 0 ? default_jobs() : a.jobs;
+  const GateReport report = run_gates(file, env, rc);
+  print(report.table(), a.format);
+  if (!a.junit.empty()) write_atomically(a.junit, report.junit_xml());
+  std::cerr << "odeval gate: " << report.results.size() - report.failures() << " of " << report.results.size()
+            << " gates passed";
+  if (!report.all_pass()) {
+    std::cerr << "; failed:";
+    for (const auto& r : report.results) {
+      if (!r.pass) std::cerr << " " << r.gate.name;
+    }
+  }
+  std::cerr << "\n";
+  return report.all_pass() ? 0 : kExitFailure;
+}
+
+}  // namespace
+
+void add_gate(CLI::App& app, Invocation& inv) {
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand(
+      "gate",
+      "Run accuracy gates: bounds on orders, energy errors, drift classes, errors, momentum drifts, reference "
+      "agreement and stable steps. Exit status 0 when every gate passes, 1 when any fails, 2 on a bad gates file.");
+  cmd->add_option("--gates", args->gates, "Gates file (JSON, see studies/GATES.md; default: the built-in gates)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--junit", args->junit, "Also write the verdicts as JUnit XML to this file");
+  cmd->add_option("--only", args->only, "Run only the gates whose name contains this text (repeatable)");
+  cmd->add_flag("--list", args->list, "List the gates (with the theory behind each bound) without running them");
+  cmd->add_option("--jobs,-j", args->jobs, "Runs in parallel (default: all cores)");
+  cmd->add_option("--format", args->format, "Print the table as csv, md (default) or json")
+      ->check(CLI::IsMember({"csv", "md", "json"}));
+  cmd->callback([&inv, args] { inv.action = [args] { return run(*args); }; });
+}
+
+}  // namespace odeval::cli

@@ -1,0 +1,105 @@
+#pragma once
+// Accuracy gates: bounds that an integrator (or a reference solver) must meet
+// on a problem, read from a gates file (studies/GATES.md describes the
+// format; studies/gates.json holds the default gates).
+//
+// Reading is in two steps so that a gates file can be checked without
+// running anything: parse_gates checks the file's shape (types, keys, ranges)
+// and check_gates checks the names it uses against the problems and
+// integrators at hand. Both throw GateFileError naming the file, the place (a
+// JSON pointer such as /gates/3/metric, or line:column for malformed JSON),
+// what was found and what was expected.
+
+#include <odeval/studies/study_inputs.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace odeval {
+
+class GateFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kGatesSchemaVersion = 1;
+
+enum class GateMetric {
+  order,                   // fitted order of the position (or velocity) error within [min, max]
+  energy_error,            // max relative energy error (energy budget when dissipative) at dt over the span <= max
+  drift_class,             // class of the energy-error envelope at dt over the span == expect
+  position_error,          // max scaled position error at dt over the span <= max
+  momentum_drift,          // max |P(t) - P(0)| / P_s at dt over the span <= max
+  angular_momentum_drift,  // max |L(t) - L(0)| / L_s at dt over the span <= max
+  reference_agreement,     // a reference solver against the closed form: max scaled error <= max
+  stable_dt,               // largest stable dt >= min
+};
+[[nodiscard]] const char* to_string(GateMetric m);
+
+// A span of simulated time: the end time `t_end` (the problem starts at t0)
+// or a number of `periods` (the problem's time scale) after t0. Empty: the
+// metric's default (the problem's convergence span for orders, its drift span
+// for long runs and stability, 10 periods for reference agreement).
+struct GateSpan {
+  std::optional<Real> t_end;
+  std::optional<Real> periods;
+  [[nodiscard]] bool operator==(const GateSpan&) const = default;
+};
+
+struct Gate {
+  std::string name;   // unique in the file; default "<problem>/<integrator or reference>/<metric>"
+  std::string where;  // its JSON pointer in the file, for messages ("/gates/3")
+  std::string why;    // the theory behind the bound and its margin
+  std::string problem;
+  std::string integrator;  // the integrator gated (all metrics but reference_agreement)
+  std::string reference;   // the reference solver gated (reference_agreement)
+  GateMetric metric = GateMetric::order;
+  std::optional<Real> min;
+  std::optional<Real> max;
+  std::string expect;                  // drift_class: "bounded", "secular" or "exponential"
+  std::string component = "position";  // order: "position" or "velocity"
+  std::optional<Real> dt;              // energy_error, drift_class, position_error, momentum drifts
+  GateSpan span;
+  // order: the dt ladder dt_max / 2^k, k = 0 .. levels - 1 (default: the
+  // problem's). `dt_max_scale` multiplies the problem's dt_max instead: a power
+  // of two keeps every dt dividing the output interval exactly.
+  std::optional<Real> dt_max;
+  std::optional<Real> dt_max_scale;
+  std::optional<int> levels;
+};
+
+struct GateFile {
+  std::string source;  // the file name used in messages
+  std::vector<Gate> gates;
+};
+
+// Checks the shape of a gates file; `source` names it in messages.
+[[nodiscard]] GateFile parse_gates(std::string_view text, std::string_view source);
+// Reads and parses a file; an unreadable file is a GateFileError too.
+[[nodiscard]] GateFile read_gates(const std::filesystem::path& file);
+
+// The default gates (studies/gates.json, compiled in).
+[[nodiscard]] GateFile default_gates();
+
+// What gates run on: problems by name and the integrators that can be gated.
+// The default is the built-in catalog; a user adds their own integrators, a
+// test swaps in a deliberately wrong one under a built-in name.
+struct GateEnvironment {
+  std::function<Problem(const std::string& name)> problem;  // throws std::invalid_argument on an unknown name
+  std::vector<std::string> problem_names;
+  std::vector<IntegratorChoice> integrators;
+};
+[[nodiscard]] GateEnvironment builtin_gate_environment();
+
+// Checks every name against the environment (problems, integrators,
+// references) and the metric against the problem (a momentum gate on a
+// problem that does not conserve momentum, an order gate whose ladder does not
+// divide the output interval); throws GateFileError.
+void check_gates(const GateFile& file, const GateEnvironment& env);
+
+}  // namespace odeval

@@ -1,0 +1,269 @@
+// Reading and checking gates files (GATES.md).
+#include <odeval/problems/catalog.hpp>
+#include <odeval/studies/gate_run.hpp>
+
+// The scene reader's JSON helpers, shared through a private include path.
+#include "did_you_mean.hpp"
+#include "json_node.hpp"
+#include "number_text.hpp"
+#include "odeval_default_gates.hpp"
+
+#include <algorithm>
+#include <array>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace odeval {
+
+namespace {
+
+using detail::Node;
+
+[[noreturn]] void raise_gate_error(const std::string& message) { throw GateFileError(message); }
+
+// In the order of GateMetric.
+constexpr std::array<std::string_view, 8> kMetricNames = {
+    "order",          "energy_error",           "drift_class",         "position_error",
+    "momentum_drift", "angular_momentum_drift", "reference_agreement", "stable_dt"};
+
+GateMetric read_metric(const Node& node) {
+  const std::string name = node.string();
+  const auto it = std::find(kMetricNames.begin(), kMetricNames.end(), name);
+  if (it == kMetricNames.end()) {
+    node.fail("unknown metric '" + name + "'" + detail::did_you_mean(name, kMetricNames) +
+              " (expected one of: " + detail::join_names(kMetricNames) + ")");
+  }
+  return static_cast<GateMetric>(it - kMetricNames.begin());
+}
+
+// Which optional keys each metric reads; any other key is a mistake.
+struct MetricKeys {
+  bool integrator = true;  // else reference
+  bool needs_min = false;
+  bool needs_max = false;
+  bool dt = false;  // required
+  bool expect = false;
+  bool ladder = false;  // component, dt_max, levels
+};
+
+MetricKeys keys_of(GateMetric m) {
+  switch (m) {
+    case GateMetric::order:
+      return {.needs_min = true, .needs_max = true, .ladder = true};
+    case GateMetric::energy_error:
+    case GateMetric::position_error:
+    case GateMetric::momentum_drift:
+    case GateMetric::angular_momentum_drift:
+      return {.needs_max = true, .dt = true};
+    case GateMetric::drift_class:
+      return {.dt = true, .expect = true};
+    case GateMetric::reference_agreement:
+      return {.integrator = false, .needs_max = true};
+    case GateMetric::stable_dt:
+      return {.needs_min = true};
+  }
+  return {};
+}
+
+void reject(const Node& gate, std::string_view key, GateMetric m) {
+  if (const auto n = gate.find(key)) {
+    n->fail("key '" + std::string(key) + "' does not apply to metric '" + to_string(m) + "'");
+  }
+}
+
+Gate read_gate(const Node& node) {
+  node.expect_object({"name", "why", "problem", "integrator", "reference", "metric", "min", "max", "expect",
+                      "component", "dt", "t_end", "periods", "dt_max", "dt_max_scale", "levels"});
+  Gate g;
+  g.where = node.where();
+  g.metric = read_metric(node.at("metric"));
+  const MetricKeys keys = keys_of(g.metric);
+  g.problem = node.at("problem").string();
+  if (keys.integrator) {
+    g.integrator = node.at("integrator").string();
+    reject(node, "reference", g.metric);
+  } else {
+    g.reference = node.at("reference").string();
+    reject(node, "integrator", g.metric);
+  }
+  if (const auto n = node.find("why")) g.why = n->string();
+
+  // Bounds: a lower bound may be zero or negative only for orders.
+  const auto bound = [&](std::string_view key, bool needed) -> std::optional<Real> {
+    if (!needed) {
+      reject(node, key, g.metric);
+      return std::nullopt;
+    }
+    const Node n = node.at(key);
+    return g.metric == GateMetric::order ? n.finite() : n.positive();
+  };
+  g.min = bound("min", keys.needs_min);
+  g.max = bound("max", keys.needs_max);
+  if (g.min && g.max && !(*g.min < *g.max)) {
+    node.at("max").fail("expected a bound above min = " + detail::number_text(*g.min) + ", found " +
+                        detail::number_text(*g.max));
+  }
+
+  if (keys.dt) {
+    g.dt = node.at("dt").positive();
+  } else {
+    reject(node, "dt", g.metric);
+  }
+  if (keys.expect) {
+    g.expect = node.at("expect").choice({"bounded", "secular", "exponential"});
+  } else {
+    reject(node, "expect", g.metric);
+  }
+  if (keys.ladder) {
+    if (const auto n = node.find("component")) g.component = n->choice({"position", "velocity"});
+    if (node.has("dt_max") && node.has("dt_max_scale")) {
+      node.at("dt_max_scale").fail("expected either 'dt_max' or 'dt_max_scale', found both");
+    }
+    if (const auto n = node.find("dt_max")) g.dt_max = n->positive();
+    if (const auto n = node.find("dt_max_scale")) g.dt_max_scale = n->positive();
+    if (const auto n = node.find("levels")) {
+      const long long levels = n->integer();
+      if (levels < 2 || levels > 24) n->fail_expected("an integer from 2 to 24 (ladder levels)");
+      g.levels = static_cast<int>(levels);
+    }
+  } else {
+    for (std::string_view key : {"component", "dt_max", "dt_max_scale", "levels"}) reject(node, key, g.metric);
+  }
+  if (node.has("t_end") && node.has("periods")) {
+    node.at("periods").fail("expected either 't_end' or 'periods', found both");
+  }
+  if (const auto n = node.find("t_end")) g.span.t_end = n->positive();
+  if (const auto n = node.find("periods")) g.span.periods = n->positive();
+
+  const std::string subject = keys.integrator ? g.integrator : g.reference;
+  g.name = node.has("name") ? node.at("name").string() : g.problem + "/" + subject + "/" + to_string(g.metric);
+  if (g.name.empty()) node.at("name").fail_expected("a non-empty name");
+  return g;
+}
+
+std::string closest_suggestion(const std::string& word, const std::vector<std::string>& names) {
+  std::vector<std::string_view> views(names.begin(), names.end());
+  return detail::did_you_mean(word, views);
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::vector<std::string_view> views(names.begin(), names.end());
+  return detail::join_names(views);
+}
+
+}  // namespace
+
+const char* to_string(GateMetric m) { return kMetricNames[static_cast<std::size_t>(m)].data(); }
+
+GateFile parse_gates(std::string_view text, std::string_view source) {
+  const nlohmann::json doc = detail::parse_json(text, source, raise_gate_error);
+  const Node root(doc, source, "", raise_gate_error);
+  root.expect_object({"schema_version", "description", "gates"});
+  const Node version = root.at("schema_version");
+  if (!version.value().is_number_integer() || version.integer() != kGatesSchemaVersion) {
+    version.fail_expected(std::to_string(kGatesSchemaVersion));
+  }
+  if (const auto d = root.find("description")) (void)d->string();
+  const Node list = root.at("gates");
+  list.expect_array();
+  if (list.size() == 0) list.fail("expected at least one gate, found none");
+  GateFile file;
+  file.source = std::string(source);
+  std::map<std::string, std::string> seen;  // name -> where
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Gate g = read_gate(list[i]);
+    if (const auto [it, fresh] = seen.emplace(g.name, g.where); !fresh) {
+      list[i].fail("duplicate gate name '" + g.name + "' (first at " + it->second + ")");
+    }
+    file.gates.push_back(std::move(g));
+  }
+  return file;
+}
+
+GateFile read_gates(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw GateFileError(file.string() + ": cannot open the gates file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw GateFileError(file.string() + ": cannot read the gates file");
+  return parse_gates(text.str(), file.string());
+}
+
+GateFile default_gates() { return parse_gates(kDefaultGatesJson, "studies/gates.json (built in)"); }
+
+GateEnvironment builtin_gate_environment() {
+  GateEnvironment env;
+  env.problem = [](const std::string& name) { return make_problem(name); };
+  for (const auto& e : problem_catalog()) env.problem_names.emplace_back(e.name);
+  env.integrators = all_builtin_integrators();
+  return env;
+}
+
+void check_gates(const GateFile& file, const GateEnvironment& env) {
+  std::vector<std::string> integrators;
+  for (const auto& c : env.integrators) integrators.push_back(c.name);
+  std::vector<std::string> references;
+  for (const auto& e : reference_catalog()) references.emplace_back(e.name);
+  std::map<std::string, Problem> problems;
+
+  for (const Gate& g : file.gates) {
+    const auto fail = [&](std::string_view key, const std::string& what) {
+      throw GateFileError(file.source + ": " + g.where + "/" + std::string(key) + ": " + what);
+    };
+    const auto& names = env.problem_names;
+    if (std::find(names.begin(), names.end(), g.problem) == names.end()) {
+      fail("problem", "unknown problem '" + g.problem + "'" + closest_suggestion(g.problem, names) +
+                          " (expected one of: " + joined(names) + ")");
+    }
+    if (!g.integrator.empty() && std::find(integrators.begin(), integrators.end(), g.integrator) == integrators.end()) {
+      fail("integrator", "unknown integrator '" + g.integrator + "'" + closest_suggestion(g.integrator, integrators) +
+                             " (expected one of: " + joined(integrators) + ")");
+    }
+    if (!g.reference.empty() && std::find(references.begin(), references.end(), g.reference) == references.end()) {
+      fail("reference", "unknown reference '" + g.reference + "'" + closest_suggestion(g.reference, references) +
+                            " (expected one of: " + joined(references) + ")");
+    }
+    auto it = problems.find(g.problem);
+    if (it == problems.end()) it = problems.emplace(g.problem, env.problem(g.problem)).first;
+    const Problem& p = it->second;
+    switch (g.metric) {
+      case GateMetric::reference_agreement:
+        if (!p.exact) fail("problem", "'" + g.problem + "' has no closed form to check the reference against");
+        break;
+      case GateMetric::order:
+        try {
+          (void)convergence_ladder(p, convergence_settings(g, p));
+        } catch (const std::invalid_argument& e) {
+          fail(g.dt_max ? "dt_max" : g.dt_max_scale ? "dt_max_scale" : "levels", e.what());
+        }
+        break;
+      case GateMetric::energy_error:
+      case GateMetric::drift_class:
+      case GateMetric::position_error:
+      case GateMetric::momentum_drift:
+      case GateMetric::angular_momentum_drift: {
+        if (g.metric == GateMetric::momentum_drift && !p.conserves_momentum) {
+          fail("metric", "'" + g.problem + "' does not conserve momentum (external forces or pinned particles)");
+        }
+        if (g.metric == GateMetric::angular_momentum_drift && !p.conserves_angular_momentum) {
+          fail("metric", "'" + g.problem + "' does not conserve angular momentum");
+        }
+        const Real end = g.span.t_end     ? *g.span.t_end
+                         : g.span.periods ? p.t0 + *g.span.periods * p.scales.time
+                                          : p.run.drift_t_end;
+        if (!(end > p.t0)) fail("t_end", "expected an end time after the problem's t0 = " + detail::number_text(p.t0));
+        if (*g.dt > end - p.t0) {
+          fail("dt",
+               "dt = " + detail::number_text(*g.dt) + " is longer than the span " + detail::number_text(end - p.t0));
+        }
+        break;
+      }
+      case GateMetric::stable_dt:
+        break;
+    }
+  }
+}
+
+}  // namespace odeval

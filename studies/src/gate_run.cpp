@@ -1,0 +1,432 @@
+#include <odeval/studies/convergence.hpp>
+#include <odeval/studies/drift.hpp>
+#include <odeval/studies/gate_run.hpp>
+#include <odeval/studies/metrics.hpp>
+#include <odeval/studies/parallel.hpp>
+#include <odeval/studies/stability.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+namespace odeval {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string num(Real x) {
+  std::ostringstream out;
+  out.precision(4);
+  out << x;
+  return out.str();
+}
+
+Real seconds_since(Clock::time_point start) { return std::chrono::duration<Real>(Clock::now() - start).count(); }
+
+// The runs the gates read. Each kind is keyed by what determines its
+// result, so that gates reading the same run share it; the integrators of
+// one key run together, sharing the reference solution.
+struct ConvergenceKey {
+  std::string problem;
+  Real dt_max;
+  int levels;
+  Real t_end;
+  auto operator<=>(const ConvergenceKey&) const = default;
+};
+struct DriftKey {
+  std::string problem;
+  Real dt;
+  Real t_end;
+  auto operator<=>(const DriftKey&) const = default;
+};
+struct StabilityKey {
+  std::string problem;
+  Real periods;
+  auto operator<=>(const StabilityKey&) const = default;
+};
+struct ReferenceKey {
+  std::string problem;
+  std::string reference;
+  Real periods;
+  auto operator<=>(const ReferenceKey&) const = default;
+};
+
+template <class Result>
+struct Run {
+  std::set<std::string> integrators;
+  bool position_error = false;  // drift runs: compare against the reference
+  Result result;
+  Real seconds = 0;
+};
+
+struct ReferenceCheck {
+  Real error_position = 0;
+  Real error_velocity = 0;
+  std::string failure;
+  std::string against;
+};
+
+class Plan {
+ public:
+  Plan(const GateFile& file, const GateEnvironment& env) : env_(env) {
+    for (const Gate& g : file.gates) add(g);
+  }
+
+  void run(const RunControl& control) {
+    std::vector<std::function<void()>> tasks;
+    for (auto& [key, r] : convergence_) {
+      tasks.emplace_back([&, key = key, r = &r] {
+        ConvergenceSettings s;
+        s.dt_max = key.dt_max;
+        s.levels = key.levels;
+        s.t_end = key.t_end;
+        const auto start = Clock::now();
+        r->result = run_convergence({problem(key.problem)}, choices(r->integrators), s, {});
+        r->seconds = seconds_since(start);
+      });
+    }
+    for (auto& [key, r] : drift_) {
+      tasks.emplace_back([&, key = key, r = &r] {
+        DriftSettings s;
+        s.dts = {key.dt};
+        s.t_end = key.t_end;
+        s.position_error = r->position_error;
+        const auto start = Clock::now();
+        r->result = run_drift({problem(key.problem)}, choices(r->integrators), s, {});
+        r->seconds = seconds_since(start);
+      });
+    }
+    for (auto& [key, r] : stability_) {
+      tasks.emplace_back([&, key = key, r = &r] {
+        StabilitySettings s;
+        s.periods = key.periods;
+        const auto start = Clock::now();
+        r->result = run_stability({problem(key.problem)}, choices(r->integrators), s, {});
+        r->seconds = seconds_since(start);
+      });
+    }
+    for (auto& [key, r] : references_) {
+      tasks.emplace_back([&, key = key, r = &r] {
+        const auto start = Clock::now();
+        r->result = check_reference(problem(key.problem), key.reference, key.periods);
+        r->seconds = seconds_since(start);
+      });
+    }
+    // Longest first would balance better, but the order of the file is a
+    // good enough proxy and keeps the schedule easy to reason about.
+    parallel_for(tasks.size(), control.jobs, [&](std::size_t i) { tasks[i](); });
+  }
+
+  [[nodiscard]] GateResult evaluate(const Gate& g) const;
+
+ private:
+  const GateEnvironment& env_;
+  std::map<ConvergenceKey, Run<ConvergenceResult>> convergence_;
+  std::map<DriftKey, Run<DriftResult>> drift_;
+  std::map<StabilityKey, Run<StabilityResult>> stability_;
+  std::map<ReferenceKey, Run<ReferenceCheck>> references_;
+  // Problems are built once, before the runs, and only read by them.
+  std::map<std::string, Problem> problems_;
+
+  const Problem& problem(const std::string& name) const { return problems_.at(name); }
+
+  std::vector<IntegratorChoice> choices(const std::set<std::string>& names) const {
+    std::vector<IntegratorChoice> out;
+    for (const auto& c : env_.integrators) {
+      if (names.count(c.name)) out.push_back(c);
+    }
+    return out;
+  }
+
+  const Problem& load(const std::string& name) {
+    auto it = problems_.find(name);
+    if (it == problems_.end()) it = problems_.emplace(name, env_.problem(name)).first;
+    return it->second;
+  }
+
+  static Real drift_end(const Problem& p, const GateSpan& span) {
+    if (span.t_end) return *span.t_end;
+    if (span.periods) return p.t0 + *span.periods * p.scales.time;
+    return p.run.drift_t_end;
+  }
+
+  ConvergenceKey convergence_key(const Gate& g) const {
+    const ConvergenceSettings s = convergence_settings(g, problem(g.problem));
+    return {g.problem, *s.dt_max, *s.levels, *s.t_end};
+  }
+  DriftKey drift_key(const Gate& g) const { return {g.problem, *g.dt, drift_end(problem(g.problem), g.span)}; }
+  StabilityKey stability_key(const Gate& g) const {
+    const Problem& p = problem(g.problem);
+    return {g.problem, g.span.periods.value_or((drift_end(p, g.span) - p.t0) / p.scales.time)};
+  }
+  ReferenceKey reference_key(const Gate& g) const {
+    const Problem& p = problem(g.problem);
+    const Real periods = g.span.t_end ? (*g.span.t_end - p.t0) / p.scales.time : g.span.periods.value_or(10);
+    return {g.problem, g.reference, periods};
+  }
+
+  void add(const Gate& g) {
+    load(g.problem);
+    switch (g.metric) {
+      case GateMetric::order:
+        convergence_[convergence_key(g)].integrators.insert(g.integrator);
+        break;
+      case GateMetric::energy_error:
+      case GateMetric::drift_class:
+      case GateMetric::momentum_drift:
+      case GateMetric::angular_momentum_drift:
+      case GateMetric::position_error: {
+        auto& r = drift_[drift_key(g)];
+        r.integrators.insert(g.integrator);
+        r.position_error = r.position_error || g.metric == GateMetric::position_error;
+        break;
+      }
+      case GateMetric::stable_dt:
+        stability_[stability_key(g)].integrators.insert(g.integrator);
+        break;
+      case GateMetric::reference_agreement:
+        references_[reference_key(g)];
+        break;
+    }
+  }
+
+  // The reference against the closed form at 197 output times, a count not
+  // commensurate with any period (as `odeval crosscheck`).
+  static ReferenceCheck check_reference(const Problem& p, const std::string& name, Real periods) {
+    ReferenceCheck out;
+    out.against = "closed-form";
+    const Real span = periods * p.scales.time;
+    const std::vector<Real> times = output_times(p.t0, p.t0 + span, span / 197);
+    const ProblemReference truth = solve_problem_reference(p, times, "closed-form", false);
+    const ProblemReference r = solve_problem_reference(p, times, name, false);
+    if (!r.ok() || !truth.ok()) {
+      out.failure = r.ok() ? truth.failure : r.failure;
+      return out;
+    }
+    const ReferenceDifference d = reference_difference(r, truth, p.scales);
+    out.error_position = d.position;
+    out.error_velocity = d.velocity;
+    return out;
+  }
+};
+
+template <class Case>
+const Case* find_case(const std::vector<Case>& cases, const std::string& integrator) {
+  for (const auto& c : cases) {
+    if (c.integrator == integrator) return &c;
+  }
+  return nullptr;
+}
+
+void judge_at_most(GateResult& r, Real measured, Real bound) {
+  r.measured = measured;
+  r.measured_text = std::isfinite(measured) ? num(measured) : "not finite";
+  r.pass = std::isfinite(measured) && measured <= bound;
+}
+
+GateResult Plan::evaluate(const Gate& g) const {
+  GateResult r;
+  r.gate = g;
+  if (g.min && g.max) {
+    r.bound_text = "[" + num(*g.min) + ", " + num(*g.max) + "]";
+  } else if (g.max) {
+    r.bound_text = "<= " + num(*g.max);
+  } else if (g.min) {
+    r.bound_text = ">= " + num(*g.min);
+  } else {
+    r.bound_text = "== " + g.expect;
+  }
+
+  switch (g.metric) {
+    case GateMetric::order: {
+      const auto& run = convergence_.at(convergence_key(g));
+      r.seconds = run.seconds;
+      const ConvergenceCase* c = find_case(run.result.cases, g.integrator);
+      if (!c->reference_failure.empty()) {
+        r.measured_text = "reference failed";
+        r.detail = c->reference_failure;
+        return r;
+      }
+      const OrderFit& fit = g.component == "velocity" ? c->fit_velocity : c->fit_position;
+      if (!fit.ok) {
+        r.measured_text = "no fit";
+        r.detail = fit.why;
+        return r;
+      }
+      r.measured = fit.order;
+      r.measured_text = num(fit.order);
+      r.pass = fit.order >= *g.min && fit.order <= *g.max;
+      r.detail = g.component + " error, " + std::to_string(c->points.size()) + " dt from " + num(c->points.front().dt) +
+                 " (" + fit.why + ")";
+      return r;
+    }
+    case GateMetric::energy_error:
+    case GateMetric::drift_class:
+    case GateMetric::momentum_drift:
+    case GateMetric::angular_momentum_drift:
+    case GateMetric::position_error: {
+      const auto& run = drift_.at(drift_key(g));
+      r.seconds = run.seconds;
+      const DriftCase* c = find_case(run.result.cases, g.integrator);
+      r.detail = "dt " + num(c->dt) + " to t = " + num(c->t_end);
+      if (c->diverged) {
+        r.measured_text = "diverged at t = " + num(c->diverged_at);
+        return r;
+      }
+      if (g.metric == GateMetric::position_error && !c->reference_failure.empty()) {
+        r.measured_text = "reference failed";
+        r.detail = c->reference_failure;
+        return r;
+      }
+      if (g.metric == GateMetric::energy_error) {
+        judge_at_most(r, c->max_energy_error, *g.max);
+        if (c->budget) r.detail += ", energy budget (dissipative)";
+      } else if (g.metric == GateMetric::position_error) {
+        judge_at_most(r, c->max_position_error, *g.max);
+      } else if (g.metric == GateMetric::momentum_drift) {
+        judge_at_most(r, c->max_momentum_drift, *g.max);
+      } else if (g.metric == GateMetric::angular_momentum_drift) {
+        judge_at_most(r, c->max_angular_momentum_drift, *g.max);
+      } else {
+        r.measured_text = to_string(c->fit.kind);
+        r.pass = r.measured_text == g.expect;
+        r.detail += ", envelope exponent " + num(c->fit.exponent);
+      }
+      return r;
+    }
+    case GateMetric::stable_dt: {
+      const auto& run = stability_.at(stability_key(g));
+      r.seconds = run.seconds;
+      const StabilityCase* c = find_case(run.result.cases, g.integrator);
+      r.detail = "over " + num(c->span) + " s";
+      if (!c->largest_stable_dt) {
+        r.measured_text = "none stable";
+        return r;
+      }
+      r.measured = *c->largest_stable_dt;
+      r.measured_text = num(*r.measured);
+      r.pass = *r.measured >= *g.min;
+      if (c->theoretical_dt) r.detail += ", theory " + num(*c->theoretical_dt);
+      return r;
+    }
+    case GateMetric::reference_agreement: {
+      const auto& run = references_.at(reference_key(g));
+      r.seconds = run.seconds;
+      const ReferenceCheck& c = run.result;
+      if (!c.failure.empty()) {
+        r.measured_text = "reference failed";
+        r.detail = c.failure;
+        return r;
+      }
+      judge_at_most(r, std::max(c.error_position, c.error_velocity), *g.max);
+      r.detail =
+          "against the " + c.against + ": position " + num(c.error_position) + ", velocity " + num(c.error_velocity);
+      return r;
+    }
+  }
+  return r;
+}
+
+std::string xml_escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        // XML 1.0 allows no control characters but tab, newline and return.
+        out += static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r' ? '?' : c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ConvergenceSettings convergence_settings(const Gate& g, const Problem& p) {
+  ConvergenceSettings s;
+  s.dt_max = g.dt_max ? *g.dt_max : p.run.dt_max * g.dt_max_scale.value_or(1);
+  s.levels = g.levels.value_or(p.run.levels);
+  s.t_end = p.run.t_end;
+  if (g.span.t_end) s.t_end = *g.span.t_end;
+  if (g.span.periods) s.t_end = p.t0 + *g.span.periods * p.scales.time;
+  return s;
+}
+
+bool GateReport::all_pass() const { return failures() == 0; }
+
+std::size_t GateReport::failures() const {
+  std::size_t n = 0;
+  for (const auto& r : results) n += r.pass ? 0 : 1;
+  return n;
+}
+
+Table GateReport::table() const {
+  Table t;
+  t.name = "gates";
+  t.title = "Accuracy gates";
+  t.columns = {"gate", "problem", "subject", "metric", "measured", "bound", "verdict", "detail"};
+  for (const auto& r : results) {
+    const Gate& g = r.gate;
+    t.rows.push_back({g.name, g.problem, g.integrator.empty() ? g.reference : g.integrator, to_string(g.metric),
+                      r.measured_text, r.bound_text, r.pass ? "PASS" : "FAIL", r.detail});
+  }
+  t.notes.push_back(std::to_string(results.size() - failures()) + " of " + std::to_string(results.size()) +
+                    " gates passed in " + num(seconds) + " s.");
+  return t;
+}
+
+std::string GateReport::junit_xml() const {
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << "<testsuites name=\"odeval gates\" tests=\"" << results.size() << "\" failures=\"" << failures()
+      << "\" time=\"" << seconds << "\">\n";
+  out << "  <testsuite name=\"odeval.gates\" tests=\"" << results.size() << "\" failures=\"" << failures()
+      << "\" errors=\"0\" time=\"" << seconds << "\">\n";
+  for (const auto& r : results) {
+    const Gate& g = r.gate;
+    out << "    <testcase classname=\"odeval.gates." << xml_escaped(g.problem) << "\" name=\"" << xml_escaped(g.name)
+        << "\" time=\"" << r.seconds << "\"";
+    const std::string summary = to_string(g.metric) + std::string(": measured ") + r.measured_text + ", bound " +
+                                r.bound_text + (r.detail.empty() ? "" : " (" + r.detail + ")");
+    if (r.pass) {
+      out << ">\n      <system-out>" << xml_escaped(summary) << "</system-out>\n    </testcase>\n";
+    } else {
+      out << ">\n      <failure message=\"" << xml_escaped(summary) << "\" type=\"gate\">"
+          << xml_escaped(g.why.empty() ? summary : summary + "\n" + g.why) << "</failure>\n    </testcase>\n";
+    }
+  }
+  out << "  </testsuite>\n</testsuites>\n";
+  return out.str();
+}
+
+GateReport run_gates(const GateFile& file, const GateEnvironment& env, const RunControl& control) {
+  const auto start = Clock::now();
+  check_gates(file, env);
+  Plan plan(file, env);
+  plan.run(control);
+  GateReport report;
+  for (const Gate& g : file.gates) report.results.push_back(plan.evaluate(g));
+  report.seconds = seconds_since(start);
+  return report;
+}
+
+}  // namespace odeval
