@@ -1,5 +1,5 @@
 odeval_test(studies_tests
-  SOURCES fit_test.cpp table_test.cpp study_test.cpp
+  SOURCES fit_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp
   LIBS odeval::studies
   LABELS unit)
 
@@ -21,9 +21,11 @@ odeval_cli_failure(bad_shard 2 "--shard: expected K/N" convergence -p spring --s
 odeval_cli_failure(drift_bad_periods 2 "--periods: expected a finite value > 0" drift -p spring --periods -3 --out ${_out}/drift_bad_periods)
 odeval_cli_failure(run_needs_one_problem 2 "expected exactly one --problem or --scene" run -i rk4 --dt 0.1 --out ${_out}/run_needs_one_problem/t.csv)
 odeval_cli_failure(missing_scene 2 "no-such-scene.json" run --scene ${_out}/no-such-scene.json -i rk4 --dt 0.1 --out ${_out}/missing_scene/t.csv)
+odeval_cli_failure(gate_bad_file 2 "bad-gates.json: /gates/0/metric: unknown metric 'ordr'.*did you mean 'order'" gate --gates ${CMAKE_CURRENT_SOURCE_DIR}/bad-gates.json --junit ${_out}/gate_bad_file/gates.xml)
+odeval_cli_failure(gate_missing_file 2 "--gates: File does not exist" gate --gates ${_out}/no-such-gates.json --junit ${_out}/gate_missing_file/gates.xml)
 
 # Every command answers --help.
-foreach(cmd list export run crosscheck convergence drift stability workprecision study report)
+foreach(cmd list export run crosscheck convergence drift stability workprecision study report merge gate)
   add_test(NAME cli.help.${cmd} COMMAND $<TARGET_FILE:odeval> ${cmd} --help)
   set_tests_properties(cli.help.${cmd} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "Usage")
 endforeach()
@@ -49,3 +51,8 @@ if(ODEVAL_PYTHON)
     ENVIRONMENT "ODEVAL_RESULTS_DIR=${ODEVAL_TEST_RESULTS};PYTHONDONTWRITEBYTECODE=1")
 endif()
 
+
+# The default accuracy gates (studies/gates.json) pass on the built-in
+# integrators and references; the verdicts also go to JUnit XML for CI.
+add_test(NAME gates.default COMMAND $<TARGET_FILE:odeval> gate --junit ${CMAKE_BINARY_DIR}/test-results/gates.xml)
+set_tests_properties(gates.default PROPERTIES LABELS gates TIMEOUT 300)
