@@ -11,6 +11,7 @@ endif()
 option(ODEVAL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ODEVAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ODEVAL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ODEVAL_BUILD_EXAMPLES "Build the examples (examples/)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(OdevalTargetOptions)
@@ -29,4 +30,9 @@ add_subdirectory(studies)    # problems, studies and the odeval command
 if(ODEVAL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# After enable_testing(), so that the examples' ctest tests are registered.
+if(ODEVAL_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
