@@ -23,6 +23,7 @@ odeval_test(core_tests
     core/oscillator_invariants_test.cpp
     core/integrator_properties_test.cpp
     core/integrate_test.cpp
+    core/implicit_test.cpp
   LIBS odeval::core
   LABELS unit)
 

@@ -1,6 +1,9 @@
 #include <odeval/core/integrator_catalog.hpp>
 #include <odeval/core/integrators/explicit_euler.hpp>
 #include <odeval/core/integrators/forest_ruth.hpp>
+#include <odeval/core/integrators/implicit_euler.hpp>
+#include <odeval/core/integrators/implicit_euler_linear.hpp>
+#include <odeval/core/integrators/implicit_midpoint.hpp>
 #include <odeval/core/integrators/rk4.hpp>
 #include <odeval/core/integrators/symplectic_euler.hpp>
 #include <odeval/core/integrators/symplectic_euler_x.hpp>
@@ -29,6 +32,9 @@ std::span<const IntegratorEntry> integrator_catalog() {
       entry<VelocityVerlet>("kick h/2, drift h, kick h/2 (order 2, symplectic)"),
       entry<RungeKutta4>("classical Runge-Kutta on (x, v) (order 4)"),
       entry<ForestRuth>("Forest-Ruth triple-jump composition of Verlet (order 4, symplectic)"),
+      entry<ImplicitEuler>("backward Euler by Newton's method (order 1, L-stable, damps)"),
+      entry<ImplicitMidpoint>("implicit midpoint rule by Newton's method (order 2, symplectic, A-stable)"),
+      entry<ImplicitEulerLinear>("Baraff-Witkin linearised backward Euler, one solve a step (order 1)"),
   };
   return catalog;
 }

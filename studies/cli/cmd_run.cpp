@@ -69,7 +69,9 @@ int run(const RunArgs& a) {
           }
           return true;
         });
-    if (outcome.diverged) {
+    if (!outcome.failure.empty()) {
+      std::cerr << "odeval run: " << outcome.failure << "; the trajectory stops at t = " << outcome.time << "\n";
+    } else if (outcome.diverged) {
       std::cerr << "odeval run: " << a.integrator << " diverged at t = " << outcome.time
                 << " (non-finite state); the trajectory stops there\n";
     }

@@ -62,6 +62,7 @@ ConvergencePoint run_point(const Problem& p, const IntegratorChoice& choice, Rea
   if (out.diverged || blown) {
     pt.diverged = true;
     pt.diverged_at = out.time;
+    pt.failure = out.failure;
     pt.error_position = kNaN;
     pt.error_velocity = kNaN;
   } else {
@@ -200,7 +201,9 @@ Table ConvergenceResult::points_table() const {
           c.points[k - 1].error_position > 0) {
         local = std::log(c.points[k - 1].error_position / pt.error_position) / std::log(c.points[k - 1].dt / pt.dt);
       }
-      const std::string status = pt.diverged ? "diverged at t = " + number(pt.diverged_at) : "ok";
+      const std::string status = !pt.failure.empty() ? pt.failure
+                                 : pt.diverged       ? "diverged at t = " + number(pt.diverged_at)
+                                                     : "ok";
       add_row(t, c.case_index,
               {c.problem, c.integrator, pt.dt, pt.steps, static_cast<std::int64_t>(pt.force_evaluations),
                pt.diverged ? Cell{} : Cell{pt.error_position}, pt.diverged ? Cell{} : Cell{pt.error_velocity}, local,

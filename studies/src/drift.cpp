@@ -185,6 +185,7 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
   if (out.diverged || blown) {
     c.diverged = true;
     c.diverged_at = out.time;
+    c.failure = out.failure;
     c.fit.kind = DriftClass::diverged;
     // The series stops at the last sample still in range: no infinities, no
     // saturated tail on the plots.
@@ -292,7 +293,7 @@ Table DriftResult::summary_table() const {
                "wall_seconds"};
   for (const auto& c : cases) {
     const bool d = c.diverged;
-    std::string status = d ? "diverged at t = " + number(c.diverged_at) : "ok";
+    std::string status = !c.failure.empty() ? c.failure : d ? "diverged at t = " + number(c.diverged_at) : "ok";
     if (const auto& g = c.growth_before_divergence) {
       status += std::string("; before it: ") + to_string(g->kind);
       if (g->kind == DriftClass::secular) status += " (t^" + number(g->exponent) + ")";

@@ -203,7 +203,14 @@ GateEnvironment builtin_gate_environment() {
 
 void check_gates(const GateFile& file, const GateEnvironment& env) {
   std::vector<std::string> integrators;
-  for (const auto& c : env.integrators) integrators.push_back(c.name);
+  for (const auto& c : env.integrators) {
+    // Two integrators under one name would make every verdict on it ambiguous.
+    if (std::find(integrators.begin(), integrators.end(), c.name) != integrators.end()) {
+      throw std::invalid_argument("gates: two integrators are registered as '" + c.name +
+                                  "': replace the entry rather than adding a second");
+    }
+    integrators.push_back(c.name);
+  }
   std::vector<std::string> references;
   for (const auto& e : reference_catalog()) references.emplace_back(e.name);
   std::map<std::string, Problem> problems;

@@ -11,6 +11,7 @@
 #include <memory>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 namespace odeval {
@@ -21,7 +22,7 @@ using Clock = std::chrono::steady_clock;
 
 std::string num(Real x) {
   std::ostringstream out;
-  out.precision(4);
+  out.precision(5);
   out << x;
   return out.str();
 }
@@ -220,7 +221,7 @@ const Case* find_case(const std::vector<Case>& cases, const std::string& integra
   for (const auto& c : cases) {
     if (c.integrator == integrator) return &c;
   }
-  return nullptr;
+  throw std::logic_error("gates: no run of '" + integrator + "' where one was planned");
 }
 
 void judge_at_most(GateResult& r, Real measured, Real bound) {
@@ -274,6 +275,17 @@ GateResult Plan::evaluate(const Gate& g) const {
       r.seconds = run.seconds;
       const DriftCase* c = find_case(run.result.cases, g.integrator);
       r.detail = "dt " + num(c->dt) + " to t = " + num(c->t_end);
+      const bool momentum = g.metric == GateMetric::momentum_drift || g.metric == GateMetric::angular_momentum_drift;
+      if (c->diverged && momentum && c->reference_failure.empty()) {
+        // A run stopped for its energy error (explicit Euler on an orbit)
+        // still measured the momenta until then, and a scheme that
+        // conserves them exactly must not fail a momentum gate for its energy.
+        const Real drift =
+            g.metric == GateMetric::momentum_drift ? c->max_momentum_drift : c->max_angular_momentum_drift;
+        judge_at_most(r, drift, *g.max);
+        r.detail += "; measured until the run diverged at t = " + num(c->diverged_at);
+        return r;
+      }
       if (c->diverged) {
         r.measured_text = "diverged at t = " + num(c->diverged_at);
         return r;

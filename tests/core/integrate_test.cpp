@@ -50,14 +50,16 @@ TEST(Integrate, ObserverCanStopTheRun) {
 
 TEST(Catalog, ListsEveryBuiltInIntegratorAndRejectsUnknownNames) {
   EXPECT_EQ(integrator_names(),
-            "explicit-euler, symplectic-euler, symplectic-euler-x, velocity-verlet, rk4, forest-ruth");
+            "explicit-euler, symplectic-euler, symplectic-euler-x, velocity-verlet, rk4, forest-ruth, implicit-euler, "
+            "implicit-midpoint, implicit-euler-linear");
   try {
     (void)make_integrator("leapfrog");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
               "unknown integrator 'leapfrog'; expected one of: explicit-euler, symplectic-euler, "
-              "symplectic-euler-x, velocity-verlet, rk4, forest-ruth");
+              "symplectic-euler-x, velocity-verlet, rk4, forest-ruth, implicit-euler, implicit-midpoint, "
+              "implicit-euler-linear");
   }
 }
 

@@ -5,17 +5,21 @@
 // t += h, whose roundoff grows with the step count and would shift the output
 // times of a fine ladder away from those of a coarse one.
 // A step that leaves a non-finite value in the state stops the run and is
-// reported with its time: divergence is a result, not a NaN downstream.
+// reported with its time: divergence is a result, not a NaN downstream. So
+// is a step that fails (StepFailure: an implicit method's Newton iteration),
+// with its message.
 
 #include <odeval/core/integrator.hpp>
 
 #include <cstdint>
+#include <string>
 
 namespace odeval {
 
 struct IntegrationOutcome {
   std::int64_t steps = 0;  // steps taken
-  bool diverged = false;   // stopped on a non-finite state
+  bool diverged = false;   // stopped on a non-finite state or a failed step
+  std::string failure;     // the failed step's message (empty for a non-finite state)
   Real time = 0;           // time reached (of the divergence, when diverged)
   bool stopped = false;    // the observer asked to stop
 };
@@ -34,7 +38,14 @@ IntegrationOutcome integrate(const ParticleSystem& system, Integrator& integrato
   }
   for (std::int64_t k = 0; k < steps; ++k) {
     const Real t = t0 + static_cast<Real>(k) * h;
-    integrator.step(system, state, t, h);
+    try {
+      integrator.step(system, state, t, h);
+    } catch (const StepFailure& e) {
+      out.diverged = true;
+      out.failure = e.what();
+      out.time = t;
+      return out;
+    }
     out.steps = k + 1;
     out.time = t0 + static_cast<Real>(k + 1) * h;
     if (!state.all_finite()) {

@@ -10,9 +10,23 @@
 #include <odeval/core/particle_system.hpp>
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 namespace odeval {
+
+// A step that could not be taken (an implicit method's Newton iteration did
+// not converge, or its matrix was singular). The driver reports it with its
+// time; it is a result of the run, like a divergence, not a crash.
+class StepFailure : public std::runtime_error {
+ public:
+  StepFailure(const std::string& what, Real time) : std::runtime_error(what), time_(time) {}
+  [[nodiscard]] Real time() const { return time_; }
+
+ private:
+  Real time_;
+};
 
 struct IntegratorTraits {
   std::string_view name;
@@ -37,6 +51,8 @@ class Integrator {
 
   // Evaluations of the total force since construction.
   [[nodiscard]] std::uint64_t force_evaluations() const { return evaluations_; }
+  // Evaluations of the force Jacobian (implicit methods) since construction.
+  [[nodiscard]] std::uint64_t jacobian_evaluations() const { return jacobian_evaluations_; }
 
   // Expected order of this scheme on `system`.
   [[nodiscard]] int order_on(const ParticleSystem& system) const {
@@ -49,9 +65,11 @@ class Integrator {
     ++evaluations_;
     system.accelerations(t, x, v, a);
   }
+  void count_jacobian() { ++jacobian_evaluations_; }
 
  private:
   std::uint64_t evaluations_ = 0;
+  std::uint64_t jacobian_evaluations_ = 0;
 };
 
 }  // namespace odeval

@@ -32,6 +32,7 @@ struct ConvergencePoint {
   Real error_velocity = 0;
   bool diverged = false;
   Real diverged_at = 0;
+  std::string failure;  // a failed step's message (an implicit method's Newton iteration)
   Real wall_seconds = 0;
 };
 

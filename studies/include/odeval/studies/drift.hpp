@@ -66,6 +66,7 @@ struct DriftCase {
   std::optional<EnvelopeFit> growth_before_divergence;
   bool diverged = false;
   Real diverged_at = 0;
+  std::string failure;  // a failed step's message (an implicit method's Newton iteration)
   std::string reference_failure;
   Real wall_seconds = 0;
 };

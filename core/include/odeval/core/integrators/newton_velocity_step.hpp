@@ -1,0 +1,161 @@
+#pragma once
+// What the implicit one-step methods share: Newton's method on the velocity
+// change of a step.
+//
+// The methods here are implicit Runge-Kutta schemes of one stage on the
+// first-order form (x, v)' = (v, a(x, v, t)). Eliminating the position
+// makes each of them one nonlinear equation in dv, the velocity change of the
+// step:
+//     R(dv) = dv - h a(xs, vs, t + ct h) = 0,
+//     xs = x0 + h (p0 v0 + p1 dv),   vs = v0 + q dv,
+// with the Newton matrix dR/d(dv) = I - W (h q D + h^2 p1 K) (step_matrix.hpp).
+//   backward Euler:    p0 = 1,   p1 = 1,   q = 1,   ct = 1
+//   implicit midpoint: p0 = 1/2, p1 = 1/4, q = 1/2, ct = 1/2
+// Newton starts from dv = 0 and stops when its update is below `tolerance`
+// times the velocity in the step (max |v0|, |v0 + dv|). It is the simplified
+// Newton method of stiff ODE codes: the matrix is evaluated once, at the
+// first iterate, and reused, since assembling it costs more than an
+// iteration; its convergence is then linear with a rate of order h times the
+// change of the Jacobian over the step. Where an update does not reduce the
+// residual it is halved (backtracking), and where the iteration contracts
+// slowly the matrix is re-evaluated at every later iterate (full Newton), as it
+// is past half the iteration cap. An update below the positions' rounding
+// (8 ulp of max |x| / h) is converged whatever the tolerance. A step that does
+// not converge within `max_iterations`, or meets a singular matrix, throws
+// StepFailure with its time and the last update: never a silent result.
+
+#include <odeval/core/integrator.hpp>
+#include <odeval/core/integrators/step_matrix.hpp>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+namespace odeval {
+
+struct NewtonOptions {
+  Real tolerance = 1e-12;  // relative to the velocity in the step
+  int max_iterations = 20;
+};
+
+struct StageCoefficients {
+  Real p0;  // weight of v0 in the stage position
+  Real p1;  // weight of dv in the stage position
+  Real q;   // weight of dv in the stage velocity
+  Real ct;  // stage time, in steps
+};
+
+class NewtonVelocityStep : public Integrator {
+ public:
+  explicit NewtonVelocityStep(NewtonOptions options) : options_(options) {}
+
+  [[nodiscard]] const NewtonOptions& options() const { return options_; }
+  // Newton iterations of the last step.
+  [[nodiscard]] int last_iterations() const { return iterations_; }
+
+ protected:
+  // Solves R(dv) = 0 for the step from (x0, v0) at t; leaves dv in dv().
+  void solve_velocity_change(const ParticleSystem& system, const State& s, Real t, Real h, const StageCoefficients& c) {
+    const Index n = s.size();
+    stage_.resize(n);
+    dv_.setZero(3, n);
+    a_.resize(3, n);
+    residual_.resize(3, n);
+    trial_.resize(3, n);
+    trial_residual_.resize(3, n);
+    update_.resize(3, n);
+    const Real ts = t + c.ct * h;
+    const Real v_scale = s.v().cwiseAbs().maxCoeff();
+    const auto residual_at = [&](const Matrix3X& dv, Matrix3X& r) {
+      stage_.x() = s.x() + h * (c.p0 * s.v() + c.p1 * dv);
+      stage_.v() = s.v() + c.q * dv;
+      accelerations(system, ts, stage_.x(), stage_.v(), a_);
+      r = dv - h * a_;
+      return r.cwiseAbs().maxCoeff();
+    };
+    Real norm = residual_at(dv_, residual_);
+    bool full_newton = false;
+    Real previous_size = 0;
+    Real last = 0;
+    // Below an ulp of the positions spread over the step, a velocity update
+    // changes nothing the step can represent: that is the rounding floor,
+    // reached when the motion has been damped to far below its start (a long
+    // backward Euler run) or sits at rest.
+    const Real floor = 8 * std::numeric_limits<Real>::epsilon() * s.x().cwiseAbs().maxCoeff() / h;
+    for (iterations_ = 1; iterations_ <= options_.max_iterations; ++iterations_) {
+      if (iterations_ == 1 || full_newton || 2 * iterations_ > options_.max_iterations) {
+        // The stage of the current iterate: residual_at left it there.
+        jacobian(system, ts, c.q * h, c.p1 * h * h);
+      }
+      const Real resolved = options_.tolerance * std::max(v_scale, (s.v() + dv_).cwiseAbs().maxCoeff()) + floor;
+      // A tenth of the accuracy asked of the update is enough for the solve.
+      if (!matrix_.solve(residual_, update_, Real{0.1} * resolved)) fail(t, h, matrix_.why());
+      if (!update_.allFinite()) fail(t, h, "the Newton update is not finite");
+      const Real size = update_.cwiseAbs().maxCoeff();
+      if (size <= resolved) {
+        dv_ -= update_;
+        return;
+      }
+      // Backtracking: far from the solution (large h w on a strongly
+      // nonlinear state, such as a compressed, buckling grid) the full
+      // update can overshoot; halve it until the residual decreases.
+      Real alpha = 1;
+      Real trial_norm = 0;
+      for (int halving = 0;; ++halving) {
+        trial_ = dv_ - alpha * update_;
+        trial_norm = residual_at(trial_, trial_residual_);
+        if (trial_norm < norm || halving == kMaxHalvings || !(norm > 0)) break;
+        alpha /= 2;
+      }
+      // The simplified matrix is not good enough here when the update had to
+      // be cut, or when the iteration contracts slowly (CVODE's test on the
+      // convergence rate): evaluate the matrix at every iterate from now on.
+      if (alpha < 1 || (previous_size > 0 && size > Real{0.3} * previous_size)) full_newton = true;
+      previous_size = size;
+      dv_.swap(trial_);
+      residual_.swap(trial_residual_);
+      norm = trial_norm;
+      if (!std::isfinite(norm)) fail(t, h, "the Newton iterate is not finite");
+      last = alpha * size / resolved * options_.tolerance;  // in units of the velocity, as the tolerance
+    }
+    --iterations_;
+    std::ostringstream why;
+    why << "Newton did not converge in " << options_.max_iterations << " iterations (last update " << last
+        << " of the velocity, tolerance " << options_.tolerance << ", residual " << norm << ")";
+    fail(t, h, why.str());
+  }
+
+  // Assembles the Newton matrix I - W (cv D + cx K) at the current stage.
+  void jacobian(const ParticleSystem& system, Real t, Real cv, Real cx) {
+    count_jacobian();
+    matrix_.assemble(system, cv, cx, [&](JacobianSink& sink) { system.add_jacobian(t, stage_, sink); });
+  }
+
+  [[noreturn]] void fail(Real t, Real h, const std::string& why) const {
+    std::ostringstream text;
+    text << traits().name << ": step from t = " << t << " (h = " << h << ") failed: " << why;
+    throw StepFailure(text.str(), t);
+  }
+
+  Matrix3X& dv() { return dv_; }
+  State& stage() { return stage_; }
+  Matrix3X& scratch() { return a_; }
+  StepMatrix& matrix() { return matrix_; }
+  Matrix3X& update() { return update_; }
+
+ private:
+  NewtonOptions options_;
+  int iterations_ = 0;
+  State stage_;
+  Matrix3X dv_;
+  Matrix3X a_;
+  Matrix3X residual_;
+  Matrix3X trial_;
+  Matrix3X trial_residual_;
+  Matrix3X update_;
+  static constexpr int kMaxHalvings = 6;
+  StepMatrix matrix_;
+};
+
+}  // namespace odeval

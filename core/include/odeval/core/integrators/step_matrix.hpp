@@ -1,0 +1,135 @@
+#pragma once
+// The linear algebra of the implicit steps.
+//
+// Every implicit step here solves for the velocity change dv of one step,
+// and its Newton matrix has the form
+//     J = I - W (cv D + cx K),   K = df/dx, D = df/dv,  W = M^-1
+// (rows of pinned particles, whose inverse mass is 0, are the identity, so
+// their dv stays 0). J is not symmetric in general: W scales rows by
+// different masses and the damping part of a spring's df/dx is not
+// symmetric. Under compression the elastic part of K has positive
+// eigenvalues and J can be indefinite. So the solvers are ones that need
+// neither symmetry nor definiteness:
+//   - dense partial-pivoting LU for small systems (N-body: K is dense);
+//   - for large sparse systems (spring networks) BiCGSTAB with a diagonal
+//     preconditioner, which converges in a few iterations while h w is
+//     moderate (J is then close to I), falling back to sparse LU (partial
+//     pivoting) when it does not converge.
+// The full Jacobian is used, never a definite approximation of it, so Newton
+// converges to the step's exact solution.
+//
+// Assembly reuses the sparsity pattern: the forces emit their blocks in the
+// same order at every evaluation, so after the first assembly each block's
+// place in the compressed matrix is known and later assemblies write the
+// values in place instead of sorting triplets again (a changed block
+// sequence is detected and rebuilds the pattern).
+
+#include <odeval/core/particle_system.hpp>
+
+#include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace odeval {
+
+class StepMatrix {
+ public:
+  // Systems up to this many particles are solved densely.
+  static constexpr Index kDenseLimit = 100;
+
+  // Evaluates J at (t, s) for the coefficients cv, cx of the step.
+  // The caller provides the Jacobian evaluation (so that it is counted):
+  // `evaluate(sink)` must call system.add_jacobian(t, s, sink).
+  template <class Evaluate>
+  void assemble(const ParticleSystem& system, Real cv, Real cx, Evaluate&& evaluate) {
+    begin(system, cv, cx);
+    evaluate(static_cast<JacobianSink&>(sink_));
+    if (!finish()) {  // the forces' blocks changed: once more, from scratch
+      begin(system, cv, cx);
+      evaluate(static_cast<JacobianSink&>(sink_));
+      (void)finish();
+    }
+  }
+
+  // Solves J y = r on the 3 x N layout to within `accuracy` in y (2-norm;
+  // the iterative solver stops there: Newton needs its update only to the
+  // accuracy it will be judged by, and a good iterate has a small r).
+  // Returns false, with why() saying so, when J is singular (or its solve
+  // produced non-finite values).
+  [[nodiscard]] bool solve(ConstPoints r, Points y, Real accuracy = 0);
+  [[nodiscard]] const std::string& why() const { return why_; }
+
+  // "dense LU", "BiCGSTAB", "sparse LU": what the last solve used.
+  [[nodiscard]] const char* method() const { return method_; }
+
+ private:
+  class Sink final : public JacobianSink {
+   public:
+    StepMatrix* owner = nullptr;
+    void add_position_block(Index row, Index col, const Mat3& dfdx) override { owner->add(row, col, owner->cx_, dfdx); }
+    void add_velocity_block(Index row, Index col, const Mat3& dfdv) override { owner->add(row, col, owner->cv_, dfdv); }
+  };
+
+  void begin(const ParticleSystem& system, Real cv, Real cx);
+  void add(Index row, Index col, Real c, const Mat3& block);
+  [[nodiscard]] bool finish();  // false: assemble again
+
+  using Sparse = Eigen::SparseMatrix<Real>;
+  // Where a block's three columns start in the compressed values (each
+  // column's three rows are consecutive there).
+  struct BlockSlot {
+    Index row;
+    Index col;
+    std::array<Index, 3> start;
+  };
+  bool reuse_pattern_ = false;   // the slots are valid for the next assembly
+  bool pattern_broken_ = false;  // this assembly's blocks differ from the recorded ones
+  std::vector<BlockSlot> slots_;
+  std::vector<Index> diagonal_slots_;
+  std::size_t next_block_ = 0;
+  void record_slots();
+  Index n_ = 0;  // particles
+  bool dense_ = true;
+  Real cv_ = 0;
+  Real cx_ = 0;
+  VectorX inverse_mass_;
+  Sink sink_;
+  Eigen::MatrixXd dense_matrix_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> dense_lu_;
+  std::vector<Eigen::Triplet<Real>> triplets_;
+  Sparse sparse_;
+  Eigen::BiCGSTAB<Sparse> iterative_;
+  Eigen::SparseLU<Sparse> sparse_lu_;
+  bool sparse_lu_ready_ = false;
+  VectorX rhs_;
+  VectorX solution_;
+  std::string why_;
+  const char* method_ = "dense LU";
+};
+
+// out = W K u: the position part of the force Jacobian applied to a 3 x N
+// field (Baraff and Witkin's h^2 K v0 term). `evaluate(sink)` must call
+// system.add_jacobian at the state wanted.
+class PositionJacobianProduct final : public JacobianSink {
+ public:
+  PositionJacobianProduct(const ParticleSystem& system, ConstPoints u, Points out)
+      : inverse_mass_(system.inverse_masses()), u_(u), out_(out) {
+    out_.setZero();
+  }
+  void add_position_block(Index row, Index col, const Mat3& dfdx) override {
+    out_.col(row) += inverse_mass_[row] * (dfdx * u_.col(col));
+  }
+  void add_velocity_block(Index, Index, const Mat3&) override {}
+
+ private:
+  const VectorX& inverse_mass_;
+  ConstPoints u_;
+  Points out_;
+};
+
+}  // namespace odeval

@@ -1,0 +1,165 @@
+#include <odeval/core/integrators/step_matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace odeval {
+
+void StepMatrix::begin(const ParticleSystem& system, Real cv, Real cx) {
+  const Index n = system.size();
+  if (n != n_) {
+    n_ = n;
+    dense_ = n <= kDenseLimit;
+    sparse_lu_ready_ = false;
+    if (dense_) {
+      dense_matrix_.resize(3 * n, 3 * n);
+    } else {
+      Index blocks = 0;
+      for (const auto& f : system.forces()) blocks += f->jacobian_blocks(n);
+      triplets_.reserve(static_cast<std::size_t>(3 * n + 18 * blocks));  // position and velocity blocks
+    }
+    rhs_.resize(3 * n);
+    solution_.resize(3 * n);
+  }
+  inverse_mass_ = system.inverse_masses();
+  cv_ = cv;
+  cx_ = cx;
+  sink_.owner = this;
+  if (dense_) {
+    dense_matrix_.setIdentity();
+    return;
+  }
+  triplets_.clear();
+  next_block_ = 0;
+  pattern_broken_ = false;
+  if (reuse_pattern_) {
+    Real* values = sparse_.valuePtr();
+    std::fill(values, values + sparse_.nonZeros(), Real{0});
+    for (Index slot : diagonal_slots_) values[slot] = 1;
+  } else {
+    for (Index k = 0; k < 3 * n; ++k) triplets_.emplace_back(k, k, Real{1});
+  }
+}
+
+void StepMatrix::add(Index row, Index col, Real c, const Mat3& block) {
+  const Real w = inverse_mass_[row];
+  if (w == 0) return;  // a pinned row stays the identity
+  const Mat3 b = (-c * w) * block;
+  if (dense_) {
+    dense_matrix_.block<3, 3>(3 * row, 3 * col) += b;
+    return;
+  }
+  if (reuse_pattern_ && !pattern_broken_) {
+    if (next_block_ < slots_.size() && slots_[next_block_].row == row && slots_[next_block_].col == col) {
+      Real* values = sparse_.valuePtr();
+      for (int s = 0; s < 3; ++s) {
+        const Index start = slots_[next_block_].start[static_cast<std::size_t>(s)];
+        for (int r = 0; r < 3; ++r) values[start + r] += b(r, s);
+      }
+      ++next_block_;
+      return;
+    }
+    pattern_broken_ = true;  // finish() rebuilds from the triplets of this assembly
+  }
+  // Zeros too: the pattern then depends on the forces' structure only, and
+  // the sparse LU's symbolic analysis stays valid from step to step.
+  for (int r = 0; r < 3; ++r) {
+    for (int s = 0; s < 3; ++s) triplets_.emplace_back(3 * row + r, 3 * col + s, b(r, s));
+  }
+}
+
+bool StepMatrix::finish() {
+  if (dense_) {
+    dense_lu_.compute(dense_matrix_);
+    return true;
+  }
+  if (reuse_pattern_ && (pattern_broken_ || next_block_ != slots_.size())) {
+    // The forces emitted other blocks than last time: assemble this Jacobian
+    // again from scratch, with triplets for every block.
+    reuse_pattern_ = false;
+    sparse_lu_ready_ = false;
+    return false;
+  }
+  if (!reuse_pattern_) {
+    // setFromTriplets sums the blocks that several forces (or both ends of a
+    // spring) contribute to one entry.
+    sparse_.resize(3 * n_, 3 * n_);
+    sparse_.setFromTriplets(triplets_.begin(), triplets_.end());
+    record_slots();
+  }
+  iterative_.compute(sparse_);
+  return true;
+}
+
+void StepMatrix::record_slots() {
+  // The triplets hold the identity first, then 9 entries per block in the
+  // order the blocks arrived.
+  const auto find = [&](Index r, Index c) {
+    const int* rows = sparse_.innerIndexPtr();
+    const int* first = rows + sparse_.outerIndexPtr()[c];
+    const int* last = rows + sparse_.outerIndexPtr()[c + 1];
+    return static_cast<Index>(std::lower_bound(first, last, static_cast<int>(r)) - rows);
+  };
+  diagonal_slots_.clear();
+  for (Index k = 0; k < 3 * n_; ++k) diagonal_slots_.push_back(find(k, k));
+  slots_.clear();
+  for (std::size_t k = static_cast<std::size_t>(3 * n_); k < triplets_.size(); k += 9) {
+    const Index row = triplets_[k].row() / 3;
+    const Index col = triplets_[k].col() / 3;
+    BlockSlot slot{row, col, {}};
+    for (int s = 0; s < 3; ++s) slot.start[static_cast<std::size_t>(s)] = find(3 * row, 3 * col + s);
+    slots_.push_back(slot);
+  }
+  reuse_pattern_ = true;
+}
+
+bool StepMatrix::solve(ConstPoints r, Points y, Real accuracy) {
+  const Index n = r.cols();
+  Eigen::Map<Matrix3X>(rhs_.data(), 3, n) = r;
+  const auto finite = [&] { return solution_.allFinite(); };
+  why_.clear();
+  if (dense_) {
+    method_ = "dense LU";
+    // PartialPivLU does not report singularity: check the pivots.
+    const auto& lu = dense_lu_.matrixLU();
+    const Real largest = lu.diagonal().cwiseAbs().maxCoeff();
+    const Real smallest = lu.diagonal().cwiseAbs().minCoeff();
+    if (!(smallest > largest * 1e-15)) {
+      why_ = "the step matrix is singular (dense LU pivot " + std::to_string(smallest) + ")";
+      return false;
+    }
+    solution_ = dense_lu_.solve(rhs_);
+  } else {
+    method_ = "BiCGSTAB";
+    // BiCGSTAB's tolerance is relative to |r|; J is close to I where this
+    // solver is used, so a residual below `accuracy` means an error about as
+    // small.
+    const Real norm = rhs_.norm();
+    iterative_.setTolerance(norm > 0 ? std::clamp(accuracy / norm, Real{1e-14}, Real{1e-3}) : Real{1e-14});
+    iterative_.setMaxIterations(200);
+    solution_ = iterative_.solve(rhs_);
+    if (iterative_.info() != Eigen::Success || !finite()) {
+      // Far outside h w ~ 1 (or near a singular matrix) the Krylov solver
+      // may stall; a direct factorisation does not.
+      method_ = "sparse LU";
+      if (!sparse_lu_ready_) {
+        sparse_lu_.analyzePattern(sparse_);
+        sparse_lu_ready_ = true;
+      }
+      sparse_lu_.factorize(sparse_);
+      if (sparse_lu_.info() != Eigen::Success) {
+        why_ = "the step matrix is singular (sparse LU: " + sparse_lu_.lastErrorMessage() + ")";
+        return false;
+      }
+      solution_ = sparse_lu_.solve(rhs_);
+    }
+  }
+  if (!finite()) {
+    why_ = std::string("the ") + method_ + " solve of the step matrix gave non-finite values";
+    return false;
+  }
+  y = Eigen::Map<const Matrix3X>(solution_.data(), 3, n);
+  return true;
+}
+
+}  // namespace odeval
