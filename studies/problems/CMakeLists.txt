@@ -14,6 +14,7 @@ add_library(odeval_problems
   src/scene_particles.cpp
   src/scene_reader.cpp
   src/scene_writer.cpp
+  src/stiffness_spectrum.cpp
   src/trajectory_csv.cpp
   src/builtin/common.cpp
   src/builtin/spring_on_anchor.cpp
@@ -25,12 +26,14 @@ add_library(odeval_problems
   src/builtin/spring_pair.cpp
   src/builtin/rope.cpp
   src/builtin/cloth.cpp
+  src/builtin/cloth_stiff.cpp
   src/builtin/free_fall.cpp
   src/builtin/projectile_drag.cpp
   src/builtin/kepler_circular.cpp
   src/builtin/kepler_eccentric.cpp
   src/builtin/figure_eight.cpp
-  src/builtin/outer_solar_system.cpp)
+  src/builtin/outer_solar_system.cpp
+  src/builtin/spring_stiff_chain.cpp)
 add_library(odeval::problems ALIAS odeval_problems)
 target_include_directories(odeval_problems PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -1,10 +1,13 @@
 #include <odeval/core/integrate.hpp>
+#include <odeval/problems/stiffness_spectrum.hpp>
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
 #include <odeval/studies/stability.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace odeval {
 
@@ -66,7 +69,48 @@ bool stable_at(const Problem& p, const IntegratorChoice& choice, Real dt, Real s
 
 namespace {
 
-StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const StabilitySettings& s) {
+std::string number(Real x) {
+  std::ostringstream out;
+  out.precision(6);
+  out << x;
+  return out.str();
+}
+
+bool is_implicit(const std::string& integrator) { return integrator.rfind("implicit-", 0) == 0; }
+
+// The largest frequency of a stiff problem, computed once per problem (a
+// dense eigen-solve, or Lanczos for large networks).
+std::optional<Real> computed_frequency(const Problem& p) {
+  if (p.stiffness != Stiffness::stiff) return std::nullopt;
+  return largest_frequency(p.system, p.initial, p.t0);
+}
+
+// The theoretical limit and its note.
+void set_theory(StabilityCase& c, const Problem& p, const std::string& integrator, std::optional<Real> computed_w) {
+  const auto limit = oscillator_stability_limit(integrator);
+  if (is_implicit(integrator)) {
+    // A-stability is a statement about linear oscillations: where the
+    // problem has no frequency (orbits, free fall) the measured limit is a
+    // nonlinear one (backward Euler's orbit decays onto the centre).
+    c.theory_note = computed_w || p.max_frequency
+                        ? "unconditionally stable (A-stable)"
+                        : "A-stable: no step limit on linear oscillations (this problem states no frequency)";
+  } else if (computed_w && limit) {
+    c.theoretical_dt = *limit / *computed_w;
+    c.theory_note = "computed: " + number(*limit) +
+                    " / w_max, w_max = sqrt(lambda_max(M^-1 K)) = " + number(*computed_w) + " at t0" +
+                    (p.conserves_energy ? "" : " (undamped limit)");
+  } else if ((computed_w || p.max_frequency) && p.conserves_energy && integrator == "explicit-euler") {
+    c.theory_note = "none: unstable for every h > 0 (the finite-span value shrinks as the span grows)";
+  } else if (p.max_frequency && p.conserves_energy && limit) {
+    c.theoretical_dt = *limit / *p.max_frequency;
+  } else if (limit) {
+    c.theory_note = "no linear limit stated (damped or nonlinear problem)";
+  }
+}
+
+StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const StabilitySettings& s,
+                       std::optional<Real> computed_w) {
   StabilityCase c;
   c.problem = p.name;
   c.integrator = choice.name;
@@ -76,6 +120,10 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
     ++c.runs;
     return stable_at(p, choice, dt, c.span, s.factor);
   };
+  // A stiff problem's explicit limits, ~2 / w_max, may lie below dt_floor
+  // time scales: the floor comes down to h w_max = 0.25.
+  Real floor = s.dt_floor * T;
+  if (const auto w = computed_w ? computed_w : p.max_frequency) floor = std::min(floor, Real{0.25} / *w);
   // Bracket: from T/10, halve until stable (or the floor), double until unstable.
   Real lo = 0, hi = 0, dt = T / 10;
   if (stable(dt)) {
@@ -83,7 +131,7 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
     for (hi = 2 * dt; stable(hi) && hi < c.span; hi *= 2) lo = hi;
   } else {
     hi = dt;
-    for (dt = hi / 2; dt >= s.dt_floor * T; dt /= 2) {
+    for (dt = hi / 2; dt >= floor; dt /= 2) {
       if (stable(dt)) {
         lo = dt;
         break;
@@ -98,16 +146,10 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
     }
   }
   if (lo > 0) c.largest_stable_dt = lo;
-  const auto limit = oscillator_stability_limit(choice.name);
-  if (p.max_frequency && p.conserves_energy) {
-    if (limit) {
-      c.theoretical_dt = *limit / *p.max_frequency;
-    } else if (choice.name == "explicit-euler") {
-      c.theory_note = "none: unstable for every h > 0 (the finite-span value shrinks as the span grows)";
-    }
-  } else if (limit) {
-    c.theory_note = "no linear limit stated (damped or nonlinear problem)";
-  }
+  set_theory(c, p, choice.name, computed_w);
+  // A run of its own rather than a comparison with the bisection's result,
+  // which assumes a single stable interval.
+  if (p.stiffness == Stiffness::stiff && kFrameTime <= c.span) c.stable_at_frame_time = stable(kFrameTime);
   return c;
 }
 
@@ -121,11 +163,17 @@ StabilityResult run_stability(const std::vector<Problem>& problems, const std::v
       if (in_shard(control, i * integrators.size() + j)) jobs.emplace_back(i, j);
     }
   }
+  std::vector<std::optional<Real>> frequencies(problems.size());
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const bool needed = std::any_of(jobs.begin(), jobs.end(), [i](const auto& job) { return job.first == i; });
+    if (needed) frequencies[i] = computed_frequency(problems[i]);
+  }
   StabilityResult result;
   result.cases.resize(jobs.size());
   Progress progress("stability", jobs.size(), control.progress);
   parallel_for(jobs.size(), control.jobs, [&](std::size_t n) {
-    result.cases[n] = run_case(problems[jobs[n].first], integrators[jobs[n].second], settings);
+    result.cases[n] =
+        run_case(problems[jobs[n].first], integrators[jobs[n].second], settings, frequencies[jobs[n].first]);
     result.cases[n].case_index = static_cast<std::int64_t>(jobs[n].first * integrators.size() + jobs[n].second);
     progress.advance();
   });
@@ -136,7 +184,10 @@ Table StabilityResult::table() const {
   Table t;
   t.name = "stability";
   t.title = "Stability: largest stable dt";
-  t.columns = {"problem", "integrator", "span", "largest_stable_dt", "theoretical_dt", "ratio", "theory_note", "runs"};
+  // New columns go at the end: reports/odeval_report reads these by name,
+  // and older tables must stay readable.
+  t.columns = {"problem", "integrator",  "span", "largest_stable_dt",   "theoretical_dt",
+               "ratio",   "theory_note", "runs", "stable_at_frame_time"};
   for (const auto& c : cases) {
     std::vector<Cell> row = {c.problem, c.integrator, c.span};
     if (c.largest_stable_dt) {
@@ -149,12 +200,15 @@ Table StabilityResult::table() const {
                                                                : Cell{});
     row.emplace_back(c.theory_note);
     row.emplace_back(static_cast<std::int64_t>(c.runs));
+    row.emplace_back(c.stable_at_frame_time ? Cell{*c.stable_at_frame_time} : Cell{});
     add_row(t, c.case_index, std::move(row));
   }
   t.notes.push_back(
       "Stable: over the span the state stays finite and within 10 of its initial scale; bisection to "
-      "0.1%. theoretical_dt = (h w)_max / w_max on undamped springs: 2 for the symplectic Eulers and "
-      "Verlet, 2 sqrt(2) for rk4, 1.5734 for forest-ruth.");
+      "0.1%. theoretical_dt = (h w)_max / w_max: 2 for the symplectic Eulers and Verlet, 2 sqrt(2) for "
+      "rk4, 1.5734 for forest-ruth; w_max stated on undamped springs, computed (largest eigenvalue of "
+      "M^-1 K at t0) on stiff problems. Implicit methods: A-stable, no limit. stable_at_frame_time: one "
+      "run at dt = 1/60 s, stiff problems only.");
   return t;
 }
 

@@ -10,6 +10,8 @@ odeval_test(problem_tests
     obj_mesh_test.cpp
     trajectory_csv_test.cpp
     outer_solar_system_data_test.cpp
+    stiffness_spectrum_test.cpp
+    stiff_problems_test.cpp
   LIBS odeval::problems nlohmann_json::nlohmann_json
   LABELS unit)
 target_compile_definitions(problem_tests PRIVATE

@@ -10,7 +10,8 @@
 namespace odeval {
 namespace {
 
-TEST(ProblemCatalog, ListsTheThirteenProblemsOfTheIssueOnce) {
+// The thirteen of the problems issue and the two stiff ones of issue 9.
+TEST(ProblemCatalog, ListsTheFifteenProblemsOfTheIssuesOnce) {
   const std::set<std::string> expected = {"spring",
                                           "spring-damped-under",
                                           "spring-damped-critical",
@@ -23,7 +24,9 @@ TEST(ProblemCatalog, ListsTheThirteenProblemsOfTheIssueOnce) {
                                           "kepler-circular",
                                           "kepler-eccentric",
                                           "figure-eight",
-                                          "outer-solar-system"};
+                                          "outer-solar-system",
+                                          "cloth-stiff",
+                                          "spring-stiff-chain"};
   std::set<std::string> names;
   for (const auto& e : problem_catalog()) {
     EXPECT_TRUE(names.insert(std::string(e.name)).second) << e.name;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <string_view>
 
 namespace odeval {
 namespace {
@@ -51,10 +52,15 @@ TEST(RunSettings, SpansOfPeriodicProblemsAreNotCommensurateWithThePeriod) {
   }
 }
 
+// cloth-stiff's ladder and drift step start at the frame time on purpose,
+// far outside the explicit methods' stable range (stiff_problems_test.cpp
+// checks its own ladder).
+bool starts_at_the_frame_time(std::string_view name) { return name == "cloth-stiff"; }
+
 TEST(RunSettings, LadderResolvesTheFastestModeAndStaysAboveRoundoff) {
   for (const auto& e : problem_catalog()) {
     const Problem p = e.make({});
-    if (!p.max_frequency) continue;
+    if (!p.max_frequency || starts_at_the_frame_time(e.name)) continue;
     SCOPED_TRACE(std::string(e.name));
     const Real w = *p.max_frequency;
     const Real coarse = p.run.dt_max * w;
@@ -77,7 +83,7 @@ TEST(RunSettings, DriftRunsAreLongButCheap) {
     EXPECT_LE(steps, 100000);
     // Particle-steps bound the cost: well under a second for one run.
     EXPECT_LE(steps * static_cast<Real>(p.system.size()), 2e6);
-    if (p.max_frequency) {
+    if (p.max_frequency && !starts_at_the_frame_time(e.name)) {
       EXPECT_LE(p.run.drift_dt * *p.max_frequency, 0.3);
     }
   }

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -52,7 +53,10 @@ void expect_identical(const Problem& a, const Problem& b) {
 State run(const Problem& p, int steps) {
   const auto integrator = make_integrator("symplectic-euler");
   State s = p.initial;
-  const auto outcome = integrate(p.system, *integrator, s, p.t0, p.run.dt_max, steps);
+  // Inside the stable range (h w_max < 2): a stiff problem's ladder may start
+  // far outside it (cloth-stiff: at the frame time).
+  const Real dt = p.max_frequency ? std::min(p.run.dt_max, 1 / *p.max_frequency) : p.run.dt_max;
+  const auto outcome = integrate(p.system, *integrator, s, p.t0, dt, steps);
   EXPECT_FALSE(outcome.diverged);
   return s;
 }

@@ -40,6 +40,9 @@ std::span<const ProblemEntry> problem_catalog() {
       entry("spring-pair", "two free masses on a damped spring, spinning in 3-D (momentum conserved)", spring_pair),
       entry("rope", "20 masses on damped springs, pinned at one end, swinging down under gravity", rope),
       entry("cloth", "n x n cloth (default 16) with structural and shear springs, two pinned corners, gravity", cloth),
+      entry("cloth-stiff",
+            "the cloth, 12 x 12 (fixed: --size is ignored), springs 1e5 N/m: explicit dt < frame time (1/60 s) / 100",
+            cloth_stiff),
       entry("free-fall", "a body dropped from rest under uniform gravity (closed form)", free_fall),
       entry("projectile-drag", "a body thrown under gravity with linear drag (closed form)", projectile_drag),
       entry("kepler-circular", "two bodies of mass 1/2 on a circular orbit, G = 1 (closed form)", kepler_circular),
@@ -48,6 +51,9 @@ std::span<const ProblemEntry> problem_catalog() {
       entry("figure-eight", "three equal masses on the Chenciner-Montgomery figure-eight choreography", figure_eight),
       entry("outer-solar-system", "the Sun and the five outer planets, Hairer-Lubich-Wanner data (days, AU)",
             outer_solar_system),
+      entry("spring-stiff-chain",
+            "7 unit masses in a line from a pinned anchor, undamped springs k = 1e6 down to 1 N/m (6 decades)",
+            spring_stiff_chain),
   };
   return catalog;
 }

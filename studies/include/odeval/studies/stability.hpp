@@ -6,7 +6,17 @@
 // Stable at dt: over the span, the state stays finite and within `factor` of
 // its initial scale (max_i |x_i - x_i(0)| / L and max_i |v_i| / V at most
 // `factor`). Bisection assumes one stable interval (0, dt*]; "none" means no
-// dt down to `dt_floor` periods was stable.
+// dt down to `dt_floor` periods (or 0.25 / w_max, when that is smaller: a
+// stiff problem's explicit limits lie far below its time scale) was stable.
+//
+// The theoretical limit of an explicit method is (h w)_max / w_max. On a
+// stiff problem (Stiffness::stiff) w_max is computed, sqrt(lambda_max(M^-1 K))
+// at the initial state (stiffness_spectrum.hpp), damped or not (the undamped
+// limit, which light damping barely moves); otherwise it is the problem's
+// stated max_frequency, on undamped problems only. Implicit methods (names
+// starting "implicit-") have no limit: A-stable. On stiff problems every
+// method is also run once at the frame time 1/60 s, the step an animation
+// would like to take.
 
 #include <odeval/studies/study_inputs.hpp>
 #include <odeval/studies/table.hpp>
@@ -27,15 +37,19 @@ struct StabilitySettings {
 // nothing for a scheme with no stable h (explicit Euler) or an unknown one.
 [[nodiscard]] std::optional<Real> oscillator_stability_limit(const std::string& integrator);
 
+// The frame time of an animation at 60 frames per second.
+inline constexpr Real kFrameTime = Real{1} / 60;
+
 struct StabilityCase {
   std::int64_t case_index = 0;  // problem * integrators + integrator, in the unsharded run
   std::string problem;
   std::string integrator;
   Real span = 0;
   std::optional<Real> largest_stable_dt;  // empty: none
-  std::optional<Real> theoretical_dt;     // limit / max_frequency, undamped problems only
+  std::optional<Real> theoretical_dt;     // limit / w_max: see above
   std::string theory_note;
   int runs = 0;
+  std::optional<bool> stable_at_frame_time;  // stiff problems only (span >= 1/60 s)
 };
 
 struct StabilityResult {

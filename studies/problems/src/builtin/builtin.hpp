@@ -13,12 +13,14 @@ Problem spring_damped_over(const ProblemOptions&);
 Problem spring_pair(const ProblemOptions&);
 Problem rope(const ProblemOptions&);
 Problem cloth(const ProblemOptions&);
+Problem cloth_stiff(const ProblemOptions&);
 Problem free_fall(const ProblemOptions&);
 Problem projectile_drag(const ProblemOptions&);
 Problem kepler_circular(const ProblemOptions&);
 Problem kepler_eccentric(const ProblemOptions&);
 Problem figure_eight(const ProblemOptions&);
 Problem outer_solar_system(const ProblemOptions&);
+Problem spring_stiff_chain(const ProblemOptions&);
 
 // Run settings for a problem with period (or time scale) T:
 //   output_interval = 0.137 T, t_end = 10 output intervals = 1.37 T (not
@@ -38,6 +40,21 @@ int halvings_for(Real output_interval, Real frequency, Real h_w);
 // computed frequency bound, which makes the problem stiff) with `levels`
 // levels; drift over 2 T at h w_max = 0.3.
 void set_swinging_network_scales(Problem& p, Real free_mass, Real length, int outputs, Real h_w, int levels);
+
+// The cloth of `cloth` and `cloth-stiff`: an n x n grid of side kClothSide
+// and total mass kClothMass, laid flat in the x-z plane and pinned at the two
+// corners of its z = 0 edge, with structural and shear springs (and bending
+// springs (i, i+2) when `bending`) at rest length, gravity, released at rest.
+// Throws std::invalid_argument unless 2 <= n <= 1000. Scales, run settings
+// and stiffness are left to the caller.
+inline constexpr Real kClothSide = 1;    // m
+inline constexpr Real kClothMass = 0.5;  // kg
+struct ClothSprings {
+  Real stiffness;       // N/m, structural and shear
+  Real bend_stiffness;  // N/m
+  Real damping;         // N s/m, every spring
+};
+Problem cloth_grid(const ClothSprings& springs, int n, bool bending);
 
 // Sets problem.closed_form and problem.exact from `form`.
 void attach_closed_form(Problem& problem, const ClosedForm& form);

@@ -11,9 +11,7 @@ namespace odeval::builtin {
 
 namespace {
 
-constexpr Real kSide = 1;         // m
-constexpr Real kTotalMass = 0.5;  // kg
-constexpr Real kStiffness = 50;   // N/m, structural and shear
+constexpr Real kStiffness = 50;  // N/m, structural and shear
 constexpr Real kBendStiffness = 10;
 constexpr Real kDamping = 0.02;  // N s/m: damping ratio ~0.05 on the fastest modes
 
@@ -22,15 +20,14 @@ constexpr Real kDamping = 0.02;  // N s/m: damping ratio ~0.05 on the fastest mo
 // An n x n grid laid flat in the x-z plane, pinned at the two corners of its
 // z = 0 edge and released at rest: it falls and swings under gravity like a
 // flag on two hooks (the course's animation case).
-Problem cloth(const ProblemOptions& options) {
-  const int n = options.cloth_size;
+Problem cloth_grid(const ClothSprings& springs_of, int n, bool bending) {
   if (n < 2 || n > 1000) {
     throw std::invalid_argument("cloth size: expected an integer in [2, 1000], got " + std::to_string(n));
   }
   const auto at = [n](int i, int j) { return static_cast<Index>(j) * n + i; };
   const Index count = static_cast<Index>(n) * n;
-  const Real spacing = kSide / static_cast<Real>(n - 1);
-  const Real m = kTotalMass / static_cast<Real>(count);
+  const Real spacing = kClothSide / static_cast<Real>(n - 1);
+  const Real m = kClothMass / static_cast<Real>(count);
   std::vector<bool> pinned(static_cast<std::size_t>(count), false);
   pinned[static_cast<std::size_t>(at(0, 0))] = true;
   pinned[static_cast<std::size_t>(at(n - 1, 0))] = true;
@@ -43,29 +40,34 @@ Problem cloth(const ProblemOptions& options) {
   }
   std::vector<Spring> springs;
   const auto link = [&](Index a, Index b, Real k) {
-    springs.push_back({a, b, k, (p.initial.x().col(b) - p.initial.x().col(a)).norm(), kDamping});
+    springs.push_back({a, b, k, (p.initial.x().col(b) - p.initial.x().col(a)).norm(), springs_of.damping});
   };
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
-      if (i + 1 < n) link(at(i, j), at(i + 1, j), kStiffness);  // structural
-      if (j + 1 < n) link(at(i, j), at(i, j + 1), kStiffness);
+      if (i + 1 < n) link(at(i, j), at(i + 1, j), springs_of.stiffness);  // structural
+      if (j + 1 < n) link(at(i, j), at(i, j + 1), springs_of.stiffness);
       if (i + 1 < n && j + 1 < n) {  // shear
-        link(at(i, j), at(i + 1, j + 1), kStiffness);
-        link(at(i + 1, j), at(i, j + 1), kStiffness);
+        link(at(i, j), at(i + 1, j + 1), springs_of.stiffness);
+        link(at(i + 1, j), at(i, j + 1), springs_of.stiffness);
       }
-      if (options.cloth_bending) {
-        if (i + 2 < n) link(at(i, j), at(i + 2, j), kBendStiffness);
-        if (j + 2 < n) link(at(i, j), at(i, j + 2), kBendStiffness);
+      if (bending) {
+        if (i + 2 < n) link(at(i, j), at(i + 2, j), springs_of.bend_stiffness);
+        if (j + 2 < n) link(at(i, j), at(i, j + 2), springs_of.bend_stiffness);
       }
     }
   }
   p.system.add(std::make_shared<SpringNetwork>(std::move(springs), count));
   p.system.add(std::make_shared<UniformGravity>());
+  return p;
+}
 
+Problem cloth(const ProblemOptions& options) {
+  Problem p = cloth_grid({kStiffness, kBendStiffness, kDamping}, options.cloth_size, options.cloth_bending);
   // The first eighth of the fall, sampled 5 times, on a short ladder from
   // h w_max <= 0.25: the cloth is the costliest problem (hundreds of
   // particles, about a thousand springs).
-  set_swinging_network_scales(p, m * static_cast<Real>(count - 2), kSide, 5, 0.25, 5);
+  const Index count = p.system.size();
+  set_swinging_network_scales(p, p.system.masses()[0] * static_cast<Real>(count - 2), kClothSide, 5, 0.25, 5);
   return p;
 }
 
