@@ -1,5 +1,7 @@
 #include <odeval/core/forces/springs.hpp>
 
+#include <algorithm>
+
 #include "text.hpp"
 
 #include <cmath>
@@ -79,11 +81,16 @@ void SpringNetwork::add_jacobian(const ForceInput& in, JacobianSink& sink) const
     const Vec3 u = d / r;
     const Mat3 uu = u * u.transpose();
     const Mat3 I = Mat3::Identity();
-    Mat3 K = s.stiffness * ((1 - s.rest_length / r) * I + (s.rest_length / r) * uu);
+    // Compressed (r < l), the transverse stiffness k (1 - l / r) is negative:
+    // the definite part clamps it at zero and leaves out the damper's
+    // position derivative, as cloth codes do.
+    const bool definite = sink.definite_part();
+    const Real transverse = definite ? std::max(Real{0}, 1 - s.rest_length / r) : 1 - s.rest_length / r;
+    Mat3 K = s.stiffness * (transverse * I + (1 - transverse) * uu);
     if (s.damping != 0) {
       const Vec3 w = in.v.col(s.j) - in.v.col(s.i);
       const Mat3 P = I - uu;
-      K += (s.damping / r) * (u * (w.transpose() * P) + w.dot(u) * P);
+      if (!definite) K += (s.damping / r) * (u * (w.transpose() * P) + w.dot(u) * P);
       const Mat3 D = s.damping * uu;
       sink.add_velocity_block(s.i, s.j, D);
       sink.add_velocity_block(s.i, s.i, -D);

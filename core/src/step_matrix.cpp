@@ -9,13 +9,13 @@ void StepMatrix::begin(const ParticleSystem& system, Real cv, Real cx) {
   const Index n = system.size();
   if (n != n_) {
     n_ = n;
-    dense_ = n <= kDenseLimit;
+    Index blocks = 0;
+    for (const auto& f : system.forces()) blocks += f->jacobian_blocks(n);
+    dense_ = n <= kTinyLimit || (n <= kDenseLimit && 4 * blocks >= n * n);
     sparse_lu_ready_ = false;
     if (dense_) {
       dense_matrix_.resize(3 * n, 3 * n);
     } else {
-      Index blocks = 0;
-      for (const auto& f : system.forces()) blocks += f->jacobian_blocks(n);
       triplets_.reserve(static_cast<std::size_t>(3 * n + 18 * blocks));  // position and velocity blocks
     }
     rhs_.resize(3 * n);

@@ -5,6 +5,7 @@
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -90,6 +91,10 @@ const char* to_string(DriftClass c) {
   return "?";
 }
 
+// Energy errors below this (in energy scales) are rounding: the floor of the
+// order fits too.
+constexpr Real kRoundingLevel = 1e-11;
+
 EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real>& error) {
   EnvelopeFit fit;
   constexpr int kWindows = 8;
@@ -116,7 +121,10 @@ EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real
   const auto [r, rss_exp] = line_fit(tt, le);
   fit.exponent = p;
   fit.rate = r;
-  if (p < 0.3) {
+  // An error that never leaves the rounding level is a random walk of
+  // rounding errors (growing as t^(1/2)), not the method's drift.
+  const bool at_rounding = *std::max_element(env.begin(), env.end()) < kRoundingLevel;
+  if (p < 0.3 || at_rounding) {
     fit.kind = DriftClass::bounded;
   } else if (rss_exp < rss_power && r * span > 3) {
     fit.kind = DriftClass::exponential;
@@ -239,8 +247,13 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
   }
   // One reference per (problem, dt): the sample times depend on dt.
   std::map<std::pair<std::size_t, Real>, ProblemReference> refs;
+  const auto measured = [&](std::size_t problem) {
+    return settings.position_error && problems[problem].run.drift_position_error;
+  };
   if (settings.position_error) {
-    for (const auto& job : jobs) refs.try_emplace({job.problem, job.dt});
+    for (const auto& job : jobs) {
+      if (measured(job.problem)) refs.try_emplace({job.problem, job.dt});
+    }
     std::vector<std::pair<std::size_t, Real>> keys;
     for (const auto& [key, value] : refs) keys.push_back(key);
     parallel_for(keys.size(), control.jobs, [&](std::size_t n) {
@@ -257,7 +270,7 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
   Progress progress("drift", jobs.size(), control.progress);
   parallel_for(jobs.size(), control.jobs, [&](std::size_t n) {
     const Job& job = jobs[n];
-    const ProblemReference* ref = settings.position_error ? &refs.at({job.problem, job.dt}) : nullptr;
+    const ProblemReference* ref = measured(job.problem) ? &refs.at({job.problem, job.dt}) : nullptr;
     result.cases[n] = run_case(problems[job.problem], integrators[job.integrator], job.dt, settings, ref);
     result.cases[n].case_index = job.index;
     progress.advance();

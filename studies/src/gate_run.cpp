@@ -300,6 +300,8 @@ GateResult Plan::evaluate(const Gate& g) const {
         if (c->budget) r.detail += ", energy budget (dissipative)";
       } else if (g.metric == GateMetric::position_error) {
         judge_at_most(r, c->max_position_error, *g.max);
+        if (std::isnan(c->max_position_error))
+          r.measured_text = "not measured (the problem's drift_position_error is off)";
       } else if (g.metric == GateMetric::momentum_drift) {
         judge_at_most(r, c->max_momentum_drift, *g.max);
       } else if (g.metric == GateMetric::angular_momentum_drift) {

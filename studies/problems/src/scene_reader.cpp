@@ -20,7 +20,8 @@ using detail::SceneParticles;
 using nlohmann::json;
 
 RunSettings read_run(const Node& node) {
-  node.expect_object({"t_end", "output_interval", "dt_max", "levels", "drift_t_end", "drift_dt"});
+  node.expect_object(
+      {"t_end", "output_interval", "dt_max", "levels", "drift_t_end", "drift_dt", "drift_position_error"});
   RunSettings run;
   if (const auto n = node.find("t_end")) run.t_end = n->positive();
   if (const auto n = node.find("output_interval")) run.output_interval = n->positive();
@@ -32,6 +33,7 @@ RunSettings read_run(const Node& node) {
   }
   if (const auto n = node.find("drift_t_end")) run.drift_t_end = n->positive();
   if (const auto n = node.find("drift_dt")) run.drift_dt = n->positive();
+  if (const auto n = node.find("drift_position_error")) run.drift_position_error = n->boolean();
   // The studies sample every dt of the ladder at the same output times.
   if (std::fmod(run.output_interval, run.dt_max) != 0) {
     (node.find("dt_max") ? *node.find("dt_max") : node)

@@ -65,8 +65,13 @@ std::string write_scene(const Problem& p) {
   scene["name"] = p.name;
   scene["description"] = p.description;
   scene["t0"] = p.t0;
-  scene["run"] = {{"t_end", p.run.t_end},   {"output_interval", p.run.output_interval}, {"dt_max", p.run.dt_max},
-                  {"levels", p.run.levels}, {"drift_t_end", p.run.drift_t_end},         {"drift_dt", p.run.drift_dt}};
+  scene["run"] = {{"t_end", p.run.t_end},
+                  {"output_interval", p.run.output_interval},
+                  {"dt_max", p.run.dt_max},
+                  {"levels", p.run.levels},
+                  {"drift_t_end", p.run.drift_t_end},
+                  {"drift_dt", p.run.drift_dt},
+                  {"drift_position_error", p.run.drift_position_error}};
   scene["scales"] = {{"length", p.scales.length},     {"velocity", p.scales.velocity},
                      {"time", p.scales.time},         {"energy", p.scales.energy},
                      {"momentum", p.scales.momentum}, {"angular_momentum", p.scales.angular_momentum}};

@@ -18,6 +18,12 @@ class JacobianSink {
   virtual ~JacobianSink() = default;
   virtual void add_position_block(Index row, Index col, const Mat3& dfdx) = 0;
   virtual void add_velocity_block(Index row, Index col, const Mat3& dfdv) = 0;
+  // True when the receiver wants the definite part of the position
+  // Jacobian where a force's exact one is indefinite (a compressed spring's
+  // negative transverse stiffness, a damper's position derivative dropped), as
+  // cloth codes build their step matrices: a quasi-Newton matrix that keeps
+  // the implicit steps' linear systems definite.
+  [[nodiscard]] virtual bool definite_part() const { return false; }
 };
 
 // What a force sees of the system at one instant.

@@ -20,7 +20,7 @@ struct DriftSettings {
   std::optional<Real> periods;  // span in the problem's time scale
   std::optional<Real> t_end;    // or an explicit span
   int samples = 240;            // sample times per run
-  bool position_error = true;   // against the problem's reference
+  bool position_error = true;   // against the problem's reference (where its run settings allow)
   std::string reference;        // empty: default_reference
 };
 
@@ -44,7 +44,10 @@ struct EnvelopeFit {
 // window (the transient from E(0)) is left out of the fits. Bounded: the
 // envelope's power-law exponent is below 0.3. Exponential: the log of the
 // envelope is fitted better by a line in t than in log t, and grows by more
-// than e^3 over the span. Secular otherwise.
+// than e^3 over the span. Secular otherwise. An error that stays below 1e-11
+// (of the energy scale) throughout is bounded too: at that level its growth
+// is the random walk of rounding (t^(1/2)), not drift (implicit midpoint on
+// the oscillator).
 [[nodiscard]] EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real>& error);
 
 struct DriftCase {

@@ -59,6 +59,10 @@ Problem cloth_stiff(const ProblemOptions& /*options*/) {
   // at its 1e-14 tolerance, ~50 s of compute per simulated second).
   p.run.drift_dt = kFrame;
   p.run.drift_t_end = 2 * p.scales.time;
+  // The position error over the drift span would need CVODE BDF to follow the
+  // 15000 rad/s modes for 4 s (minutes); the drift run reports the energy
+  // budget, and the convergence study the position error over 0.1 s.
+  p.run.drift_position_error = false;
   return p;
 }
 

@@ -11,18 +11,16 @@
 // with the Newton matrix dR/d(dv) = I - W (h q D + h^2 p1 K) (step_matrix.hpp).
 //   backward Euler:    p0 = 1,   p1 = 1,   q = 1,   ct = 1
 //   implicit midpoint: p0 = 1/2, p1 = 1/4, q = 1/2, ct = 1/2
-// Newton starts from dv = 0 and stops when its update is below `tolerance`
-// times the velocity in the step (max |v0|, |v0 + dv|). It is the simplified
-// Newton method of stiff ODE codes: the matrix is evaluated once, at the
-// first iterate, and reused, since assembling it costs more than an
-// iteration; its convergence is then linear with a rate of order h times the
-// change of the Jacobian over the step. Where an update does not reduce the
-// residual it is halved (backtracking), and where the iteration contracts
-// slowly the matrix is re-evaluated at every later iterate (full Newton), as it
-// is past half the iteration cap. An update below the positions' rounding
-// (8 ulp of max |x| / h) is converged whatever the tolerance. A step that does
-// not converge within `max_iterations`, or meets a singular matrix, throws
-// StepFailure with its time and the last update: never a silent result.
+// Newton starts from the linearised step (Baraff and Witkin's for backward
+// Euler) and stops when its update is below `tolerance` times the velocity in
+// the step (max |v0|, |v0 + dv|). It is the simplified Newton method of stiff
+// ODE codes: the matrix is evaluated once, at the start of the step, and
+// reused, since assembling it costs more than an iteration; its convergence is then linear with a rate of order h times
+// the change of the Jacobian over the step. Where an update does not reduce the residual it is halved (backtracking),
+// and where the iteration contracts slowly the matrix is re-evaluated at every later iterate (full Newton), as it is
+// past half the iteration cap. An update below the positions' rounding (8 ulp of max |x| / h) is converged whatever the
+// tolerance. A step that does not converge within `max_iterations`, or meets a singular matrix, throws StepFailure with
+// its time and the last update: never a silent result.
 
 #include <odeval/core/integrator.hpp>
 #include <odeval/core/integrators/step_matrix.hpp>
@@ -36,7 +34,13 @@ namespace odeval {
 
 struct NewtonOptions {
   Real tolerance = 1e-12;  // relative to the velocity in the step
-  int max_iterations = 20;
+  int max_iterations = 50;
+  // Build the predictor's (and the simplified iteration's) matrix from the
+  // definite part of the force Jacobian (compressed springs' negative
+  // transverse stiffness and the dampers' position derivative left out), as
+  // cloth codes do; full Newton, when the iteration contracts slowly, takes
+  // the exact Jacobian.
+  bool definite_jacobian = true;
 };
 
 struct StageCoefficients {
@@ -55,12 +59,37 @@ class NewtonVelocityStep : public Integrator {
   [[nodiscard]] int last_iterations() const { return iterations_; }
 
  protected:
-  // Solves R(dv) = 0 for the step from (x0, v0) at t; leaves dv in dv().
-  void solve_velocity_change(const ParticleSystem& system, const State& s, Real t, Real h, const StageCoefficients& c) {
+  // The linearised step (Baraff and Witkin's, for backward Euler): a
+  // expanded about (x0, v0, t) turns R(dv) = 0 into
+  //     J dv = h a0 + h^2 p0 W K v0,   J = I - W (h q D + h^2 p1 K) at (x0, v0).
+  // Leaves dv in dv() and J factored for the iterations. Throws StepFailure
+  // on a singular J.
+  void predict_velocity_change(const ParticleSystem& system, const State& s, Real t, Real h,
+                               const StageCoefficients& c) {
+    matrix_.use_definite_part(options_.definite_jacobian);
     const Index n = s.size();
     stage_.resize(n);
-    dv_.setZero(3, n);
+    stage_.x() = s.x();
+    stage_.v() = s.v();
     a_.resize(3, n);
+    rhs_.resize(3, n);
+    dv_.resize(3, n);
+    accelerations(system, t, s.x(), s.v(), a_);
+    v0_ = s.v();
+    count_jacobian();
+    matrix_.assemble(
+        system, c.q * h, c.p1 * h * h, [&](JacobianSink& sink) { system.add_jacobian(t, stage_, sink); }, &v0_, &rhs_);
+    rhs_ = h * a_ + (c.p0 * h * h) * rhs_;
+    if (!matrix_.solve(rhs_, dv_, 0)) fail(t, h, matrix_.why());
+  }
+
+  // Solves R(dv) = 0 for the step from (x0, v0) at t; leaves dv in dv().
+  // Starts from the linearised step, whose matrix the simplified Newton
+  // iteration then reuses: far better than dv = 0 where the step is large
+  // against the stiff modes (a cloth at its frame time).
+  void solve_velocity_change(const ParticleSystem& system, const State& s, Real t, Real h, const StageCoefficients& c) {
+    const Index n = s.size();
+    predict_velocity_change(system, s, t, h, c);
     residual_.resize(3, n);
     trial_.resize(3, n);
     trial_residual_.resize(3, n);
@@ -84,8 +113,12 @@ class NewtonVelocityStep : public Integrator {
     // backward Euler run) or sits at rest.
     const Real floor = 8 * std::numeric_limits<Real>::epsilon() * s.x().cwiseAbs().maxCoeff() / h;
     for (iterations_ = 1; iterations_ <= options_.max_iterations; ++iterations_) {
-      if (iterations_ == 1 || full_newton || 2 * iterations_ > options_.max_iterations) {
+      if (full_newton || 2 * iterations_ > options_.max_iterations) {
         // The stage of the current iterate: residual_at left it there.
+        // Full Newton takes the exact Jacobian: near the solution it
+        // contracts quadratically where the definite part (a different
+        // matrix) may not contract at all.
+        matrix_.use_definite_part(false);
         jacobian(system, ts, c.q * h, c.p1 * h * h);
       }
       const Real resolved = options_.tolerance * std::max(v_scale, (s.v() + dv_).cwiseAbs().maxCoeff()) + floor;
@@ -105,7 +138,10 @@ class NewtonVelocityStep : public Integrator {
       for (int halving = 0;; ++halving) {
         trial_ = dv_ - alpha * update_;
         trial_norm = residual_at(trial_, trial_residual_);
-        if (trial_norm < norm || halving == kMaxHalvings || !(norm > 0)) break;
+        // Within a thousand times the resolution an update cannot overshoot:
+        // a residual that does not decrease there is rounding (of forces
+        // 1e5 times the weight, on a stiff cloth), not a bad direction.
+        if (trial_norm < norm || size <= 1000 * resolved || halving == kMaxHalvings || !(norm > 0)) break;
         alpha /= 2;
       }
       // The simplified matrix is not good enough here when the update had to
@@ -139,10 +175,6 @@ class NewtonVelocityStep : public Integrator {
   }
 
   Matrix3X& dv() { return dv_; }
-  State& stage() { return stage_; }
-  Matrix3X& scratch() { return a_; }
-  StepMatrix& matrix() { return matrix_; }
-  Matrix3X& update() { return update_; }
 
  private:
   NewtonOptions options_;
@@ -150,6 +182,8 @@ class NewtonVelocityStep : public Integrator {
   State stage_;
   Matrix3X dv_;
   Matrix3X a_;
+  Matrix3X rhs_;
+  Matrix3X v0_;
   Matrix3X residual_;
   Matrix3X trial_;
   Matrix3X trial_residual_;

@@ -8,15 +8,17 @@
 // their dv stays 0). J is not symmetric in general: W scales rows by
 // different masses and the damping part of a spring's df/dx is not
 // symmetric. Under compression the elastic part of K has positive
-// eigenvalues and J can be indefinite. So the solvers are ones that need
-// neither symmetry nor definiteness:
+// eigenvalues and the exact J can be indefinite. So the solvers are ones that
+// need neither symmetry nor definiteness:
 //   - dense partial-pivoting LU for small systems (N-body: K is dense);
 //   - for large sparse systems (spring networks) BiCGSTAB with a diagonal
 //     preconditioner, which converges in a few iterations while h w is
 //     moderate (J is then close to I), falling back to sparse LU (partial
 //     pivoting) when it does not converge.
-// The full Jacobian is used, never a definite approximation of it, so Newton
-// converges to the step's exact solution.
+// By default the implicit steps build J from the definite part of the force
+// Jacobian (use_definite_part), as cloth codes do; the exact one is an option.
+// Either way the residual is exact, so a converged Newton iteration is the
+// step's exact solution.
 //
 // Assembly reuses the sparsity pattern: the forces emit their blocks in the
 // same order at every evaluation, so after the first assembly each block's
@@ -39,17 +41,31 @@ namespace odeval {
 
 class StepMatrix {
  public:
-  // Systems up to this many particles are solved densely.
+  // Dense LU for systems up to kDenseLimit particles whose Jacobian is
+  // dense anyway (N-body: a block per pair) or that are tiny; sparse solvers
+  // for the rest (a 50-particle rope is a tridiagonal band: dense LU of its
+  // 150 x 150 matrix costs ten times its BiCGSTAB solve).
   static constexpr Index kDenseLimit = 100;
+  static constexpr Index kTinyLimit = 8;
+
+  // Use the definite part of the force Jacobian (JacobianSink::definite_part).
+  void use_definite_part(bool definite) { definite_ = definite; }
 
   // Evaluates J at (t, s) for the coefficients cv, cx of the step.
   // The caller provides the Jacobian evaluation (so that it is counted):
   // `evaluate(sink)` must call system.add_jacobian(t, s, sink).
+  // With `u` and `wku`, the same pass also computes wku = W K u (Baraff and
+  // Witkin's h^2 K v0 term), sparing a second pass over the Jacobian.
   template <class Evaluate>
-  void assemble(const ParticleSystem& system, Real cv, Real cx, Evaluate&& evaluate) {
+  void assemble(const ParticleSystem& system, Real cv, Real cx, Evaluate&& evaluate, const Matrix3X* u = nullptr,
+                Matrix3X* wku = nullptr) {
+    u_ = u;
+    wku_ = wku;
+    if (wku_) wku_->setZero(3, system.size());
     begin(system, cv, cx);
     evaluate(static_cast<JacobianSink&>(sink_));
     if (!finish()) {  // the forces' blocks changed: once more, from scratch
+      if (wku_) wku_->setZero();
       begin(system, cv, cx);
       evaluate(static_cast<JacobianSink&>(sink_));
       (void)finish();
@@ -71,8 +87,12 @@ class StepMatrix {
   class Sink final : public JacobianSink {
    public:
     StepMatrix* owner = nullptr;
-    void add_position_block(Index row, Index col, const Mat3& dfdx) override { owner->add(row, col, owner->cx_, dfdx); }
+    void add_position_block(Index row, Index col, const Mat3& dfdx) override {
+      owner->add(row, col, owner->cx_, dfdx);
+      if (owner->wku_) owner->wku_->col(row) += owner->inverse_mass_[row] * (dfdx * owner->u_->col(col));
+    }
     void add_velocity_block(Index row, Index col, const Mat3& dfdv) override { owner->add(row, col, owner->cv_, dfdv); }
+    [[nodiscard]] bool definite_part() const override { return owner->definite_; }
   };
 
   void begin(const ParticleSystem& system, Real cv, Real cx);
@@ -94,6 +114,9 @@ class StepMatrix {
   std::size_t next_block_ = 0;
   void record_slots();
   Index n_ = 0;  // particles
+  bool definite_ = false;
+  const Matrix3X* u_ = nullptr;
+  Matrix3X* wku_ = nullptr;
   bool dense_ = true;
   Real cv_ = 0;
   Real cx_ = 0;
@@ -110,26 +133,6 @@ class StepMatrix {
   VectorX solution_;
   std::string why_;
   const char* method_ = "dense LU";
-};
-
-// out = W K u: the position part of the force Jacobian applied to a 3 x N
-// field (Baraff and Witkin's h^2 K v0 term). `evaluate(sink)` must call
-// system.add_jacobian at the state wanted.
-class PositionJacobianProduct final : public JacobianSink {
- public:
-  PositionJacobianProduct(const ParticleSystem& system, ConstPoints u, Points out)
-      : inverse_mass_(system.inverse_masses()), u_(u), out_(out) {
-    out_.setZero();
-  }
-  void add_position_block(Index row, Index col, const Mat3& dfdx) override {
-    out_.col(row) += inverse_mass_[row] * (dfdx * u_.col(col));
-  }
-  void add_velocity_block(Index, Index, const Mat3&) override {}
-
- private:
-  const VectorX& inverse_mass_;
-  ConstPoints u_;
-  Points out_;
 };
 
 }  // namespace odeval

@@ -30,6 +30,10 @@ struct RunSettings {
   int levels = 8;            // ladder dt_max / 2^k, k = 0..levels-1
   Real drift_t_end = 100;    // span of an energy-drift run
   Real drift_dt = 0.01;      // dt of the energy-drift run
+  // Whether the drift run also measures the position error against a
+  // reference. Off where that reference costs minutes (a stiff cloth over
+  // seconds: CVODE BDF at 1e-14 must follow its fastest modes throughout).
+  bool drift_position_error = true;
 };
 
 enum class Stiffness { nonstiff, stiff };
