@@ -70,6 +70,7 @@ void StepMatrix::add(Index row, Index col, Real c, const Mat3& block) {
 
 bool StepMatrix::finish() {
   if (dense_) {
+    coupling_ = (dense_matrix_ - Eigen::MatrixXd::Identity(3 * n_, 3 * n_)).cwiseAbs().rowwise().sum().maxCoeff();
     dense_lu_.compute(dense_matrix_);
     return true;
   }
@@ -87,6 +88,13 @@ bool StepMatrix::finish() {
     sparse_.setFromTriplets(triplets_.begin(), triplets_.end());
     record_slots();
   }
+  VectorX rows = VectorX::Zero(3 * n_);
+  for (Index c = 0; c < sparse_.outerSize(); ++c) {
+    for (Sparse::InnerIterator it(sparse_, c); it; ++it) {
+      rows[it.row()] += std::abs(it.value() - (it.row() == it.col() ? 1 : 0));
+    }
+  }
+  coupling_ = rows.maxCoeff();
   iterative_.compute(sparse_);
   return true;
 }

@@ -20,7 +20,7 @@ namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
 constexpr Real kBlowUp = 1e3;  // excursion beyond 1000 scales: blown up
-// An energy error of half the energy scale means the motion is no longer the
+// An energy gain of half the energy scale means the motion is no longer the
 // problem's (explicit Euler's Kepler orbit has spiralled out towards E = 0,
 // where |E - E0| / |E0| saturates at 1 and would pass for "bounded").
 constexpr Real kEnergyBlowUp = 0.5;
@@ -183,7 +183,10 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
         if (p.conserves_angular_momentum) {
           c.max_angular_momentum_drift = std::max(c.max_angular_momentum_drift, angular_momentum_drift(p, st));
         }
-        if (!std::isfinite(smp.energy_error) || smp.energy_error > kEnergyBlowUp || excursion(p, st) > kBlowUp) {
+        // Only a gain of energy is a blow-up: a method that damps (backward
+        // Euler) loses at most E(0), and its error saturates there.
+        const Real gain = (e + work - e0) / p.scales.energy;
+        if (!std::isfinite(smp.energy_error) || gain > kEnergyBlowUp || excursion(p, st) > kBlowUp) {
           blown = true;
           return false;
         }

@@ -25,6 +25,10 @@ Problem free_fall(const ProblemOptions& /*options*/) {
   p.scales.momentum = m * p.scales.velocity;
   p.scales.angular_momentum = p.scales.momentum * height;
   p.run = periodic_run(fall_time, 2, Real{0.05} * fall_time);
+  // 20 fall times, not 300 "periods": the body falls as t^2, and after 300
+  // fall times it would be 90000 heights below, past the 1000 scales at which
+  // any run counts as blown up.
+  p.run.drift_t_end = 20 * fall_time;
   p.conserves_energy = true;
   p.conserves_momentum = false;  // gravity is external
   // The body stays on the y axis, parallel to g: no torque about the origin.

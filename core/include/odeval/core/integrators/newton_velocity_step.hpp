@@ -107,11 +107,15 @@ class NewtonVelocityStep : public Integrator {
     bool full_newton = false;
     Real previous_size = 0;
     Real last = 0;
-    // Below an ulp of the positions spread over the step, a velocity update
-    // changes nothing the step can represent: that is the rounding floor,
-    // reached when the motion has been damped to far below its start (a long
-    // backward Euler run) or sits at rest.
-    const Real floor = 8 * std::numeric_limits<Real>::epsilon() * s.x().cwiseAbs().maxCoeff() / h;
+    // The rounding floor of the update: the forces are evaluated at positions
+    // known to an ulp, which moves h a by about h w^2 ulp(x), and the solve
+    // divides that by J ~ 1 + (h w)^2. With the coupling c ~ (h w)^2 of J,
+    // that is at most 8 ulp(max |x|) / h x min(1, c). Reached when the motion
+    // has been damped far below its start (a long backward Euler run): the
+    // tolerance relative to the velocity alone would then ask for more than
+    // the arithmetic gives. Zero without coupling (free fall).
+    const Real floor = 8 * std::numeric_limits<Real>::epsilon() * s.x().cwiseAbs().maxCoeff() / h *
+                       std::min(Real{1}, matrix_.coupling());
     for (iterations_ = 1; iterations_ <= options_.max_iterations; ++iterations_) {
       if (full_newton || 2 * iterations_ > options_.max_iterations) {
         // The stage of the current iterate: residual_at left it there.

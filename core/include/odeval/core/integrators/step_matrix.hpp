@@ -80,6 +80,10 @@ class StepMatrix {
   [[nodiscard]] bool solve(ConstPoints r, Points y, Real accuracy = 0);
   [[nodiscard]] const std::string& why() const { return why_; }
 
+  // max_i sum_j |(J - I)_ij| of the last assembly: how strongly the step
+  // couples the velocities (about (h w)^2 + h c for a spring network).
+  [[nodiscard]] Real coupling() const { return coupling_; }
+
   // "dense LU", "BiCGSTAB", "sparse LU": what the last solve used.
   [[nodiscard]] const char* method() const { return method_; }
 
@@ -115,6 +119,7 @@ class StepMatrix {
   void record_slots();
   Index n_ = 0;  // particles
   bool definite_ = false;
+  Real coupling_ = 0;
   const Matrix3X* u_ = nullptr;
   Matrix3X* wku_ = nullptr;
   bool dense_ = true;
