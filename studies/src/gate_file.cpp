@@ -219,19 +219,16 @@ void check_gates(const GateFile& file, const GateEnvironment& env) {
     const auto fail = [&](std::string_view key, const std::string& what) {
       throw GateFileError(file.source + ": " + g.where + "/" + std::string(key) + ": " + what);
     };
-    const auto& names = env.problem_names;
-    if (std::find(names.begin(), names.end(), g.problem) == names.end()) {
-      fail("problem", "unknown problem '" + g.problem + "'" + closest_suggestion(g.problem, names) +
-                          " (expected one of: " + joined(names) + ")");
-    }
-    if (!g.integrator.empty() && std::find(integrators.begin(), integrators.end(), g.integrator) == integrators.end()) {
-      fail("integrator", "unknown integrator '" + g.integrator + "'" + closest_suggestion(g.integrator, integrators) +
-                             " (expected one of: " + joined(integrators) + ")");
-    }
-    if (!g.reference.empty() && std::find(references.begin(), references.end(), g.reference) == references.end()) {
-      fail("reference", "unknown reference '" + g.reference + "'" + closest_suggestion(g.reference, references) +
-                            " (expected one of: " + joined(references) + ")");
-    }
+    const auto require_known = [&](std::string_view key, const std::string& name,
+                                   const std::vector<std::string>& known) {
+      if (std::find(known.begin(), known.end(), name) != known.end()) return;
+      fail(key, "unknown " + std::string(key) + " '" + name + "'" + closest_suggestion(name, known) +
+                    " (expected one of: " + joined(known) + ")");
+    };
+    require_known("problem", g.problem, env.problem_names);
+    // A gate names an integrator or a reference, never both (parse_gates).
+    if (!g.integrator.empty()) require_known("integrator", g.integrator, integrators);
+    if (!g.reference.empty()) require_known("reference", g.reference, references);
     auto it = problems.find(g.problem);
     if (it == problems.end()) it = problems.emplace(g.problem, env.problem(g.problem)).first;
     const Problem& p = it->second;

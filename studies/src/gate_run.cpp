@@ -80,43 +80,40 @@ class Plan {
 
   void run(const RunControl& control) {
     std::vector<std::function<void()>> tasks;
-    for (auto& [key, r] : convergence_) {
-      tasks.emplace_back([&, key = key, r = &r] {
-        ConvergenceSettings s;
-        s.dt_max = key.dt_max;
-        s.levels = key.levels;
-        s.t_end = key.t_end;
+    // Each run fills its result and the wall time it took.
+    const auto timed = [&tasks](auto* run, auto&& compute) {
+      tasks.emplace_back([run, compute] {
         const auto start = Clock::now();
-        r->result = run_convergence({problem(key.problem)}, choices(r->integrators), s, {});
-        r->seconds = seconds_since(start);
+        run->result = compute();
+        run->seconds = seconds_since(start);
+      });
+    };
+    for (auto& [key, r] : convergence_) {
+      ConvergenceSettings s;
+      s.dt_max = key.dt_max;
+      s.levels = key.levels;
+      s.t_end = key.t_end;
+      timed(&r, [this, key = key, s, r = &r] {
+        return run_convergence({problem(key.problem)}, choices(r->integrators), s, {});
       });
     }
     for (auto& [key, r] : drift_) {
-      tasks.emplace_back([&, key = key, r = &r] {
-        DriftSettings s;
-        s.dts = {key.dt};
-        s.t_end = key.t_end;
-        s.position_error = r->position_error;
-        const auto start = Clock::now();
-        r->result = run_drift({problem(key.problem)}, choices(r->integrators), s, {});
-        r->seconds = seconds_since(start);
-      });
+      DriftSettings s;
+      s.dts = {key.dt};
+      s.t_end = key.t_end;
+      s.position_error = r.position_error;
+      timed(&r,
+            [this, key = key, s, r = &r] { return run_drift({problem(key.problem)}, choices(r->integrators), s, {}); });
     }
     for (auto& [key, r] : stability_) {
-      tasks.emplace_back([&, key = key, r = &r] {
-        StabilitySettings s;
-        s.periods = key.periods;
-        const auto start = Clock::now();
-        r->result = run_stability({problem(key.problem)}, choices(r->integrators), s, {});
-        r->seconds = seconds_since(start);
+      StabilitySettings s;
+      s.periods = key.periods;
+      timed(&r, [this, key = key, s, r = &r] {
+        return run_stability({problem(key.problem)}, choices(r->integrators), s, {});
       });
     }
     for (auto& [key, r] : references_) {
-      tasks.emplace_back([&, key = key, r = &r] {
-        const auto start = Clock::now();
-        r->result = check_reference(problem(key.problem), key.reference, key.periods);
-        r->seconds = seconds_since(start);
-      });
+      timed(&r, [this, key = key] { return check_reference(problem(key.problem), key.reference, key.periods); });
     }
     // Longest first would balance better, but the order of the file is a
     // good enough proxy and keeps the schedule easy to reason about.
