@@ -95,7 +95,9 @@ bool StepMatrix::finish() {
     }
   }
   coupling_ = rows.maxCoeff();
-  iterative_.compute(sparse_);
+  factored_ = false;
+  direct_ = coupling_ > kIterativeCouplingLimit;
+  if (!direct_) iterative_.compute(sparse_);
   return true;
 }
 
@@ -138,35 +140,44 @@ bool StepMatrix::solve(ConstPoints r, Points y, Real accuracy) {
     }
     solution_ = dense_lu_.solve(rhs_);
   } else {
-    method_ = "BiCGSTAB";
-    // BiCGSTAB's tolerance is relative to |r|; J is close to I where this
-    // solver is used, so a residual below `accuracy` means an error about as
-    // small.
-    const Real norm = rhs_.norm();
-    iterative_.setTolerance(norm > 0 ? std::clamp(accuracy / norm, Real{1e-14}, Real{1e-3}) : Real{1e-14});
-    iterative_.setMaxIterations(200);
-    solution_ = iterative_.solve(rhs_);
-    if (iterative_.info() != Eigen::Success || !finite()) {
-      // Far outside h w ~ 1 (or near a singular matrix) the Krylov solver
-      // may stall; a direct factorisation does not.
-      method_ = "sparse LU";
-      if (!sparse_lu_ready_) {
-        sparse_lu_.analyzePattern(sparse_);
-        sparse_lu_ready_ = true;
-      }
-      sparse_lu_.factorize(sparse_);
-      if (sparse_lu_.info() != Eigen::Success) {
-        why_ = "the step matrix is singular (sparse LU: " + sparse_lu_.lastErrorMessage() + ")";
-        return false;
-      }
-      solution_ = sparse_lu_.solve(rhs_);
+    if (!direct_) {
+      method_ = "BiCGSTAB";
+      // BiCGSTAB's tolerance is relative to |r|; J is close to I where this
+      // solver is used, so a residual below `accuracy` means an error about
+      // as small.
+      const Real norm = rhs_.norm();
+      iterative_.setTolerance(norm > 0 ? std::clamp(accuracy / norm, Real{1e-14}, Real{1e-3}) : Real{1e-14});
+      iterative_.setMaxIterations(200);
+      solution_ = iterative_.solve(rhs_);
+      // Near a singular matrix the Krylov solver may stall; a direct
+      // factorisation does not. The rest of this matrix's solves go direct.
+      if (iterative_.info() != Eigen::Success || !finite()) direct_ = true;
     }
+    if (direct_ && !solve_direct()) return false;
   }
   if (!finite()) {
     why_ = std::string("the ") + method_ + " solve of the step matrix gave non-finite values";
     return false;
   }
   y = Eigen::Map<const Matrix3X>(solution_.data(), 3, n);
+  return true;
+}
+
+bool StepMatrix::solve_direct() {
+  method_ = "sparse LU";
+  if (!factored_) {
+    if (!sparse_lu_ready_) {
+      sparse_lu_.analyzePattern(sparse_);
+      sparse_lu_ready_ = true;
+    }
+    sparse_lu_.factorize(sparse_);
+    if (sparse_lu_.info() != Eigen::Success) {
+      why_ = "the step matrix is singular (sparse LU: " + sparse_lu_.lastErrorMessage() + ")";
+      return false;
+    }
+    factored_ = true;
+  }
+  solution_ = sparse_lu_.solve(rhs_);
   return true;
 }
 

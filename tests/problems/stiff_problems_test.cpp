@@ -2,6 +2,8 @@
 // hundredth of the frame time, spring-stiff-chain spans six decades of
 // stiffness, and their ladders reach what they claim.
 #include <odeval/core/forces/springs.hpp>
+#include <odeval/core/integrate.hpp>
+#include <odeval/core/integrators/implicit_euler.hpp>
 #include <odeval/problems/catalog.hpp>
 #include <odeval/problems/stiffness_spectrum.hpp>
 
@@ -149,6 +151,23 @@ TEST(SpringStiffChain, FrequenciesSpanThreeDecadesAndTheLadderReachesTheAsymptot
   Real steps = 0;
   for (int k = 0; k < p.run.levels; ++k) steps += p.run.t_end / std::ldexp(p.run.dt_max, -k);
   EXPECT_LE(steps, 1e6);
+}
+
+// Backward Euler at the frame time, h w_max = 250: its Newton iteration
+// converges at every step of the swing. Damping the updates by the size of
+// the residual stalled it at t = 1/6 s (the residual, dominated by the
+// stiffest springs, grew along updates that brought every velocity closer);
+// the natural monotonicity test does not.
+TEST(ClothStiff, BackwardEulerConvergesAtEveryStepAtTheFrameTime) {
+  const Problem p = make_problem("cloth-stiff");
+  ImplicitEuler be;
+  State s = p.initial;
+  const IntegrationOutcome out =
+      integrate(p.system, be, s, p.t0, kFrame, 30, [](std::int64_t, Real, const State&) { return true; });
+  EXPECT_FALSE(out.diverged) << out.failure;
+  EXPECT_EQ(out.steps, 30);
+  // A cloth released under gravity falls: it loses potential energy.
+  EXPECT_LT(p.system.energy(s, out.time), p.system.energy(p.initial, p.t0));
 }
 
 }  // namespace

@@ -15,12 +15,16 @@
 // Euler) and stops when its update is below `tolerance` times the velocity in
 // the step (max |v0|, |v0 + dv|). It is the simplified Newton method of stiff
 // ODE codes: the matrix is evaluated once, at the start of the step, and
-// reused, since assembling it costs more than an iteration; its convergence is then linear with a rate of order h times
-// the change of the Jacobian over the step. Where an update does not reduce the residual it is halved (backtracking),
-// and where the iteration contracts slowly the matrix is re-evaluated at every later iterate (full Newton), as it is
-// past half the iteration cap. An update below the positions' rounding (8 ulp of max |x| / h) is converged whatever the
-// tolerance. A step that does not converge within `max_iterations`, or meets a singular matrix, throws StepFailure with
-// its time and the last update: never a silent result.
+// reused, since assembling it costs more than an iteration; its convergence
+// is then linear with a rate of order h times the change of the Jacobian over
+// the step. Updates are damped by the natural monotonicity test (Deuflhard,
+// Newton Methods for Nonlinear Problems, 2004, section 3.3), and where the
+// iteration contracts slowly or had to be damped the matrix is re-evaluated
+// at every later iterate (full Newton), as it is past half the iteration cap.
+// An update below the positions' rounding (8 ulp of max |x| / h) is converged
+// whatever the tolerance. A step that does not converge within
+// `max_iterations`, or meets a singular matrix, throws StepFailure with its
+// time and the last update: never a silent result.
 
 #include <odeval/core/integrator.hpp>
 #include <odeval/core/integrators/step_matrix.hpp>
@@ -94,6 +98,7 @@ class NewtonVelocityStep : public Integrator {
     trial_.resize(3, n);
     trial_residual_.resize(3, n);
     update_.resize(3, n);
+    next_update_.resize(3, n);
     const Real ts = t + c.ct * h;
     const Real v_scale = s.v().cwiseAbs().maxCoeff();
     const auto residual_at = [&](const Matrix3X& dv, Matrix3X& r) {
@@ -116,6 +121,7 @@ class NewtonVelocityStep : public Integrator {
     // the arithmetic gives. Zero without coupling (free fall).
     const Real floor = 8 * std::numeric_limits<Real>::epsilon() * s.x().cwiseAbs().maxCoeff() / h *
                        std::min(Real{1}, matrix_.coupling());
+    bool have_update = false;  // update_ already holds J^-1 R at dv (from the line search)
     for (iterations_ = 1; iterations_ <= options_.max_iterations; ++iterations_) {
       if (full_newton || 2 * iterations_ > options_.max_iterations) {
         // The stage of the current iterate: residual_at left it there.
@@ -124,28 +130,39 @@ class NewtonVelocityStep : public Integrator {
         // matrix) may not contract at all.
         matrix_.use_definite_part(false);
         jacobian(system, ts, c.q * h, c.p1 * h * h);
+        have_update = false;
       }
       const Real resolved = options_.tolerance * std::max(v_scale, (s.v() + dv_).cwiseAbs().maxCoeff()) + floor;
       // A tenth of the accuracy asked of the update is enough for the solve.
-      if (!matrix_.solve(residual_, update_, Real{0.1} * resolved)) fail(t, h, matrix_.why());
+      if (!have_update && !matrix_.solve(residual_, update_, Real{0.1} * resolved)) fail(t, h, matrix_.why());
+      have_update = false;
       if (!update_.allFinite()) fail(t, h, "the Newton update is not finite");
       const Real size = update_.cwiseAbs().maxCoeff();
       if (size <= resolved) {
         dv_ -= update_;
         return;
       }
-      // Backtracking: far from the solution (large h w on a strongly
-      // nonlinear state, such as a compressed, buckling grid) the full
-      // update can overshoot; halve it until the residual decreases.
+      // Damping by Deuflhard's natural monotonicity test: far from the
+      // solution (h w = 250 on a buckling cloth) the full update overshoots,
+      // so take dv - alpha u with the largest alpha = 2^-k for which the
+      // next simplified update, J^-1 R(dv - alpha u) with the same J, is
+      // shorter than u by the factor (1 - alpha / 4). The residual's own
+      // norm is no judge here: dominated by the stiffest springs, it can grow
+      // along a step that brings every velocity closer to the solution, and
+      // halving until it falls stalls the iteration at alpha ~ 1/64.
       Real alpha = 1;
       Real trial_norm = 0;
+      const Real length = update_.norm();
       for (int halving = 0;; ++halving) {
         trial_ = dv_ - alpha * update_;
         trial_norm = residual_at(trial_, trial_residual_);
-        // Within a thousand times the resolution an update cannot overshoot:
-        // a residual that does not decrease there is rounding (of forces
-        // 1e5 times the weight, on a stiff cloth), not a bad direction.
-        if (trial_norm < norm || size <= 1000 * resolved || halving == kMaxHalvings || !(norm > 0)) break;
+        // Within a thousand times the resolution an update cannot overshoot.
+        if (size <= 1000 * resolved || halving == kMaxHalvings) break;
+        if (!matrix_.solve(trial_residual_, next_update_, Real{0.1} * resolved)) fail(t, h, matrix_.why());
+        if (next_update_.norm() <= (1 - alpha / 4) * length) {
+          have_update = true;
+          break;
+        }
         alpha /= 2;
       }
       // The simplified matrix is not good enough here when the update had to
@@ -155,6 +172,9 @@ class NewtonVelocityStep : public Integrator {
       previous_size = size;
       dv_.swap(trial_);
       residual_.swap(trial_residual_);
+      // The test's simplified update is the next iteration's update, unless
+      // the matrix is evaluated again there.
+      if (have_update) update_.swap(next_update_);
       norm = trial_norm;
       if (!std::isfinite(norm)) fail(t, h, "the Newton iterate is not finite");
       last = alpha * size / resolved * options_.tolerance;  // in units of the velocity, as the tolerance
@@ -192,7 +212,8 @@ class NewtonVelocityStep : public Integrator {
   Matrix3X trial_;
   Matrix3X trial_residual_;
   Matrix3X update_;
-  static constexpr int kMaxHalvings = 6;
+  Matrix3X next_update_;
+  static constexpr int kMaxHalvings = 12;
   StepMatrix matrix_;
 };
 

@@ -12,9 +12,12 @@
 // need neither symmetry nor definiteness:
 //   - dense partial-pivoting LU for small systems (N-body: K is dense);
 //   - for large sparse systems (spring networks) BiCGSTAB with a diagonal
-//     preconditioner, which converges in a few iterations while h w is
-//     moderate (J is then close to I), falling back to sparse LU (partial
-//     pivoting) when it does not converge.
+//     preconditioner while the step couples the velocities weakly (J close
+//     to I, h w up to about 10: a few iterations), sparse LU (partial
+//     pivoting) beyond, or once BiCGSTAB has failed on the matrix. The LU is
+//     factored once per assembly and reused by every solve with it: the
+//     simplified Newton iteration and its line search solve many times with
+//     one matrix.
 // By default the implicit steps build J from the definite part of the force
 // Jacobian (use_definite_part), as cloth codes do; the exact one is an option.
 // Either way the residual is exact, so a converged Newton iteration is the
@@ -47,6 +50,11 @@ class StepMatrix {
   // 150 x 150 matrix costs ten times its BiCGSTAB solve).
   static constexpr Index kDenseLimit = 100;
   static constexpr Index kTinyLimit = 8;
+  // Above this coupling (about (h w)^2, see coupling()) a sparse matrix is
+  // factored directly: BiCGSTAB's iterations grow as h w, and past h w ~ 10
+  // they cost more than the factorisation (the stiff cloth at the frame time
+  // has h w = 250, where BiCGSTAB does not converge in 200 iterations).
+  static constexpr Real kIterativeCouplingLimit = 100;
 
   // Use the definite part of the force Jacobian (JacobianSink::definite_part).
   void use_definite_part(bool definite) { definite_ = definite; }
@@ -133,7 +141,10 @@ class StepMatrix {
   Sparse sparse_;
   Eigen::BiCGSTAB<Sparse> iterative_;
   Eigen::SparseLU<Sparse> sparse_lu_;
-  bool sparse_lu_ready_ = false;
+  bool sparse_lu_ready_ = false;  // the pattern is analysed
+  bool direct_ = false;           // this assembly is solved by sparse LU
+  bool factored_ = false;         // sparse_lu_ holds this assembly's factors
+  [[nodiscard]] bool solve_direct();
   VectorX rhs_;
   VectorX solution_;
   std::string why_;
