@@ -1,6 +1,8 @@
 """Long runs: the relative energy error against time (log scale) and the
 position error against time, one line per integrator at a common dt, so that
-bounded, secular and exponential behaviour show at a glance."""
+bounded, secular and exponential behaviour show at a glance; and, where a
+method visibly damps, the signed energy change (backward Euler loses the
+energy of every oscillation, the midpoint rule keeps it)."""
 
 from collections import Counter
 
@@ -116,6 +118,57 @@ def position_figure(problem, series_table, scales, styles, folder):
     return FigureRecord("position", problem, f"{problem}: position error", caption.strip(), png, svg)
 
 
+# A loss this large (of the energy scale) shows on a linear axis.
+VISIBLE_LOSS = 0.01
+
+
+def dissipates(drift_table, problem):
+    """Whether some method on the problem loses a visible share of the energy."""
+    if drift_table is None:
+        return False
+    return any(r.get("energy_trend") == "loss" and (finite_number(r.get("max_rel_energy_error")) or 0) >= VISIBLE_LOSS
+               for r in drift_table.rows_where(problem=problem))
+
+
+def dissipation_figure(problem, series_table, drift_table, scales, styles, folder):
+    if not dissipates(drift_table, problem):
+        return None
+    dt, rows = series_rows(series_table, problem)
+    t_scale, t_label, time_note = scales.time_axis(problem)
+    classes = drift_classes(drift_table, problem, dt)
+    drawn = []
+    for name in integrators_of(rows):
+        points = sorted((finite_number(r.get("t")), finite_number(r.get("energy_change")))
+                        for r in rows if r.get("integrator") == name)
+        points = [(t / t_scale, e) for t, e in points if t is not None and e is not None]
+        if points:
+            drawn.append((name, points))
+    if not drawn:
+        return None
+    def label(name):
+        trend = (classes.get(name) or {}).get("energy_trend")
+        return f"{name}: {trend}" if trend else name
+    handles = [method_handle(styles.integrator(n), label=label(n)) for n, _ in drawn]
+    labels = [h.get_label() for h in handles]
+    fig, (ax,) = new_figure(1, width_per_panel=8.0, height=4.4, legend_labels=labels)
+    for index, (name, points) in enumerate(drawn):
+        style = styles.integrator(name)
+        ax.plot([p[0] for p in points], [p[1] for p in points], color=style["color"], linestyle=style["linestyle"],
+                marker=style["marker"], markevery=marker_spacing(len(points), index), markersize=5,
+                markeredgecolor="black", markeredgewidth=0.4)
+    ax.axhline(0, color="black", linewidth=0.8)
+    ax.set_xlabel(t_label)
+    ax.set_ylabel("energy change (E + W - E0) / E_s")
+    ax.set_title(f"{problem}: energy gained or lost, dt = {dt:.4g}")
+    figure_legend_below(fig, handles, labels)
+    png, svg = save_figure(fig, folder, f"dissipation_{slug(problem)}")
+    caption = (f"Signed energy change against time at dt = {dt:.4g} (linear scale); legend: the sign over the run "
+               "(loss: below E0 at every sample, the method damps; mixed: it oscillates about E0; rounding: "
+               "never beyond 1e-11). Backward Euler and its linearised form remove the energy of every "
+               "oscillation they cannot resolve; the midpoint rule and the symplectic methods do not. " + time_note)
+    return FigureRecord("dissipation", problem, f"{problem}: energy lost", caption.strip(), png, svg)
+
+
 def problems(results):
     series = results.get("drift_series")
     return problems_of(series) if series is not None else []
@@ -124,5 +177,6 @@ def problems(results):
 def draw(problem, results, scales, styles, folder):
     series = results.get("drift_series")
     records = [energy_figure(problem, series, results.get("drift"), scales, styles, folder),
-               position_figure(problem, series, scales, styles, folder)]
+               position_figure(problem, series, scales, styles, folder),
+               dissipation_figure(problem, series, results.get("drift"), scales, styles, folder)]
     return [r for r in records if r]

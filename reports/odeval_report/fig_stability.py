@@ -40,6 +40,12 @@ def stability_figure(problem, table, scales, styles, folder):
             ratio = finite_number(row.get("ratio"))
             bar_label(ax, i - BAR / 2, f"×{ratio:.3g}" if ratio is not None else f"{measured / t_scale:.3g}",
                       measured / t_scale)
+        elif row.get("largest_stable_dt") == "not bisected":
+            # An implicit method on a stiff problem, run at the frame time only.
+            frame = row.get("stable_at_frame_time")
+            text = {True: "stable at 1/60 s", False: "unstable at 1/60 s"}.get(frame, "not bisected")
+            bar_label(ax, i, text, 0)
+            continue
         else:
             # "none": no dt > 0 is stable (explicit Euler on an undamped spring).
             bar_label(ax, i - BAR / 2, str(row.get("largest_stable_dt") or "none"), 0)
@@ -57,7 +63,9 @@ def stability_figure(problem, table, scales, styles, folder):
     figure_legend_below(fig, handles, labels)
     png, svg = save_figure(fig, folder, f"stability_{slug(problem)}")
     caption = ("Largest dt that stays stable over the stated span (solid, the integrator's colour) beside the "
-               "theoretical limit (hatched). \"none\": no dt > 0 is stable; \"n/a\": no theoretical limit known. "
+               "theoretical limit (hatched). \"none\": no dt > 0 is stable; \"n/a\": no theoretical limit known; "
+               "\"stable at 1/60 s\": an implicit method on a stiff problem, run at the frame time only (A-stable: "
+               "no linear limit). "
                + time_note)
     return FigureRecord("stability", problem, f"{problem}: stability", caption.strip(), png, svg)
 

@@ -12,6 +12,7 @@ struct Args {
   Selection selection;
   Control control;
   double periods = 0;
+  bool implicit_frame_time_only = false;
 };
 
 int run(const Args& a, const std::string& command_line) {
@@ -20,6 +21,7 @@ int run(const Args& a, const std::string& command_line) {
     require_positive("--periods", a.periods);
     s.periods = a.periods;
   }
+  s.bisect_implicit_on_stiff = !a.implicit_frame_time_only;
   const StudyInputs in =
       load_study_inputs(a.selection, a.control, {"spring", "kepler-circular", "kepler-eccentric", "cloth"});
   const auto& problems = in.problems;
@@ -40,6 +42,8 @@ void add_stability(CLI::App& app, Invocation& inv) {
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
   cmd->add_option("--periods", args->periods, "Span in periods (default: the problem's drift span)");
+  cmd->add_flag("--implicit-frame-time-only", args->implicit_frame_time_only,
+                "On stiff problems, run implicit methods at the frame time 1/60 s only (no bisection)");
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
 }
 

@@ -43,14 +43,18 @@ int run(const Args& a, const std::string& command_line) {
 
   const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);
   const DriftResult drift = run_drift(problems, integrators, {}, rc);
-  // Stability and work-precision on the problems where they say most.
-  const auto stab_problems =
-      subset(problems, {"spring", "spring-damped-under", "kepler-circular", "kepler-eccentric", "cloth"});
-  const StabilityResult stab = run_stability(stab_problems, integrators, {}, rc);
+  // Stability and work-precision on the problems where they say most. On
+  // the stiff problems the implicit methods run at the frame time only (their
+  // bisection costs minutes; `odeval stability` runs it).
+  const auto stab_problems = subset(problems, {"spring", "spring-damped-under", "kepler-circular", "kepler-eccentric",
+                                               "cloth", "cloth-stiff", "spring-stiff-chain"});
+  StabilitySettings stab_settings;
+  stab_settings.bisect_implicit_on_stiff = false;
+  const StabilityResult stab = run_stability(stab_problems, integrators, stab_settings, rc);
   // Work-precision reuses the convergence runs; the references are swept
-  // over their tolerances on two problems.
+  // over their tolerances on three problems (cloth-stiff: BDF only).
   WorkPrecisionSettings wps;
-  wps.reference_problems = {"spring", "kepler-eccentric"};
+  wps.reference_problems = {"spring", "kepler-eccentric", "cloth-stiff"};
   const WorkPrecisionResult wp = run_workprecision(problems, conv, wps, rc);
 
   const Table traj = trajectories_table(

@@ -134,6 +134,19 @@ EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real
   return fit;
 }
 
+const char* energy_trend(const std::vector<DriftSample>& samples) {
+  bool below = true, above = true, beyond_rounding = false;
+  for (const auto& smp : samples) {
+    // Within the rounding level the sign is noise.
+    if (std::abs(smp.energy_change) < kRoundingLevel) continue;
+    beyond_rounding = true;
+    below = below && smp.energy_change < 0;
+    above = above && smp.energy_change > 0;
+  }
+  if (!beyond_rounding) return "rounding";
+  return below ? "loss" : above ? "gain" : "mixed";
+}
+
 namespace {
 
 DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, const DriftSettings& s,
@@ -176,7 +189,8 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
         if (next >= at.size() || k != at[next]) return true;
         ++next;
         const Real e = p.system.energy(st, t);
-        DriftSample smp{t, std::abs(e + work - e0) / p.scales.energy, kNaN};
+        const Real change = (e + work - e0) / p.scales.energy;
+        DriftSample smp{t, std::abs(change), kNaN, change};
         if (ref && ref->ok()) smp.position_error = position_error(st, ref->states[next - 1], p.scales);
         c.samples.push_back(smp);
         if (p.conserves_momentum) c.max_momentum_drift = std::max(c.max_momentum_drift, momentum_drift(p, st));
@@ -185,8 +199,7 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
         }
         // Only a gain of energy is a blow-up: a method that damps (backward
         // Euler) loses at most E(0), and its error saturates there.
-        const Real gain = (e + work - e0) / p.scales.energy;
-        if (!std::isfinite(smp.energy_error) || gain > kEnergyBlowUp || excursion(p, st) > kBlowUp) {
+        if (!std::isfinite(smp.energy_error) || change > kEnergyBlowUp || excursion(p, st) > kBlowUp) {
           blown = true;
           return false;
         }
@@ -306,7 +319,8 @@ Table DriftResult::summary_table() const {
                "max_momentum_drift",
                "max_angular_momentum_drift",
                "status",
-               "wall_seconds"};
+               "wall_seconds",
+               "energy_trend"};
   for (const auto& c : cases) {
     const bool d = c.diverged;
     std::string status = !c.failure.empty() ? c.failure : d ? "diverged at t = " + number(c.diverged_at) : "ok";
@@ -321,7 +335,7 @@ Table DriftResult::summary_table() const {
              d ? Cell{} : Cell{c.max_energy_error}, d ? Cell{} : Cell{c.final_energy_error}, to_string(c.fit.kind),
              d ? Cell{} : Cell{c.fit.exponent}, d ? Cell{} : Cell{c.fit.rate}, d ? Cell{} : Cell{c.max_position_error},
              d ? Cell{} : Cell{c.max_momentum_drift}, d ? Cell{} : Cell{c.max_angular_momentum_drift}, status,
-             c.wall_seconds});
+             c.wall_seconds, d ? Cell{} : Cell{std::string(energy_trend(c.samples))}});
   }
   t.notes.push_back(
       "class: bounded (envelope exponent < 0.3), secular (power law t^p, p = growth_exponent), "
@@ -329,6 +343,9 @@ Table DriftResult::summary_table() const {
       "first left out.");
   t.notes.push_back(
       "With damping or drag the energy budget |E(t) + W(t) - E(0)| / E_s is measured, W by Simpson's rule.");
+  t.notes.push_back(
+      "energy_trend: loss (every sample below E(0): the method damps), gain, mixed, or rounding (never beyond "
+      "1e-11 E_s).");
   return t;
 }
 
@@ -336,10 +353,10 @@ Table DriftResult::series_table() const {
   Table t;
   t.name = "drift_series";
   t.title = "Energy and position error against time";
-  t.columns = {"problem", "integrator", "dt", "t", "rel_energy_error", "position_error"};
+  t.columns = {"problem", "integrator", "dt", "t", "rel_energy_error", "position_error", "energy_change"};
   for (const auto& c : cases) {
     for (const auto& s : c.samples)
-      add_row(t, c.case_index, {c.problem, c.integrator, c.dt, s.t, s.energy_error, s.position_error});
+      add_row(t, c.case_index, {c.problem, c.integrator, c.dt, s.t, s.energy_error, s.position_error, s.energy_change});
   }
   return t;
 }

@@ -120,6 +120,13 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
     ++c.runs;
     return stable_at(p, choice, dt, c.span, s.factor);
   };
+  const bool stiff = p.stiffness == Stiffness::stiff;
+  if (stiff && is_implicit(choice.name) && !s.bisect_implicit_on_stiff) {
+    c.bisected = false;
+    set_theory(c, p, choice.name, computed_w);
+    if (kFrameTime <= c.span) c.stable_at_frame_time = stable(kFrameTime);
+    return c;
+  }
   // A stiff problem's explicit limits, ~2 / w_max, may lie below dt_floor
   // time scales: the floor comes down to h w_max = 0.25.
   Real floor = s.dt_floor * T;
@@ -149,7 +156,7 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
   set_theory(c, p, choice.name, computed_w);
   // A run of its own rather than a comparison with the bisection's result,
   // which assumes a single stable interval.
-  if (p.stiffness == Stiffness::stiff && kFrameTime <= c.span) c.stable_at_frame_time = stable(kFrameTime);
+  if (stiff && kFrameTime <= c.span) c.stable_at_frame_time = stable(kFrameTime);
   return c;
 }
 
@@ -193,7 +200,7 @@ Table StabilityResult::table() const {
     if (c.largest_stable_dt) {
       row.emplace_back(*c.largest_stable_dt);
     } else {
-      row.emplace_back(std::string("none"));
+      row.emplace_back(std::string(c.bisected ? "none" : "not bisected"));
     }
     row.emplace_back(c.theoretical_dt ? Cell{*c.theoretical_dt} : Cell{});
     row.emplace_back((c.largest_stable_dt && c.theoretical_dt) ? Cell{*c.largest_stable_dt / *c.theoretical_dt}
@@ -207,8 +214,11 @@ Table StabilityResult::table() const {
       "Stable: over the span the state stays finite and within 10 of its initial scale; bisection to "
       "0.1%. theoretical_dt = (h w)_max / w_max: 2 for the symplectic Eulers and Verlet, 2 sqrt(2) for "
       "rk4, 1.5734 for forest-ruth; w_max stated on undamped springs, computed (largest eigenvalue of "
-      "M^-1 K at t0) on stiff problems. Implicit methods: A-stable, no limit. stable_at_frame_time: one "
-      "run at dt = 1/60 s, stiff problems only.");
+      "M^-1 K at t0) on stiff problems. Implicit methods: A-stable, no linear limit (a measured limit is "
+      "nonlinear: where Newton stops converging, or the midpoint rule's energy instability). "
+      "stable_at_frame_time: one "
+      "run at dt = 1/60 s, stiff problems only (\"not bisected\": an implicit method on a stiff problem, "
+      "run at the frame time only).");
   return t;
 }
 

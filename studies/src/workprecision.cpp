@@ -47,7 +47,8 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   };
   for (std::size_t i = 0; i < problems.size(); ++i) {
     if (!swept(problems[i].name)) continue;
-    for (const auto& r : settings.references) {
+    const bool stiff = problems[i].stiffness == Stiffness::stiff;
+    for (const auto& r : stiff ? settings.stiff_references : settings.references) {
       for (Real tol : settings.tolerances) {
         // Numbered after the convergence cases, whose rows come first.
         if (in_shard(control, index))
@@ -92,7 +93,8 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   t.notes.push_back(
       "Integrators: the convergence ladder. References: rtol = atol (scaled by L and V) = tolerance; "
       "errors against the problem's convergence reference; force_evaluations = RHS evaluations "
-      "(difference-quotient Jacobian evaluations, if any, excluded).");
+      "(difference-quotient Jacobian evaluations, if any, excluded). On stiff problems only CVODE BDF is "
+      "swept: the explicit references would take steps below the explicit integrators' stability limit.");
   return result;
 }
 

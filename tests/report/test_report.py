@@ -216,6 +216,10 @@ def expected_figures(results_dir):
     stems |= {f"energy_{p}" for p in problems_with(results_dir, "drift_series", "rel_energy_error")}
     stems |= {f"position_{p}" for p in problems_with(results_dir, "drift_series", "position_error")}
     stems |= {f"workprecision_{p}" for p in problems_with(results_dir, "workprecision", "error_position")}
+    drift = load(results_dir, "drift")
+    # A visible energy loss (of 1% of the energy scale) calls for the signed plot.
+    stems |= {f"dissipation_{r['problem']}" for r in (drift or {"rows": []})["rows"]
+              if r.get("energy_trend") == "loss" and (r.get("max_rel_energy_error") or 0) >= 0.01}
     stability = load(results_dir, "stability")
     stems |= {f"stability_{r['problem']}" for r in (stability or {"rows": []})["rows"]}
     trajectories = load(results_dir, "trajectories")

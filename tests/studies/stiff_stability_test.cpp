@@ -68,6 +68,25 @@ TEST(StiffStability, TheoreticalDtComesFromTheComputedFrequency) {
   EXPECT_TRUE(*implicit.stable_at_frame_time);
 }
 
+TEST(StiffStability, TheStudyRunsImplicitMethodsOnStiffProblemsAtTheFrameTimeOnly) {
+  StabilitySettings s;
+  s.bisect_implicit_on_stiff = false;
+  const auto r = run_stability({make_problem("spring-stiff-chain"), make_problem("spring")},
+                               {builtin_integrator("symplectic-euler"), frozen()}, s, RunControl{1});
+  ASSERT_EQ(r.cases.size(), 4u);
+  EXPECT_TRUE(r.cases[0].largest_stable_dt);  // explicit: bisected as ever
+  const StabilityCase& stiff = r.cases[1];
+  EXPECT_FALSE(stiff.bisected);
+  EXPECT_FALSE(stiff.largest_stable_dt);
+  EXPECT_EQ(stiff.runs, 1);
+  ASSERT_TRUE(stiff.stable_at_frame_time);
+  EXPECT_TRUE(*stiff.stable_at_frame_time);
+  EXPECT_EQ(stiff.theory_note, "unconditionally stable (A-stable)");
+  EXPECT_TRUE(r.cases[3].bisected);  // not stiff: bisected
+  const Table t = r.table();
+  EXPECT_EQ(std::get<std::string>(t.rows[1][column(t, "largest_stable_dt")]), "not bisected");
+}
+
 TEST(StiffStability, TheFrameTimeColumnComesLastAndOnlyForStiffProblems) {
   const auto r = run_stability({make_problem("spring"), make_problem("spring-stiff-chain")},
                                {builtin_integrator("symplectic-euler")}, {}, RunControl{1});

@@ -212,6 +212,48 @@ TEST(Drift, AnEnergyErrorOfHalfTheScaleIsADivergenceNotABound) {
   EXPECT_TRUE(std::holds_alternative<std::monostate>(t.rows[0][column(t, "max_rel_energy_error")]));
 }
 
+TEST(Drift, BackwardEulerLosesTheOscillatorsEnergyExactlyAsTheoryAndTheMidpointRuleKeepsIt) {
+  // Backward Euler on x'' = -w^2 x multiplies the energy by 1 / (1 + (h w)^2)
+  // every step (a linear spring's energy is quadratic): at step n the signed
+  // change is E0 ((1 + (h w)^2)^-n - 1) / E_s, below zero at every sample.
+  const Problem p = make_problem("spring");
+  const Real w = *p.max_frequency;
+  DriftSettings s;
+  s.dts = {0.05 / w};
+  s.periods = 20;
+  const auto r =
+      run_drift({p}, {builtin_integrator("implicit-euler"), builtin_integrator("implicit-midpoint")}, s, RunControl{1});
+  ASSERT_EQ(r.cases.size(), 2u);
+  const DriftCase& be = r.cases[0];
+  const Real h = s.dts[0], e0 = p.system.energy(p.initial, p.t0);
+  ASSERT_FALSE(be.samples.empty());
+  for (const auto& smp : be.samples) {
+    const Real n = std::round((smp.t - p.t0) / h);
+    const Real expected = e0 * (std::pow(1 + h * w * h * w, -n) - 1) / p.scales.energy;
+    EXPECT_NEAR(smp.energy_change, expected, 1e-9 * std::abs(expected) + 1e-14) << "t = " << smp.t;
+  }
+  EXPECT_STREQ(energy_trend(be.samples), "loss");
+  // The midpoint rule conserves quadratic invariants: its change is rounding.
+  EXPECT_STREQ(energy_trend(r.cases[1].samples), "rounding");
+  const Table t = r.summary_table();
+  EXPECT_EQ(std::get<std::string>(t.rows[0][column(t, "energy_trend")]), "loss");
+  const Table series = r.series_table();
+  EXPECT_LT(std::get<Real>(series.rows.back()[column(series, "energy_change")]), 0.0 + 1e-11);
+}
+
+TEST(Drift, TheEnergyTrendIsTheSignOfEveryChangeBeyondRounding) {
+  const auto trend = [](std::vector<Real> changes) {
+    std::vector<DriftSample> samples;
+    for (std::size_t k = 0; k < changes.size(); ++k)
+      samples.push_back({static_cast<Real>(k), std::abs(changes[k]), 0, changes[k]});
+    return std::string(energy_trend(samples));
+  };
+  EXPECT_EQ(trend({-1e-3, -2e-3, -1e-12, 3e-12}), "loss");  // signs at the rounding level are noise
+  EXPECT_EQ(trend({1e-5, 2e-5}), "gain");
+  EXPECT_EQ(trend({-1e-5, 2e-5}), "mixed");
+  EXPECT_EQ(trend({-1e-12, 5e-12}), "rounding");
+}
+
 TEST(Stability, LargestStableDtMatchesTheOscillatorLimits) {
   const auto r = run_stability({make_problem("spring")},
                                {builtin_integrator("symplectic-euler"), builtin_integrator("symplectic-euler-x"),

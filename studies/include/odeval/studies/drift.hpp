@@ -29,9 +29,17 @@ enum class DriftClass { bounded, secular, exponential, diverged };
 
 struct DriftSample {
   Real t;
-  Real energy_error;
+  Real energy_error;    // |E + W - E0| / E_s
   Real position_error;  // NaN when not computed
+  Real energy_change;   // (E + W - E0) / E_s, signed: a method that damps loses energy
 };
+
+// The sign of the energy change over a run: "loss" when every sample lies
+// below E0 (backward Euler damps every oscillation, rk4 slightly), "gain"
+// when every one lies above, "mixed" otherwise, "rounding" when the change
+// never leaves the rounding level (1e-11 of the energy scale). The class says
+// how the error grows; the trend says which way.
+[[nodiscard]] const char* energy_trend(const std::vector<DriftSample>& samples);
 
 struct EnvelopeFit {
   DriftClass kind = DriftClass::bounded;

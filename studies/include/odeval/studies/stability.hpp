@@ -16,7 +16,11 @@
 // stated max_frequency, on undamped problems only. Implicit methods (names
 // starting "implicit-") have no limit: A-stable. On stiff problems every
 // method is also run once at the frame time 1/60 s, the step an animation
-// would like to take.
+// would like to take. A-stability is a property of the linearised problem:
+// on a strongly nonlinear stiff problem an implicit method's measured limit
+// is where its Newton iteration stops converging (backward Euler) or where
+// the nonlinear instability of the midpoint rule sets in (Simo, Tarnow and
+// Wong 1992), and the bisection finds it.
 
 #include <odeval/studies/study_inputs.hpp>
 #include <odeval/studies/table.hpp>
@@ -31,6 +35,11 @@ struct StabilitySettings {
   Real factor = 10;
   Real dt_floor = 1e-4;  // smallest dt tried, in periods (time scales)
   Real relative_tolerance = 1e-3;
+  // false: implicit methods on stiff problems get only the run at the frame
+  // time, not the bisection (whose runs at large dt are Newton iterations
+  // with a sparse factorisation each: half a minute for backward Euler on
+  // cloth-stiff). The default study's choice; `odeval stability` bisects.
+  bool bisect_implicit_on_stiff = true;
 };
 
 // The limit of h w on the undamped oscillator (DESIGN.md section 3), or
@@ -45,8 +54,9 @@ struct StabilityCase {
   std::string problem;
   std::string integrator;
   Real span = 0;
-  std::optional<Real> largest_stable_dt;  // empty: none
-  std::optional<Real> theoretical_dt;     // limit / w_max: see above
+  std::optional<Real> largest_stable_dt;  // empty: none (or not bisected)
+  bool bisected = true;
+  std::optional<Real> theoretical_dt;  // limit / w_max: see above
   std::string theory_note;
   int runs = 0;
   std::optional<bool> stable_at_frame_time;  // stiff problems only (span >= 1/60 s)
