@@ -56,3 +56,10 @@ endif()
 # integrators and references; the verdicts also go to JUnit XML for CI.
 add_test(NAME gates.default COMMAND $<TARGET_FILE:odeval> gate --junit ${CMAKE_BINARY_DIR}/test-results/gates.xml)
 set_tests_properties(gates.default PROPERTIES LABELS gates TIMEOUT 300)
+
+# The study's choice for implicit methods on stiff problems, from the command line.
+add_test(NAME cli.stability_implicit_frame_time_only
+         COMMAND $<TARGET_FILE:odeval> stability -p spring-stiff-chain -i implicit-euler --implicit-frame-time-only
+                 --format csv -q --out ${_out}/stability_implicit_frame_time_only)
+set_tests_properties(cli.stability_implicit_frame_time_only PROPERTIES LABELS cli
+                     PASS_REGULAR_EXPRESSION "implicit-euler,[^,]*,not bisected,,,unconditionally stable [(]A-stable[)],1,true")
