@@ -27,6 +27,12 @@ odeval_test(core_tests
   LIBS odeval::core
   LABELS unit)
 
+# Its own executable: it replaces the global operator new to count allocations.
+odeval_test(core_allocation_tests
+  SOURCES core/allocation_test.cpp
+  LIBS odeval::core
+  LABELS unit)
+
 add_subdirectory(reference)
 add_subdirectory(problems)
 add_subdirectory(studies)

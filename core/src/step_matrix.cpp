@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace odeval {
 
@@ -88,16 +89,22 @@ bool StepMatrix::finish() {
     sparse_.setFromTriplets(triplets_.begin(), triplets_.end());
     record_slots();
   }
-  VectorX rows = VectorX::Zero(3 * n_);
+  row_sums_.setZero(3 * n_);
   for (Index c = 0; c < sparse_.outerSize(); ++c) {
     for (Sparse::InnerIterator it(sparse_, c); it; ++it) {
-      rows[it.row()] += std::abs(it.value() - (it.row() == it.col() ? 1 : 0));
+      row_sums_[it.row()] += std::abs(it.value() - (it.row() == it.col() ? 1 : 0));
     }
   }
-  coupling_ = rows.maxCoeff();
+  coupling_ = row_sums_.maxCoeff();
   factored_ = false;
   direct_ = coupling_ > kIterativeCouplingLimit;
-  if (!direct_) iterative_.compute(sparse_);
+  if (!direct_) {
+    inverse_diagonal_.resize(3 * n_);
+    for (Index k = 0; k < 3 * n_; ++k) {
+      const Real d = sparse_.coeff(k, k);
+      inverse_diagonal_[k] = d != 0 ? 1 / d : 1;
+    }
+  }
   return true;
 }
 
@@ -146,12 +153,11 @@ bool StepMatrix::solve(ConstPoints r, Points y, Real accuracy) {
       // solver is used, so a residual below `accuracy` means an error about
       // as small.
       const Real norm = rhs_.norm();
-      iterative_.setTolerance(norm > 0 ? std::clamp(accuracy / norm, Real{1e-14}, Real{1e-3}) : Real{1e-14});
-      iterative_.setMaxIterations(200);
-      solution_ = iterative_.solve(rhs_);
+      const Real tolerance = norm > 0 ? std::clamp(accuracy / norm, Real{1e-14}, Real{1e-3}) : Real{1e-14};
+      const bool converged = solve_iterative(tolerance, 200);
       // Near a singular matrix the Krylov solver may stall; a direct
       // factorisation does not. The rest of this matrix's solves go direct.
-      if (iterative_.info() != Eigen::Success || !finite()) direct_ = true;
+      if (!converged || !finite()) direct_ = true;
     }
     if (direct_ && !solve_direct()) return false;
   }
@@ -161,6 +167,51 @@ bool StepMatrix::solve(ConstPoints r, Points y, Real accuracy) {
   }
   y = Eigen::Map<const Matrix3X>(solution_.data(), 3, n);
   return true;
+}
+
+bool StepMatrix::solve_iterative(Real tolerance, int max_iterations) {
+  // Preconditioned BiCGSTAB (van der Vorst 1992) from x = 0, with a restart
+  // when r0 and r become orthogonal, as Eigen's: the same iterates, on work
+  // vectors kept from solve to solve.
+  const Index m = rhs_.size();
+  for (VectorX* w : {&r_, &r0_, &p_, &v_, &s_, &t_, &y_, &z_}) w->resize(m);
+  VectorX& x = solution_;
+  x.setZero();
+  const Real rhs_norm2 = rhs_.squaredNorm();
+  if (rhs_norm2 == 0) return true;
+  r_ = rhs_;
+  r0_ = r_;
+  Real r0_norm2 = r0_.squaredNorm();
+  const Real tolerance2 = tolerance * tolerance * rhs_norm2;
+  const Real eps2 = std::numeric_limits<Real>::epsilon() * std::numeric_limits<Real>::epsilon();
+  Real rho = 1, alpha = 1, w = 1;
+  v_.setZero();
+  p_.setZero();
+  int restarts = 0;
+  for (int i = 0; r_.squaredNorm() > tolerance2 && i < max_iterations; ++i) {
+    const Real rho_old = rho;
+    rho = r0_.dot(r_);
+    if (std::abs(rho) < eps2 * r0_norm2) {
+      // r0 and r are (nearly) orthogonal: restart from the current x.
+      r_.noalias() = rhs_ - sparse_ * x;
+      r0_ = r_;
+      rho = r0_norm2 = r_.squaredNorm();
+      if (restarts++ == 0) i = 0;
+    }
+    const Real beta = (rho / rho_old) * (alpha / w);
+    p_ = r_ + beta * (p_ - w * v_);
+    y_ = inverse_diagonal_.cwiseProduct(p_);
+    v_.noalias() = sparse_ * y_;
+    alpha = rho / r0_.dot(v_);
+    s_ = r_ - alpha * v_;
+    z_ = inverse_diagonal_.cwiseProduct(s_);
+    t_.noalias() = sparse_ * z_;
+    const Real t_norm2 = t_.squaredNorm();
+    w = t_norm2 > 0 ? t_.dot(s_) / t_norm2 : 0;
+    x += alpha * y_ + w * z_;
+    r_ = s_ - w * t_;
+  }
+  return r_.squaredNorm() <= tolerance2;
 }
 
 bool StepMatrix::solve_direct() {

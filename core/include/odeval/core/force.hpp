@@ -18,6 +18,13 @@ class JacobianSink {
   virtual ~JacobianSink() = default;
   virtual void add_position_block(Index row, Index col, const Mat3& dfdx) = 0;
   virtual void add_velocity_block(Index row, Index col, const Mat3& dfdv) = 0;
+  // Both blocks of one (row, col) at once: what a damped spring has, and a
+  // receiver that sums them into one matrix (the implicit steps' I - W (cv D
+  // + cx K)) writes each entry once instead of twice.
+  virtual void add_blocks(Index row, Index col, const Mat3& dfdx, const Mat3& dfdv) {
+    add_position_block(row, col, dfdx);
+    add_velocity_block(row, col, dfdv);
+  }
   // True when the receiver wants the definite part of the position
   // Jacobian where a force's exact one is indefinite (a compressed spring's
   // negative transverse stiffness, a damper's position derivative dropped), as

@@ -12,7 +12,8 @@
 // need neither symmetry nor definiteness:
 //   - dense partial-pivoting LU for small systems (N-body: K is dense);
 //   - for large sparse systems (spring networks) BiCGSTAB with a diagonal
-//     preconditioner while the step couples the velocities weakly (J close
+//     preconditioner (written here on member work vectors, so that a solve
+//     allocates nothing) while the step couples the velocities weakly (J close
 //     to I, h w up to about 10: a few iterations), sparse LU (partial
 //     pivoting) beyond, or once BiCGSTAB has failed on the matrix. The LU is
 //     factored once per assembly and reused by every solve with it: the
@@ -32,7 +33,6 @@
 #include <odeval/core/particle_system.hpp>
 
 #include <Eigen/Dense>
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
@@ -104,6 +104,10 @@ class StepMatrix {
       if (owner->wku_) owner->wku_->col(row) += owner->inverse_mass_[row] * (dfdx * owner->u_->col(col));
     }
     void add_velocity_block(Index row, Index col, const Mat3& dfdv) override { owner->add(row, col, owner->cv_, dfdv); }
+    void add_blocks(Index row, Index col, const Mat3& dfdx, const Mat3& dfdv) override {
+      owner->add(row, col, 1, owner->cx_ * dfdx + owner->cv_ * dfdv);
+      if (owner->wku_) owner->wku_->col(row) += owner->inverse_mass_[row] * (dfdx * owner->u_->col(col));
+    }
     [[nodiscard]] bool definite_part() const override { return owner->definite_; }
   };
 
@@ -139,7 +143,13 @@ class StepMatrix {
   Eigen::PartialPivLU<Eigen::MatrixXd> dense_lu_;
   std::vector<Eigen::Triplet<Real>> triplets_;
   Sparse sparse_;
-  Eigen::BiCGSTAB<Sparse> iterative_;
+  // BiCGSTAB with a diagonal (Jacobi) preconditioner on member work vectors:
+  // Eigen's allocates about ten vectors per solve, and the step loop must
+  // not allocate.
+  [[nodiscard]] bool solve_iterative(Real tolerance, int max_iterations);
+  VectorX inverse_diagonal_;
+  VectorX row_sums_;  // of |J - I|, for coupling()
+  VectorX r_, r0_, p_, v_, s_, t_, y_, z_;
   Eigen::SparseLU<Sparse> sparse_lu_;
   bool sparse_lu_ready_ = false;  // the pattern is analysed
   bool direct_ = false;           // this assembly is solved by sparse LU
