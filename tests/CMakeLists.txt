@@ -24,6 +24,7 @@ odeval_test(core_tests
     core/integrator_properties_test.cpp
     core/integrate_test.cpp
     core/implicit_test.cpp
+    core/pairwise_test.cpp
   LIBS odeval::core
   LABELS unit)
 

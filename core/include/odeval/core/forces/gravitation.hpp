@@ -4,7 +4,8 @@
 //   f_i = sum_j G m_i m_j (x_j - x_i) / (|x_j - x_i|^2 + eps^2)^{3/2}
 //   U   = -sum_{i<j} G m_i m_j / sqrt(|x_j - x_i|^2 + eps^2)
 // Each pair is evaluated once and applied to both bodies (Newton's third law),
-// so total momentum is conserved to roundoff: N(N-1)/2 pair evaluations.
+// so total momentum is conserved to roundoff: N(N-1)/2 pair evaluations, by
+// the loops of pairwise.hpp.
 
 #include <odeval/core/force.hpp>
 
