@@ -10,6 +10,7 @@
 #include <odeval/studies/workprecision.hpp>
 
 #include <chrono>
+#include <iomanip>
 #include <iostream>
 
 namespace odeval::cli {
@@ -41,8 +42,19 @@ int run(const Args& a, const std::string& command_line) {
   prepare_output_dir(a.control.out);
   nlohmann::json manifest = make_manifest(problems, integrators, command_line);
 
+  // Each phase's wall time, for the manifest and the closing line: where a
+  // study's time goes.
+  nlohmann::json phases = nlohmann::json::object();
+  auto mark = std::chrono::steady_clock::now();
+  const auto phase_done = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    phases[name] = std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
   const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);
+  phase_done("convergence");
   const DriftResult drift = run_drift(problems, integrators, {}, rc);
+  phase_done("drift");
   // Stability and work-precision on the problems where they say most. On
   // the stiff problems the implicit methods run at the frame time only (their
   // bisection costs minutes; `odeval stability` runs it).
@@ -51,11 +63,13 @@ int run(const Args& a, const std::string& command_line) {
   StabilitySettings stab_settings;
   stab_settings.bisect_implicit_on_stiff = false;
   const StabilityResult stab = run_stability(stab_problems, integrators, stab_settings, rc);
+  phase_done("stability");
   // Work-precision reuses the convergence runs; the references are swept
   // over their tolerances on three problems (cloth-stiff: BDF only).
   WorkPrecisionSettings wps;
   wps.reference_problems = {"spring", "kepler-eccentric", "cloth-stiff"};
   const WorkPrecisionResult wp = run_workprecision(problems, conv, wps, rc);
+  phase_done("workprecision");
 
   const Table traj = trajectories_table(
       subset(problems, {"spring", "kepler-eccentric", "kepler-circular", "figure-eight"}), integrators, 150, rc);
@@ -64,9 +78,11 @@ int run(const Args& a, const std::string& command_line) {
   const std::vector<Problem> cloth = subset(problems, {"cloth"});
   const bool has_cloth = !cloth.empty();
   const Table frames = has_cloth ? trajectories_table(cloth, integrators, 3, rc, "cloth_frames") : Table{};
+  phase_done("trajectories");
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest["wall_seconds"] = wall;
+  manifest["phase_seconds"] = phases;
   manifest["references_used"] = describe_references(conv.references, problems);
   const Table points = conv.points_table(), fits = conv.fits_table(), dsum = drift.summary_table(),
               dser = drift.series_table(), st = stab.table();
@@ -75,7 +91,14 @@ int run(const Args& a, const std::string& command_line) {
   publish(a.control, tables, fits, manifest);
   if (a.control.format.empty()) std::cout << to_markdown(dsum) << "\n" << to_markdown(st) << "\n";
   std::cerr << "odeval study: " << conv.cases.size() << " convergence, " << drift.cases.size() << " drift, "
-            << stab.cases.size() << " stability cases in " << wall << " s; tables in " << a.control.out << "/\n";
+            << stab.cases.size() << " stability cases in " << wall << " s (";
+  const char* separator = "";
+  for (const auto& [name, seconds] : phases.items()) {
+    std::cerr << separator << name << " " << std::fixed << std::setprecision(1) << seconds.get<double>() << " s";
+    separator = ", ";
+  }
+  std::cerr.unsetf(std::ios::floatfield);
+  std::cerr << std::setprecision(6) << "); tables in " << a.control.out << "/\n";
   if (!a.no_report && build_report(a.control.out)) {
     std::cerr << "odeval study: report in " << a.control.out << "/report/index.html\n";
   }
