@@ -154,7 +154,7 @@ bool StepMatrix::solve(ConstPoints r, Points y, Real accuracy) {
       // as small.
       const Real norm = rhs_.norm();
       const Real tolerance = norm > 0 ? std::clamp(accuracy / norm, Real{1e-14}, Real{1e-3}) : Real{1e-14};
-      const bool converged = solve_iterative(tolerance, 200);
+      const bool converged = solve_iterative(tolerance, 50);
       // Near a singular matrix the Krylov solver may stall; a direct
       // factorisation does not. The rest of this matrix's solves go direct.
       if (!converged || !finite()) direct_ = true;

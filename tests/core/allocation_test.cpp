@@ -104,7 +104,7 @@ TEST_P(StepLoop, AllocatesNothingOnASpringNetwork) {
 }
 
 // 300 particles: the implicit steps solve with BiCGSTAB on a sparse matrix
-// (h w ~ 0.1: the step couples the velocities weakly). Past coupling 100
+// (the step couples the velocities weakly). Past coupling 10
 // they factor with Eigen's sparse LU, which allocates inside its
 // factorisation: that path is not covered here.
 TEST_P(StepLoop, AllocatesNothingOnALargeSparseSpringNetwork) {

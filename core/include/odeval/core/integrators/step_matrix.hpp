@@ -14,7 +14,7 @@
 //   - for large sparse systems (spring networks) BiCGSTAB with a diagonal
 //     preconditioner (written here on member work vectors, so that a solve
 //     allocates nothing) while the step couples the velocities weakly (J close
-//     to I, h w up to about 10: a few iterations), sparse LU (partial
+//     to I, h w up to about 3: a few iterations), sparse LU (partial
 //     pivoting) beyond, or once BiCGSTAB has failed on the matrix. The LU is
 //     factored once per assembly and reused by every solve with it: the
 //     simplified Newton iteration and its line search solve many times with
@@ -51,10 +51,12 @@ class StepMatrix {
   static constexpr Index kDenseLimit = 100;
   static constexpr Index kTinyLimit = 8;
   // Above this coupling (about (h w)^2, see coupling()) a sparse matrix is
-  // factored directly: BiCGSTAB's iterations grow as h w, and past h w ~ 10
-  // they cost more than the factorisation (the stiff cloth at the frame time
-  // has h w = 250, where BiCGSTAB does not converge in 200 iterations).
-  static constexpr Real kIterativeCouplingLimit = 100;
+  // factored directly: BiCGSTAB's iterations grow as h w, and past h w ~ 3
+  // they cost more than the factorisation on a 16 x 16 cloth (measured: the
+  // implicit methods' stability bisection and the stiff cloth's ladder ran
+  // 10 to 30% faster than with a limit of 100, where BiCGSTAB took up to its
+  // 50 iterations before falling back).
+  static constexpr Real kIterativeCouplingLimit = 10;
 
   // Use the definite part of the force Jacobian (JacobianSink::definite_part).
   void use_definite_part(bool definite) { definite_ = definite; }
