@@ -12,6 +12,7 @@ option(ODEVAL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ODEVAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ODEVAL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ODEVAL_BUILD_EXAMPLES "Build the examples (examples/)" ON)
+option(ODEVAL_NATIVE "Compile the benchmarks with -march=native (not the libraries they link)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(OdevalTargetOptions)
@@ -22,6 +23,22 @@ find_package(SUNDIALS 6 REQUIRED)
 find_package(GSL 2.7 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2 REQUIRED)
+
+# Benchmarks: on by default when their dependencies are found.
+include(OdevalBenchmarkDependencies)
+option(ODEVAL_BUILD_BENCHMARKS "Build the benchmarks (benchmarks/)" ${ODEVAL_BENCHMARKS_AVAILABLE})
+string(REPLACE ";" " and " _benchmarks_missing_text "${ODEVAL_BENCHMARKS_MISSING}")
+if(ODEVAL_BUILD_BENCHMARKS AND NOT ODEVAL_BENCHMARKS_AVAILABLE)
+  message(FATAL_ERROR "odeval benchmarks: ODEVAL_BUILD_BENCHMARKS is ON but ${_benchmarks_missing_text} not found; "
+                      "install it (scripts/install-deps) or configure with -DODEVAL_BUILD_BENCHMARKS=OFF")
+elseif(ODEVAL_BUILD_BENCHMARKS)
+  message(STATUS "odeval benchmarks: building benchmarks/ (Google Benchmark ${benchmark_VERSION}, "
+                 "Boost ${Boost_VERSION}; -march=native: ${ODEVAL_NATIVE})")
+elseif(ODEVAL_BENCHMARKS_AVAILABLE)
+  message(STATUS "odeval benchmarks: off (ODEVAL_BUILD_BENCHMARKS=OFF)")
+else()
+  message(STATUS "odeval benchmarks: off, ${_benchmarks_missing_text} not found")
+endif()
 
 add_subdirectory(core)       # physics and fixed-step integrators: Eigen only
 add_subdirectory(reference)  # CVODE, GSL and closed forms: depends on core
@@ -35,4 +52,9 @@ endif()
 # After enable_testing(), so that the examples' ctest tests are registered.
 if(ODEVAL_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+# After enable_testing(), for the benchmarks' smoke test.
+if(ODEVAL_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()

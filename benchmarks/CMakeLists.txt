@@ -1,0 +1,37 @@
+# odeval_benchmarks: cost per particle-step of the core integrators and of
+# the baselines a user would compare them with (a hand-written loop,
+# Boost.Odeint, GSL, CVODE), on the same force. Boost is used here only.
+add_executable(odeval_benchmarks
+  main.cpp
+  cases.cpp
+  plain_springs.cpp
+  core_integrator_benchmarks.cpp
+  force_benchmarks.cpp
+  raw_loop_benchmarks.cpp
+  odeint_benchmarks.cpp
+  gsl_benchmarks.cpp
+  cvode_benchmarks.cpp)
+# Boost::headers is an imported target: its headers are included as SYSTEM,
+# so their warnings do not fail a -Werror build.
+target_link_libraries(odeval_benchmarks PRIVATE
+  odeval::problems
+  odeval::core
+  benchmark::benchmark
+  Boost::headers
+  GSL::gsl
+  SUNDIALS::cvode_shared
+  SUNDIALS::nvecserial_shared
+  SUNDIALS::sunnonlinsolfixedpoint_shared)
+odeval_target_options(odeval_benchmarks)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type_upper)
+set(_bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type_upper}}")
+if(ODEVAL_NATIVE)
+  # The benchmark's own code only: odeval_core (the spring and gravitation
+  # loops, ParticleSystem) keeps its flags.
+  target_compile_options(odeval_benchmarks PRIVATE -march=native)
+  string(APPEND _bench_flags " -march=native (benchmarks only)")
+endif()
+string(STRIP "${_bench_flags}" _bench_flags)
+target_compile_definitions(odeval_benchmarks PRIVATE
+  ODEVAL_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  ODEVAL_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${_bench_flags}")

@@ -1,0 +1,108 @@
+#include "cases.hpp"
+
+#include <odeval/core/forces/gravitation.hpp>
+#include <odeval/core/forces/springs.hpp>
+#include <odeval/problems/catalog.hpp>
+
+#include <charconv>
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+namespace odeval::bench {
+
+namespace {
+
+constexpr std::string_view kUndampedSuffix = "-undamped";
+// Rounding of a few springs' worth of sums; a wrong edge or sign is O(1).
+constexpr double kPlainCopyTolerance = 1e-13;
+
+int trailing_number(std::string_view text, std::string_view prefix) {
+  int value = 0;
+  const char* first = text.data() + prefix.size();
+  const char* last = text.data() + text.size();
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error != std::errc{} || end != last || value <= 0) {
+    throw std::invalid_argument("benchmark case '" + std::string(text) + "': expected " + std::string(prefix) + "N");
+  }
+  return value;
+}
+
+// The same particles, gravity and edges with every spring's damping set to 0.
+ParticleSystem without_damping(const ParticleSystem& system) {
+  const auto& network = dynamic_cast<const SpringNetwork&>(*system.forces().at(0));
+  std::vector<Spring> springs = network.springs();
+  for (Spring& s : springs) s.damping = 0;
+  std::vector<bool> pinned(static_cast<std::size_t>(system.size()));
+  for (Index i = 0; i < system.size(); ++i) pinned[static_cast<std::size_t>(i)] = system.pinned(i);
+  ParticleSystem out(system.masses(), pinned);
+  out.add(std::make_shared<SpringNetwork>(std::move(springs), system.size()));
+  for (std::size_t f = 1; f < system.forces().size(); ++f) out.add(system.forces()[f]);
+  return out;
+}
+
+BenchCase spring_case(std::string_view name) {
+  const bool undamped = name.ends_with(kUndampedSuffix);
+  const std::string_view base = undamped ? name.substr(0, name.size() - kUndampedSuffix.size()) : name;
+  Problem problem =
+      base == "rope" ? make_problem("rope") : make_problem("cloth", {.cloth_size = trailing_number(base, "cloth")});
+  BenchCase c{std::string(name), undamped ? without_damping(problem.system) : problem.system, problem.initial,
+              problem.run.drift_dt, std::nullopt};
+  c.plain = plain_copy(c.system);
+  // Compare where the springs are stretched and moving: the initial cloth is
+  // at rest at its rest lengths, where every spring force is zero.
+  State probe = c.initial;
+  for (Index i = 0; i < probe.size(); ++i) {
+    const Real phase = static_cast<Real>(i);
+    probe.x().col(i) += Real{1e-3} * Vec3(std::sin(phase), std::cos(2 * phase), std::sin(3 * phase));
+    probe.v().col(i) = Vec3(std::cos(phase), std::sin(2 * phase), std::cos(3 * phase));
+  }
+  c.system.hold_pinned(probe);
+  const double discrepancy = plain_copy_discrepancy(c.system, *c.plain, probe);
+  if (!(discrepancy <= kPlainCopyTolerance)) {
+    throw std::invalid_argument("benchmark case '" + c.name +
+                                "': the plain copy's accelerations differ from the core's by " +
+                                std::to_string(discrepancy));
+  }
+  return c;
+}
+
+// Uniform in [lo, hi) from the top 53 bits: std::mt19937_64's sequence is fixed
+// by the standard, std::uniform_real_distribution's mapping is not.
+double uniform(std::mt19937_64& engine, double lo, double hi) {
+  const double unit = static_cast<double>(engine() >> 11) * 0x1.0p-53;
+  return lo + (hi - lo) * unit;
+}
+
+// N equal bodies (total mass 1, G = 1) in the cube [-1, 1]^3 with small random
+// velocities; Plummer softening 0.05 keeps close encounters from setting the
+// step, dt = 1e-3 is far below the crossing time.
+BenchCase nbody_case(std::string_view name) {
+  const int n = trailing_number(name, "nbody");
+  constexpr std::uint64_t kSeed = 20261213;
+  std::mt19937_64 engine(kSeed);
+  BenchCase c{std::string(name), ParticleSystem(VectorX::Constant(n, 1.0 / n)), State(n), 1e-3, std::nullopt};
+  for (Index i = 0; i < n; ++i) {
+    c.initial.x().col(i) = Vec3(uniform(engine, -1, 1), uniform(engine, -1, 1), uniform(engine, -1, 1));
+    c.initial.v().col(i) = Vec3(uniform(engine, -0.1, 0.1), uniform(engine, -0.1, 0.1), uniform(engine, -0.1, 0.1));
+  }
+  c.system.add(std::make_shared<Gravitation>(1.0, 0.05));
+  return c;
+}
+
+}  // namespace
+
+BenchCase make_case(std::string_view name) {
+  if (name.starts_with("nbody")) return nbody_case(name);
+  if (name.starts_with("cloth") || name.starts_with("rope")) return spring_case(name);
+  throw std::invalid_argument("unknown benchmark case '" + std::string(name) + "'");
+}
+
+const BenchCase& CaseLibrary::get(std::string_view name) {
+  auto it = cases_.find(name);
+  if (it == cases_.end()) it = cases_.emplace(std::string(name), std::make_unique<BenchCase>(make_case(name))).first;
+  return *it->second;
+}
+
+}  // namespace odeval::bench

@@ -1,0 +1,65 @@
+// The bare acceleration evaluation: the core's ParticleSystem::accelerations
+// on every case, and the plain-array copy of the same force on the spring
+// cases. What a step costs beyond these is the integrator's own work.
+
+#include "measurement.hpp"
+#include "registration.hpp"
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace odeval::bench {
+
+namespace {
+
+constexpr std::array<std::string_view, 10> kCases = {
+    "cloth16",          "cloth64",           "cloth256", "rope",     "cloth16-undamped",
+    "cloth64-undamped", "cloth256-undamped", "nbody3",   "nbody100", "nbody1000"};
+
+void evaluate_core_force(benchmark::State& state, const BenchCase& c) {
+  Matrix3X a(3, c.system.size());
+  for (auto _ : state) {
+    c.system.accelerations(0, c.initial.x(), c.initial.v(), a);
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  report_particle_costs(state, static_cast<std::size_t>(c.system.size()), state.iterations());
+}
+
+// Damped on the damped cases; the elastic term only on the undamped ones
+// (the force the undamped raw loop and Odeint's symplectic steppers take).
+template <bool Damped>
+void evaluate_plain_force(benchmark::State& state, const BenchCase& c) {
+  const PlainSpringSystem& plain = *c.plain;
+  std::vector<double> a(3 * plain.particles());
+  for (auto _ : state) {
+    plain_accelerations<Damped>(plain, c.initial.x().data(), c.initial.v().data(), a.data());
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  report_particle_costs(state, plain.particles(), state.iterations());
+}
+
+}  // namespace
+
+void register_force_benchmarks(CaseLibrary& cases) {
+  for (const auto case_name : kCases) {
+    const std::string core_name = "force/core/" + std::string(case_name);
+    benchmark::RegisterBenchmark(core_name.c_str(), [&cases, case_name](benchmark::State& state) {
+      evaluate_core_force(state, cases.get(case_name));
+    })->Unit(benchmark::kMicrosecond);
+    if (case_name.starts_with("nbody")) continue;
+    const std::string raw_name = "force/raw/" + std::string(case_name);
+    benchmark::RegisterBenchmark(raw_name.c_str(), [&cases, case_name](benchmark::State& state) {
+      if (case_name.ends_with("-undamped")) {
+        evaluate_plain_force<false>(state, cases.get(case_name));
+      } else {
+        evaluate_plain_force<true>(state, cases.get(case_name));
+      }
+    })->Unit(benchmark::kMicrosecond);
+  }
+}
+
+}  // namespace odeval::bench
