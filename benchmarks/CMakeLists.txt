@@ -35,3 +35,11 @@ string(STRIP "${_bench_flags}" _bench_flags)
 target_compile_definitions(odeval_benchmarks PRIVATE
   ODEVAL_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   ODEVAL_BENCH_FLAGS="${CMAKE_BUILD_TYPE}: ${_bench_flags}")
+
+# The Markdown table (table.py): repetitions, medians, ratios to the raw loop.
+find_program(ODEVAL_BENCH_PYTHON NAMES python3 REQUIRED)
+add_custom_target(benchmark-table
+  COMMAND "${ODEVAL_BENCH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/table.py" "$<TARGET_FILE:odeval_benchmarks>"
+  DEPENDS odeval_benchmarks
+  USES_TERMINAL
+  COMMENT "Running the benchmarks (a few minutes) and printing the table")

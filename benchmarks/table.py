@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""Runs odeval_benchmarks with repetitions and prints one Markdown table.
+
+For every case: nanoseconds per particle-step (the median over the
+repetitions) and its ratio to the hand-written raw loop measured in the same
+run on the same case (on the undamped cloths, to the undamped raw loop, the
+one with the elastic force Odeint's symplectic steppers are given), and the
+same per force evaluation. Standard library only.
+
+    benchmarks/table.py build/bench/benchmarks/odeval_benchmarks
+    benchmarks/table.py BINARY --repetitions 9 --min-time 0.2 --filter cloth64
+    benchmarks/table.py --json results.json      # re-print a saved run
+"""
+
+import argparse
+import datetime
+import json
+import math
+import platform
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+CASE_ORDER = [
+    "cloth16", "cloth64", "cloth256", "rope",
+    "cloth16-undamped", "cloth64-undamped", "cloth256-undamped",
+    "nbody3", "nbody100", "nbody1000",
+]
+FAMILY_ORDER = ["raw", "force", "core", "odeint", "gsl", "cvode"]
+CORE_ORDER = [
+    "explicit-euler", "symplectic-euler", "symplectic-euler-x", "velocity-verlet", "rk4", "forest-ruth",
+    "implicit-euler", "implicit-midpoint", "implicit-euler-linear",
+]
+
+
+def parse_args():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("binary", nargs="?", help="path to odeval_benchmarks")
+    parser.add_argument("--repetitions", type=int, default=5, help="repetitions per benchmark (default 5; medians)")
+    parser.add_argument("--min-time", type=float, default=0.1, help="seconds per repetition (default 0.1)")
+    parser.add_argument("--filter", default="", help="--benchmark_filter regex (default: every benchmark)")
+    parser.add_argument("--json", type=Path, help="read this saved JSON output instead of running")
+    parser.add_argument("--save", type=Path, help="also keep the raw JSON output here")
+    args = parser.parse_args()
+    if (args.binary is None) == (args.json is None):
+        parser.error("give either the benchmark binary or --json FILE")
+    return args
+
+
+def run_benchmarks(args):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "benchmarks.json"
+        command = [
+            args.binary,
+            f"--benchmark_repetitions={args.repetitions}",
+            "--benchmark_report_aggregates_only=true",
+            f"--benchmark_min_time={args.min_time}",
+            f"--benchmark_out={out}",
+            "--benchmark_out_format=json",
+        ]
+        if args.filter:
+            command.append(f"--benchmark_filter={args.filter}")
+        # The console report goes to stderr as progress; stdout is the table.
+        status = subprocess.run(command, stdout=sys.stderr, check=False).returncode
+        if status != 0:
+            sys.exit(f"table.py: {args.binary} exited with status {status}")
+        text = out.read_text()
+    if args.save:
+        args.save.write_text(text)
+    return json.loads(text)
+
+
+def cpu_model():
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def medians(report):
+    """{(family, method, case): counters} from the median aggregates; failed runs as a list."""
+    results, failures = {}, []
+    for b in report["benchmarks"]:
+        if b.get("error_occurred"):
+            failures.append(f"{b['name']}: {b.get('error_message', 'error')}")
+            continue
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        family, method, case = b["run_name"].split("/", 2)
+        results[(family, method, case)] = b
+    return results, failures
+
+
+def baseline_key(case):
+    if case.endswith("-undamped"):
+        return ("raw", "symplectic-euler-elastic", case)
+    return ("raw", "symplectic-euler", case)
+
+
+def sort_key(key):
+    family, method, _ = key
+    method_rank = CORE_ORDER.index(method) if method in CORE_ORDER else 0
+    if family == "raw":
+        method_rank = 0 if method == "symplectic-euler" else 1
+    if family == "force":
+        method_rank = 0 if method == "raw" else 1
+    return (FAMILY_ORDER.index(family), method_rank, method)
+
+
+def label(family, method):
+    if family == "raw":
+        return "raw loop, symplectic Euler" + (" (elastic force only)" if method.endswith("-elastic") else "")
+    if family == "force":
+        return f"acceleration evaluation only ({method})"
+    if family == "core":
+        return f"core {method}"
+    return f"{family} {method}"
+
+
+def ns(seconds):
+    return f"{seconds * 1e9:.3g}" if seconds < 1e-6 else f"{seconds * 1e9:.0f}"
+
+
+def ratio(value, base):
+    return f"{value / base:.2f}" if base else "-"
+
+
+def print_table(report):
+    results, failures = medians(report)
+    context = report["context"]
+    date = context.get("date", datetime.datetime.now().isoformat())
+    print(f"Machine: {cpu_model()}, {context.get('num_cpus', '?')} CPUs (shared), "
+          f"{context.get('mhz_per_cpu', '?')} MHz; compiler {context.get('compiler', '?')}, "
+          f"flags `{context.get('compile_flags', '?')}`; Google Benchmark library build "
+          f"{context.get('library_build_type', '?')}; {date}.")
+    print("Medians of the repetitions; ns per particle-step; x raw: ratio to the raw loop of the same run "
+          "(undamped cloths: to the undamped raw loop, elastic force only).")
+    print()
+    print("| case | method | evals/step | ns/particle-step | x raw | ns/particle-eval | x raw per eval |")
+    print("|---|---|---|---|---|---|---|")
+    cases = sorted({k[2] for k in results}, key=lambda c: CASE_ORDER.index(c) if c in CASE_ORDER else 99)
+    for case in cases:
+        base = results.get(baseline_key(case))
+        base_step = base["particle_step"] if base else 0
+        base_eval = base["particle_eval"] if base else 0
+        for key in sorted((k for k in results if k[2] == case), key=sort_key):
+            b = results[key]
+            evals = "-" if key[0] == "force" else f"{b['evals_per_step']:.3g}"
+            print(f"| {case} | {label(key[0], key[1])} | {evals} | {ns(b['particle_step'])} | "
+                  f"{ratio(b['particle_step'], base_step)} | {ns(b['particle_eval'])} | "
+                  f"{ratio(b['particle_eval'], base_eval)} |")
+    print()
+    print_scaling(results)
+    for f in failures:
+        print(f"- FAILED: {f}")
+
+
+def print_scaling(results):
+    """Two figures the issue's targets name: flatness in N of the spring systems, N^2 of gravitation."""
+    for method in CORE_ORDER:
+        a, b = results.get(("core", method, "cloth64")), results.get(("core", method, "cloth256"))
+        if a and b:
+            print(f"- core {method}: ns/particle-step cloth256 / cloth64 = {b['particle_step'] / a['particle_step']:.2f}")
+    for method in CORE_ORDER:
+        a, b = results.get(("core", method, "nbody100")), results.get(("core", method, "nbody1000"))
+        if a and b:
+            exponent = math.log10((b["particle_step"] * 1000) / (a["particle_step"] * 100))
+            print(f"- core {method}: step time ~ N^{exponent:.2f} from N = 100 to 1000")
+
+
+def main():
+    args = parse_args()
+    report = json.loads(args.json.read_text()) if args.json else run_benchmarks(args)
+    print_table(report)
+
+
+if __name__ == "__main__":
+    main()
