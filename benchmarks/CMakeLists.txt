@@ -43,3 +43,12 @@ add_custom_target(benchmark-table
   DEPENDS odeval_benchmarks
   USES_TERMINAL
   COMMENT "Running the benchmarks (a few minutes) and printing the table")
+
+# Smoke test: every family once on its smallest case, to keep the code from
+# rotting. It asserts nothing about timing.
+if(ODEVAL_BUILD_TESTS)
+  add_test(NAME bench.smoke
+           COMMAND odeval_benchmarks "--benchmark_filter=/(cloth16|cloth16-undamped|rope|nbody3)$|^cvode/"
+                   --benchmark_min_time=0.001)
+  set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 10)
+endif()
