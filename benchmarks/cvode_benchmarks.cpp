@@ -87,6 +87,13 @@ class CvodeAdams {
     return CVode(memory_.get(), kFarTime, y_.get(), &reached, CV_ONE_STEP);
   }
   [[nodiscard]] std::uint64_t evaluations() const { return rhs_.evaluations; }
+  // The order of the last step: an Adams step of order q costs q (q + 1) / 2
+  // vector updates of its Nordsieck history on top of its evaluations.
+  [[nodiscard]] int last_order() const {
+    int order = 0;
+    check(CVodeGetLastOrder(memory_.get(), &order), "CVodeGetLastOrder");
+    return order;
+  }
 
  private:
   template <class T>
@@ -117,6 +124,7 @@ void step_cvode_adams(benchmark::State& state, const BenchCase& c) {
     }
   }
   report_particle_costs(state, c.plain->particles(), cvode.evaluations());
+  state.counters["last_order"] = cvode.last_order();
 }
 
 }  // namespace

@@ -135,8 +135,9 @@ def print_table(report):
     date = context.get("date", datetime.datetime.now().isoformat())
     print(f"Machine: {cpu_model()}, {context.get('num_cpus', '?')} CPUs (shared), "
           f"{context.get('mhz_per_cpu', '?')} MHz; compiler {context.get('compiler', '?')}, "
-          f"flags `{context.get('compile_flags', '?')}`; Google Benchmark library build "
-          f"{context.get('library_build_type', '?')}; {date}.")
+          f"flags `{context.get('compile_flags', '?')}`; Google Benchmark "
+          f"{context.get('library_build_type', '?')} build (Debian's package reports debug; it does not compile "
+          f"the measured code); {date}.")
     print("Medians of the repetitions; ns per particle-step; x raw: ratio to the raw loop of the same run "
           "(undamped cloths: to the undamped raw loop, elastic force only).")
     print()
