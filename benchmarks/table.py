@@ -133,8 +133,11 @@ def print_table(report):
     results, failures = medians(report)
     context = report["context"]
     date = context.get("date", datetime.datetime.now().isoformat())
-    print(f"Machine: {cpu_model()}, {context.get('num_cpus', '?')} CPUs (shared), "
-          f"{context.get('mhz_per_cpu', '?')} MHz; compiler {context.get('compiler', '?')}, "
+    caches = ", ".join(f"L{c['level']} {c['type'].lower()} {c['size'] // 1024} KiB"
+                       for c in context.get("caches", []) if c.get("type") != "Instruction")
+    load = ", ".join(f"{x:.1f}" for x in context.get("load_avg", []))
+    print(f"Machine: {cpu_model()}, {context.get('num_cpus', '?')} CPUs (shared; load average {load} at the start), "
+          f"{context.get('mhz_per_cpu', '?')} MHz{', caches ' + caches if caches else ''}; compiler {context.get('compiler', '?')}, "
           f"flags `{context.get('compile_flags', '?')}`; Google Benchmark "
           f"{context.get('library_build_type', '?')} build (Debian's package reports debug; it does not compile "
           f"the measured code); {date}.")
