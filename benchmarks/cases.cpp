@@ -5,6 +5,7 @@
 #include <odeval/problems/catalog.hpp>
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <stdexcept>
