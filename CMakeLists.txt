@@ -12,7 +12,7 @@ option(ODEVAL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ODEVAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ODEVAL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ODEVAL_BUILD_EXAMPLES "Build the examples (examples/)" ON)
-option(ODEVAL_NATIVE "Compile the benchmarks with -march=native (not the libraries they link)" OFF)
+option(ODEVAL_NATIVE "Compile every odeval target with -march=native, for benchmarking (Eigen's alignment must agree across them)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(OdevalTargetOptions)

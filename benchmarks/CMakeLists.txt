@@ -26,10 +26,7 @@ odeval_target_options(odeval_benchmarks)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type_upper)
 set(_bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type_upper}}")
 if(ODEVAL_NATIVE)
-  # The benchmark's own code only: odeval_core (the spring and gravitation
-  # loops, ParticleSystem) keeps its flags.
-  target_compile_options(odeval_benchmarks PRIVATE -march=native)
-  string(APPEND _bench_flags " -march=native (benchmarks only)")
+  string(APPEND _bench_flags " -march=native")  # added by odeval_target_options
 endif()
 string(STRIP "${_bench_flags}" _bench_flags)
 target_compile_definitions(odeval_benchmarks PRIVATE

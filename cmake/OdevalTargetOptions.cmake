@@ -9,6 +9,13 @@ function(odeval_target_options target)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
   endif()
+  # ODEVAL_NATIVE (for benchmarking) applies to every odeval target at once:
+  # Eigen's heap alignment follows the instruction set (64 bytes with
+  # AVX-512, 16 with SSE2), so an Eigen object allocated in a library built
+  # without it and freed in a benchmark built with it crashes.
+  if(ODEVAL_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
   if(ODEVAL_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
