@@ -38,6 +38,19 @@ SpringNetwork::SpringNetwork(std::vector<Spring> springs, Index particles) : spr
 std::string SpringNetwork::describe() const { return "damped springs (" + std::to_string(springs_.size()) + " edges)"; }
 
 void SpringNetwork::accumulate(const ForceInput& in, Points f) const {
+  if (!damped_) {
+    // No damper anywhere: the elastic loop alone, without the velocity
+    // loads (the same figures: the damping term would add exactly 0). An
+    // undamped cloth costs 1.4 times less this way (benchmarks/).
+    for (const Spring& s : springs_) {
+      const Vec3 d = in.x.col(s.j) - in.x.col(s.i);
+      const Real r = d.norm();
+      const Vec3 fi = (s.stiffness * (r - s.rest_length)) * (d / r);
+      f.col(s.i) += fi;
+      f.col(s.j) -= fi;
+    }
+    return;
+  }
   for (const Spring& s : springs_) {
     const Vec3 d = in.x.col(s.j) - in.x.col(s.i);
     const Real r = d.norm();
