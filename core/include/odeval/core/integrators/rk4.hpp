@@ -19,33 +19,49 @@ class RungeKutta4 final : public Integrator {
     stage_.resize(n);
     sum_.resize(n);
     a_.resize(3, n);
-    auto x = s.x();
-    auto v = s.v();
-    auto xs = stage_.x();
-    auto vs = stage_.v();
-    auto sx = sum_.x();  // k1 + 2 k2 + 2 k3 + k4, position part
-    auto sv = sum_.v();  // the same, velocity part
+    // The stage updates run as one fused loop between force evaluations
+    // over the 3N components (a State is x then v, contiguous): written as
+    // separate vector expressions they cost sixteen passes over memory a
+    // step, which on a 256 x 256 cloth cost more than the arithmetic.
+    const Index m = 3 * n;
+    // Seven distinct buffers: __restrict lets the compiler vectorise the
+    // loops without run-time alias checks.
+    Real* __restrict x = s.data().data();
+    Real* __restrict v = x + m;
+    Real* __restrict xs = stage_.data().data();
+    Real* __restrict vs = xs + m;
+    Real* __restrict sx = sum_.data().data();  // k1 + 2 k2 + 2 k3 + k4, position part
+    Real* __restrict sv = sx + m;              // the same, velocity part
+    const Real* __restrict a = a_.data();
+    const Real h2 = h / 2;
 
-    accelerations(system, t, x, v, a_);  // k1
-    sx = v;
-    sv = a_;
-    xs = x + (h / 2) * v;
-    vs = v + (h / 2) * a_;
-    accelerations(system, t + h / 2, xs, vs, a_);  // k2 = (vs, a)
-    sx += 2 * vs;
-    sv += 2 * a_;
-    xs = x + (h / 2) * vs;  // uses k2's velocity before vs is overwritten
-    vs = v + (h / 2) * a_;
-    accelerations(system, t + h / 2, xs, vs, a_);  // k3
-    sx += 2 * vs;
-    sv += 2 * a_;
-    xs = x + h * vs;
-    vs = v + h * a_;
-    accelerations(system, t + h, xs, vs, a_);  // k4
-    sx += vs;
-    sv += a_;
-    x += (h / 6) * sx;
-    v += (h / 6) * sv;
+    accelerations(system, t, s.x(), s.v(), a_);  // k1 = (v, a)
+    for (Index k = 0; k < m; ++k) {
+      sx[k] = v[k];
+      sv[k] = a[k];
+      xs[k] = x[k] + h2 * v[k];
+      vs[k] = v[k] + h2 * a[k];
+    }
+    accelerations(system, t + h2, stage_.x(), stage_.v(), a_);  // k2 = (vs, a)
+    for (Index k = 0; k < m; ++k) {
+      sx[k] += 2 * vs[k];
+      sv[k] += 2 * a[k];
+      xs[k] = x[k] + h2 * vs[k];  // k2's velocity, before vs is overwritten
+      vs[k] = v[k] + h2 * a[k];
+    }
+    accelerations(system, t + h2, stage_.x(), stage_.v(), a_);  // k3
+    for (Index k = 0; k < m; ++k) {
+      sx[k] += 2 * vs[k];
+      sv[k] += 2 * a[k];
+      xs[k] = x[k] + h * vs[k];
+      vs[k] = v[k] + h * a[k];
+    }
+    accelerations(system, t + h, stage_.x(), stage_.v(), a_);  // k4
+    const Real h6 = h / 6;
+    for (Index k = 0; k < m; ++k) {
+      x[k] += h6 * (sx[k] + vs[k]);
+      v[k] += h6 * (sv[k] + a[k]);
+    }
   }
 
  private:
