@@ -2,6 +2,7 @@
 #include <odeval/studies/problem_reference.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -20,7 +21,13 @@ ReferenceOptions reference_options(const Problem& p) {
   return o;
 }
 
-namespace {
+ReferenceOptions reference_options(const Problem& p, const ReferenceRequest& request) {
+  ReferenceOptions o = reference_options(p);
+  o.max_steps = request.max_steps;
+  o.relative_tolerance = request.tolerance;
+  o.absolute_tolerance = request.tolerance;
+  return o;
+}
 
 // The second opinion: a solver of another family than the first.
 std::string second_reference(const std::string& first) {
@@ -28,13 +35,13 @@ std::string second_reference(const std::string& first) {
   return "gsl-rk8pd";
 }
 
-std::unique_ptr<Reference> make_named(const Problem& p, const std::string& name, long max_steps = 0) {
+namespace {
+
+std::unique_ptr<Reference> make_named(const Problem& p, const std::string& name, const ReferenceOptions& options) {
   if (name == "closed-form") {
     if (!p.exact) throw std::invalid_argument("problem " + p.name + " has no closed form; use " + reference_names());
     return make_closed_form_reference(p.exact);
   }
-  ReferenceOptions options = reference_options(p);
-  options.max_steps = max_steps;
   return make_reference(name, options);
 }
 
@@ -49,25 +56,35 @@ std::vector<Real> output_times(Real t0, Real t_end, Real interval) {
 
 ProblemReference solve_problem_reference(const Problem& p, const std::vector<Real>& times, const std::string& name,
                                          bool cross_check, long max_steps) {
+  return solve_problem_reference(p, times, ReferenceRequest{name, cross_check, max_steps, 0});
+}
+
+ProblemReference solve_problem_reference(const Problem& p, const std::vector<Real>& times,
+                                         const ReferenceRequest& request) {
   ProblemReference out;
-  out.name = name.empty() ? default_reference(p) : name;
+  out.name = request.name.empty() ? default_reference(p) : request.name;
   out.times = times;
   out.agreement = std::numeric_limits<Real>::quiet_NaN();
-  const auto reference = make_named(p, out.name, max_steps);  // unknown names throw: a usage error
+  // Unknown names throw: a usage error.
+  const auto reference = make_named(p, out.name, reference_options(p, request));
+  const auto start = std::chrono::steady_clock::now();
   try {
     ReferenceSolution sol = reference->solve(p.system, p.initial, p.t0, times);
+    out.solve_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
     out.settings = sol.settings;
     out.states = std::move(sol.states);
     out.statistics = sol.statistics;
   } catch (const ReferenceFailure& e) {
+    out.solve_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
     out.failure = e.what();
     return out;
   }
   out.resolution = out.name == "closed-form" ? Real{1e-14} : std::numeric_limits<Real>::quiet_NaN();
-  if (!cross_check) return out;
+  if (!request.cross_check) return out;
   out.second_name = second_reference(out.name);
   try {
-    const ReferenceSolution second = make_named(p, out.second_name)->solve(p.system, p.initial, p.t0, times);
+    const ReferenceSolution second =
+        make_named(p, out.second_name, reference_options(p))->solve(p.system, p.initial, p.t0, times);
     Real worst = 0;
     for (std::size_t k = 0; k < times.size(); ++k) {
       worst = std::max(worst, position_error(second.states[k], out.states[k], p.scales));

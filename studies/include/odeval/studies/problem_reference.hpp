@@ -25,7 +25,19 @@ struct ProblemReference {
   // The error level below which this reference cannot resolve an
   // integrator's error: roundoff for a closed form, else `agreement`.
   Real resolution = 0;
+  // Wall time of the first solver's solve (a reference served from the cache
+  // keeps the time measured when it was computed).
+  Real solve_seconds = 0;
   [[nodiscard]] bool ok() const { return failure.empty(); }
+};
+
+// Everything besides the problem and the output times that decides a
+// reference solution: which solver, its settings, and the cross-check.
+struct ReferenceRequest {
+  std::string name;          // "closed-form" or a catalog name; empty: default_reference
+  bool cross_check = false;  // also solve the second reference and measure the agreement
+  long max_steps = 0;        // the first solver's steps per output (0: its default)
+  Real tolerance = 0;        // the first solver's rtol = atol (scaled by L, V); 0: its default
 };
 
 // The reference used when none is named: the closed form where there is one,
@@ -37,12 +49,21 @@ struct ProblemReference {
 // problem's length and velocity scales).
 [[nodiscard]] ReferenceOptions reference_options(const Problem& p);
 
+// The options the first solver of `request` gets on `p` (the second, the
+// cross-check's, gets reference_options(p)).
+[[nodiscard]] ReferenceOptions reference_options(const Problem& p, const ReferenceRequest& request);
+
+// The cross-check's solver for a first reference `first`: one of another family.
+[[nodiscard]] std::string second_reference(const std::string& first);
+
 // Solves `name` ("closed-form" or a catalog name; empty: default_reference)
 // at `times`; with `cross_check`, also the second reference and the agreement.
 // A failing solver is recorded in `failure`, never thrown.
 // `max_steps` (0: the solver's default) caps the numerical solvers' steps per output.
 [[nodiscard]] ProblemReference solve_problem_reference(const Problem& p, const std::vector<Real>& times,
                                                        const std::string& name, bool cross_check, long max_steps = 0);
+[[nodiscard]] ProblemReference solve_problem_reference(const Problem& p, const std::vector<Real>& times,
+                                                       const ReferenceRequest& request);
 
 // How far apart two solutions of one problem at the same times are: the
 // maximum over the times of the scaled position and velocity errors of `a`
