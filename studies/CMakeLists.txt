@@ -24,6 +24,10 @@ add_library(odeval_studies
   src/progress.cpp
   src/study_inputs.cpp
   src/problem_reference.cpp
+  src/sha256.cpp
+  src/reference_key.cpp
+  src/reference_cache.cpp
+  src/reference_source.cpp
   src/convergence.cpp
   src/drift.cpp
   src/stability.cpp
@@ -45,5 +49,9 @@ find_package(Threads REQUIRED)
 target_link_libraries(odeval_studies PUBLIC odeval::problems odeval::reference nlohmann_json::nlohmann_json
                                             Threads::Threads)
 odeval_target_options(odeval_studies)
+# Part of the reference cache's key: a Debug and a Release build may round
+# differently, so they never share an entry.
+set_source_files_properties(src/reference_key.cpp PROPERTIES
+  COMPILE_DEFINITIONS "ODEVAL_BUILD_TYPE=\"$<CONFIG>\"")
 
 add_subdirectory(cli)

@@ -6,10 +6,13 @@
 #include <odeval/core/integrator_catalog.hpp>
 #include <odeval/problems/problem.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace odeval {
+
+class ReferenceSource;  // reference_source.hpp
 
 struct IntegratorChoice {
   std::string name;
@@ -26,6 +29,9 @@ struct RunControl {
   // Deterministic slice of the cases: case c runs when c % shard_count == shard_index.
   unsigned shard_index = 0;
   unsigned shard_count = 1;
+  // Where the studies get their references (solved once per key, cached on
+  // disk); empty: each study solves its own, uncounted and uncached.
+  std::shared_ptr<ReferenceSource> references;
 };
 
 [[nodiscard]] inline bool in_shard(const RunControl& rc, std::size_t case_index) {

@@ -1,0 +1,73 @@
+#include <odeval/studies/reference_source.hpp>
+#include <odeval/studies/sha256.hpp>
+
+namespace odeval {
+
+ReferenceSource::ReferenceSource(std::optional<ReferenceCache> cache, BuildIdentity build, std::ostream& warnings)
+    : cache_(std::move(cache)), build_(std::move(build)), warnings_(warnings) {
+  if (cache_ && !build_.trusted()) {
+    warnings_ << "odeval: warning: reference cache off: this build cannot tell its code from other code (git "
+                 "revision '"
+              << build_.revision << "', uncommitted change '" << build_.tree_hash << "')\n";
+    cache_.reset();
+    description_ = "off (untrusted build revision)";
+  } else {
+    description_ = cache_ ? cache_->dir().string() : "off";
+  }
+}
+
+ProblemReference ReferenceSource::solve_or_load(const Problem& p, const std::vector<Real>& times,
+                                                const ReferenceRequest& request, const std::string& key_text) {
+  if (cache_) {
+    if (auto cached = cache_->load(key_text, warnings_)) {
+      ++cache_hits_;
+      return std::move(*cached);
+    }
+  }
+  ProblemReference ref = solve_problem_reference(p, times, request);
+  ++solves_;
+  if (cache_) cache_->store(key_text, ref, warnings_);
+  return ref;
+}
+
+ProblemReference ReferenceSource::get(const Problem& p, const std::vector<Real>& times,
+                                      const ReferenceRequest& request) {
+  const std::optional<std::string> key_text = reference_key_text(p, times, request, build_);
+  if (!key_text) {
+    // Not describable completely (a force no scene can express): never
+    // cached, never shared.
+    ProblemReference ref = solve_problem_reference(p, times, request);
+    ++solves_;
+    return ref;
+  }
+  const std::string hash = sha256_hex(*key_text);
+  std::promise<ProblemReference> promise;
+  std::shared_future<ProblemReference> result;
+  bool mine = false;
+  {
+    std::lock_guard lock(mutex_);
+    auto [it, fresh] = solved_.try_emplace(hash);
+    if (fresh) {
+      it->second = promise.get_future().share();
+      mine = true;
+    }
+    result = it->second;
+  }
+  if (mine) {
+    // Whoever asked first computes; the others wait for its result.
+    try {
+      promise.set_value(solve_or_load(p, times, request, *key_text));
+    } catch (...) {
+      promise.set_exception(std::current_exception());
+    }
+  }
+  return result.get();
+}
+
+ProblemReference solve_reference(const RunControl& control, const Problem& p, const std::vector<Real>& times,
+                                 const ReferenceRequest& request) {
+  if (control.references) return control.references->get(p, times, request);
+  return solve_problem_reference(p, times, request);
+}
+
+}  // namespace odeval
