@@ -3,6 +3,7 @@
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
+#include <odeval/studies/reference_source.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -131,8 +132,8 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   result.references.resize(problems.size());
   parallel_for(problems.size(), control.jobs, [&](std::size_t i) {
     const Problem& p = problems[i];
-    result.references[i] = solve_problem_reference(p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
-                                                   settings.reference, true, settings.reference_max_steps);
+    result.references[i] = solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
+                                           ReferenceRequest{settings.reference, true, settings.reference_max_steps, 0});
   });
 
   struct Job {

@@ -4,6 +4,7 @@
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
+#include <odeval/studies/reference_source.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -278,7 +279,7 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
       const auto steps = static_cast<std::int64_t>(std::llround(span_of(p, settings) / dt));
       std::vector<Real> times;
       for (std::int64_t k : sample_steps(steps, settings.samples)) times.push_back(p.t0 + static_cast<Real>(k) * dt);
-      refs.at(keys[n]) = solve_problem_reference(p, times, settings.reference, false);
+      refs.at(keys[n]) = solve_reference(control, p, times, ReferenceRequest{settings.reference, false, 0, 0});
     });
   }
   DriftResult result;

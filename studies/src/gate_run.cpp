@@ -3,6 +3,7 @@
 #include <odeval/studies/gate_run.hpp>
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/parallel.hpp>
+#include <odeval/studies/reference_source.hpp>
 #include <odeval/studies/stability.hpp>
 
 #include <chrono>
@@ -79,6 +80,9 @@ class Plan {
   }
 
   void run(const RunControl& control) {
+    // Each run is one task on one thread; they share the reference source.
+    RunControl single;
+    single.references = control.references;
     std::vector<std::function<void()>> tasks;
     // Each run fills its result and the wall time it took.
     const auto timed = [&tasks](auto* run, auto&& compute) {
@@ -93,8 +97,8 @@ class Plan {
       s.dt_max = key.dt_max;
       s.levels = key.levels;
       s.t_end = key.t_end;
-      timed(&r, [this, key = key, s, r = &r] {
-        return run_convergence({problem(key.problem)}, choices(r->integrators), s, {});
+      timed(&r, [this, key = key, s, r = &r, single] {
+        return run_convergence({problem(key.problem)}, choices(r->integrators), s, single);
       });
     }
     for (auto& [key, r] : drift_) {
@@ -102,18 +106,21 @@ class Plan {
       s.dts = {key.dt};
       s.t_end = key.t_end;
       s.position_error = r.position_error;
-      timed(&r,
-            [this, key = key, s, r = &r] { return run_drift({problem(key.problem)}, choices(r->integrators), s, {}); });
+      timed(&r, [this, key = key, s, r = &r, single] {
+        return run_drift({problem(key.problem)}, choices(r->integrators), s, single);
+      });
     }
     for (auto& [key, r] : stability_) {
       StabilitySettings s;
       s.periods = key.periods;
-      timed(&r, [this, key = key, s, r = &r] {
-        return run_stability({problem(key.problem)}, choices(r->integrators), s, {});
+      timed(&r, [this, key = key, s, r = &r, single] {
+        return run_stability({problem(key.problem)}, choices(r->integrators), s, single);
       });
     }
     for (auto& [key, r] : references_) {
-      timed(&r, [this, key = key] { return check_reference(problem(key.problem), key.reference, key.periods); });
+      timed(&r, [this, key = key, single] {
+        return check_reference(single, problem(key.problem), key.reference, key.periods);
+      });
     }
     // Longest first would balance better, but the order of the file is a
     // good enough proxy and keeps the schedule easy to reason about.
@@ -195,13 +202,14 @@ class Plan {
 
   // The reference against the closed form at 197 output times, a count not
   // commensurate with any period (as `odeval crosscheck`).
-  static ReferenceCheck check_reference(const Problem& p, const std::string& name, Real periods) {
+  static ReferenceCheck check_reference(const RunControl& control, const Problem& p, const std::string& name,
+                                        Real periods) {
     ReferenceCheck out;
     out.against = "closed-form";
     const Real span = periods * p.scales.time;
     const std::vector<Real> times = output_times(p.t0, p.t0 + span, span / 197);
-    const ProblemReference truth = solve_problem_reference(p, times, "closed-form", false);
-    const ProblemReference r = solve_problem_reference(p, times, name, false);
+    const ProblemReference truth = solve_reference(control, p, times, ReferenceRequest{"closed-form"});
+    const ProblemReference r = solve_reference(control, p, times, ReferenceRequest{name});
     if (!r.ok() || !truth.ok()) {
       out.failure = r.ok() ? truth.failure : r.failure;
       return out;

@@ -1,6 +1,7 @@
 #include <odeval/core/integrate.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/problem_reference.hpp>
+#include <odeval/studies/reference_source.hpp>
 #include <odeval/studies/trajectories.hpp>
 
 #include <cmath>
@@ -42,7 +43,7 @@ Table trajectories_table(const std::vector<Problem>& problems, const std::vector
     if (which == 0) {
       std::vector<Real> times;
       for (std::int64_t k = every; k <= steps; k += every) times.push_back(p.t0 + static_cast<Real>(k) * dt);
-      const ProblemReference ref = solve_problem_reference(p, times, "", false);
+      const ProblemReference ref = solve_reference(control, p, times, ReferenceRequest{});
       if (!ref.ok()) return;
       for (std::size_t k = 0; k < times.size(); ++k) {
         std::vector<Cell> row = {p.name, std::string("reference"), dt, times[k]};

@@ -1,9 +1,9 @@
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
+#include <odeval/studies/reference_source.hpp>
 #include <odeval/studies/workprecision.hpp>
 
-#include <chrono>
 #include <cmath>
 
 namespace odeval {
@@ -64,24 +64,27 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
     const Job& job = jobs[n];
     const Problem& p = problems[job.problem];
     const ProblemReference& truth = convergence.references[job.problem];
-    ReferenceOptions options = reference_options(p);
-    options.relative_tolerance = job.tolerance;
-    options.absolute_tolerance = job.tolerance;
-    const auto start = std::chrono::steady_clock::now();
     std::vector<Cell> row = {p.name, job.reference, "reference", {}, job.tolerance};
-    try {
-      if (!truth.ok()) throw ReferenceFailure(truth.name, "reference-failed", 0, truth.failure);
-      const ReferenceSolution sol =
-          make_reference(job.reference, options)->solve(p.system, p.initial, p.t0, truth.times);
-      Real worst = 0;
-      for (std::size_t k = 0; k < truth.times.size(); ++k) {
-        worst = std::max(worst, position_error(sol.states[k], truth.states[k], p.scales));
-      }
-      const Real wall = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
-      row.insert(row.end(), {static_cast<std::int64_t>(sol.statistics.rhs_evaluations), worst, wall, "ok"});
-    } catch (const ReferenceFailure& e) {
+    if (!truth.ok()) {
       failed[n] = true;
-      row.insert(row.end(), {Cell{}, Cell{}, Cell{}, std::string("failed: ") + e.what()});
+      const ReferenceFailure why(truth.name, "reference-failed", 0, truth.failure);
+      row.insert(row.end(), {Cell{}, Cell{}, Cell{}, std::string("failed: ") + why.what()});
+    } else {
+      // Solved once per problem, solver and tolerance, like every reference
+      // (and served from the cache with the wall time it took when solved).
+      const ProblemReference sol =
+          solve_reference(control, p, truth.times, ReferenceRequest{job.reference, false, 0, job.tolerance});
+      if (sol.ok()) {
+        Real worst = 0;
+        for (std::size_t k = 0; k < truth.times.size(); ++k) {
+          worst = std::max(worst, position_error(sol.states[k], truth.states[k], p.scales));
+        }
+        row.insert(row.end(),
+                   {static_cast<std::int64_t>(sol.statistics.rhs_evaluations), worst, sol.solve_seconds, "ok"});
+      } else {
+        failed[n] = true;
+        row.insert(row.end(), {Cell{}, Cell{}, Cell{}, "failed: " + sol.failure});
+      }
     }
     rows[n] = std::move(row);
     progress.advance();
@@ -93,7 +96,8 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   t.notes.push_back(
       "Integrators: the convergence ladder. References: rtol = atol (scaled by L and V) = tolerance; "
       "errors against the problem's convergence reference; force_evaluations = RHS evaluations "
-      "(difference-quotient Jacobian evaluations, if any, excluded). On stiff problems only CVODE BDF is "
+      "(difference-quotient Jacobian evaluations, if any, excluded); a reference's wall_seconds is its solve's, as "
+      "measured when it was solved (a cached reference keeps it). On stiff problems only CVODE BDF is "
       "swept: the explicit references would take steps below the explicit integrators' stability limit.");
   return result;
 }
