@@ -13,6 +13,7 @@ namespace {
 struct Args {
   Selection selection;
   Control control;
+  CacheOptions cache;
   std::string reference;
   std::vector<double> dts;
   double dt_max = 0;
@@ -27,16 +28,18 @@ int run(const Args& a, const std::string& command_line) {
   if (a.dt_max != 0) s.dt_max = a.dt_max;
   if (a.levels != 0) s.levels = a.levels;
   if (a.t_end != 0) s.t_end = a.t_end;
-  const StudyInputs in = load_study_inputs(a.selection, a.control);
+  StudyInputs in = load_study_inputs(a.selection, a.control);
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
   for (const auto& p : problems) (void)convergence_ladder(p, s);  // bad arguments fail before any output
+  in.control.references = a.cache.open();
   prepare_output_dir(a.control.out);
   const ConvergenceResult r = run_convergence(problems, integrators, s, rc);
   const Table points = r.points_table(), fits = r.fits_table();
   nlohmann::json manifest = make_manifest(problems, integrators, command_line);
   manifest["references_used"] = describe_references(r.references, problems);
+  report_reference_work("convergence", *rc.references, &manifest);
   publish(a.control, {&points, &fits}, fits, manifest);
   return r.complete() ? 0 : kExitIncomplete;
 }
@@ -48,6 +51,7 @@ void add_convergence(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("convergence", "Global error against dt, and the observed order of each integrator");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
+  args->cache.add_options(*cmd);
   cmd->add_option("--reference,-r", args->reference,
                   "Reference: closed-form, cvode-adams, cvode-bdf, gsl-rk8pd, ... (default: per problem)");
   auto* dt = cmd->add_option("--dt", args->dts, "Explicit dt ladder, coarse to fine");

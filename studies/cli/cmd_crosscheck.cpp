@@ -7,6 +7,7 @@
 #include <odeval/studies/manifest.hpp>
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/problem_reference.hpp>
+#include <odeval/studies/reference_source.hpp>
 
 #include <cmath>
 
@@ -17,6 +18,7 @@ namespace {
 struct Args {
   Selection selection;
   Control control;
+  CacheOptions cache;
   double periods = 10;
 };
 
@@ -40,6 +42,7 @@ Real bound(const Problem& p, const std::string& reference, bool against_closed_f
 int run(const Args& a, const std::string& command_line) {
   require_positive("--periods", a.periods);
   const auto problems = a.selection.load_problems();
+  const std::shared_ptr<ReferenceSource> references = a.cache.open();
   prepare_output_dir(a.control.out);
   Table t;
   t.name = "crosscheck";
@@ -53,11 +56,11 @@ int run(const Args& a, const std::string& command_line) {
     const std::vector<Real> times = output_times(p.t0, p.t0 + span, span / 197);
     const bool exact = static_cast<bool>(p.exact);
     const std::string truth_name = exact ? "closed-form" : "gsl-rk8pd";
-    const ProblemReference truth = solve_problem_reference(p, times, truth_name, false);
+    const ProblemReference truth = references->get(p, times, ReferenceRequest{truth_name});
     std::vector<std::string> candidates = {"cvode-adams", "cvode-bdf"};
     if (exact) candidates.push_back("gsl-rk8pd");
     for (const auto& name : candidates) {
-      const ProblemReference r = solve_problem_reference(p, times, name, false);
+      const ProblemReference r = references->get(p, times, ReferenceRequest{name});
       const Real b = bound(p, name, exact);
       if (!truth.ok() || !r.ok()) {
         all_pass = false;
@@ -74,7 +77,9 @@ int run(const Args& a, const std::string& command_line) {
   }
   t.notes.push_back("Errors: max over the output times of the scaled position (velocity) error, DESIGN.md section 5.");
   t.notes.push_back("Problems without a closed form are checked against GSL rk8pd (bound 1e-6).");
-  publish(a.control, {&t}, t, make_manifest(problems, {}, command_line));
+  nlohmann::json manifest = make_manifest(problems, {}, command_line);
+  report_reference_work("crosscheck", *references, &manifest);
+  publish(a.control, {&t}, t, manifest);
   return all_pass ? 0 : kExitFailure;
 }
 
@@ -85,6 +90,7 @@ void add_crosscheck(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("crosscheck", "Check CVODE and GSL against the closed forms (or each other)");
   args->selection.add_options(*cmd, false);
   args->control.add_options(*cmd);
+  args->cache.add_options(*cmd);
   cmd->add_option("--periods", args->periods, "Span in periods (time scales)")->capture_default_str();
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
 }

@@ -11,6 +11,7 @@ namespace {
 struct Args {
   Selection selection;
   Control control;
+  CacheOptions cache;
   std::vector<double> dts;
   double periods = 0;
   double t_end = 0;
@@ -28,14 +29,17 @@ int run(const Args& a, const std::string& command_line) {
     require_positive("--t-end", a.t_end);
     s.t_end = a.t_end;
   }
-  const StudyInputs in = load_study_inputs(a.selection, a.control);
+  StudyInputs in = load_study_inputs(a.selection, a.control);
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
+  in.control.references = a.cache.open();
   prepare_output_dir(a.control.out);
   const DriftResult r = run_drift(problems, integrators, s, rc);
   const Table summary = r.summary_table(), series = r.series_table();
-  publish(a.control, {&summary, &series}, summary, make_manifest(problems, integrators, command_line));
+  nlohmann::json manifest = make_manifest(problems, integrators, command_line);
+  report_reference_work("drift", *rc.references, &manifest);
+  publish(a.control, {&summary, &series}, summary, manifest);
   return r.complete() ? 0 : kExitIncomplete;
 }
 
@@ -46,6 +50,7 @@ void add_drift(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("drift", "Energy error over long runs: bounded, secular, exponential or diverged");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
+  args->cache.add_options(*cmd);
   cmd->add_option("--dt", args->dts, "Step sizes (default: the problem's drift dt)");
   auto* periods = cmd->add_option("--periods", args->periods, "Span in periods (time scales)");
   cmd->add_option("--t-end", args->t_end, "Span end time")->excludes(periods);

@@ -18,6 +18,7 @@ struct Args {
   bool list = false;
   unsigned jobs = 0;
   std::string format;
+  CacheOptions cache;
 };
 
 GateFile selected(GateFile file, const std::vector<std::string>& only) {
@@ -62,13 +63,15 @@ int run(const Args& a) {
     print(t, a.format);
     return 0;
   }
+  RunControl rc;
+  rc.jobs = a.jobs == 0 ? default_jobs() : a.jobs;
+  rc.references = a.cache.open();  // a bad --cache-dir fails before any output
   if (!a.junit.empty()) {
     const std::filesystem::path parent = std::filesystem::path(a.junit).parent_path();
     if (!parent.empty()) prepare_output_dir(parent);
   }
-  RunControl rc;
-  rc.jobs = a.jobs == 0 ? default_jobs() : a.jobs;
   const GateReport report = run_gates(file, env, rc);
+  report_reference_work("gate", *rc.references);
   print(report.table(), a.format);
   if (!a.junit.empty()) write_atomically(a.junit, report.junit_xml());
   std::cerr << "odeval gate: " << report.results.size() - report.failures() << " of " << report.results.size()
@@ -99,6 +102,7 @@ void add_gate(CLI::App& app, Invocation& inv) {
   cmd->add_option("--jobs,-j", args->jobs, "Runs in parallel (default: all cores)");
   cmd->add_option("--format", args->format, "Print the table as csv, md (default) or json")
       ->check(CLI::IsMember({"csv", "md", "json"}));
+  args->cache.add_options(*cmd);
   cmd->callback([&inv, args] { inv.action = [args] { return run(*args); }; });
 }
 

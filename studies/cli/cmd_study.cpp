@@ -19,6 +19,7 @@ namespace {
 struct Args {
   Selection selection;
   Control control;
+  CacheOptions cache;
   bool no_report = false;
 };
 
@@ -34,10 +35,11 @@ std::vector<Problem> subset(const std::vector<Problem>& all, const std::vector<s
 
 int run(const Args& a, const std::string& command_line) {
   const auto start = std::chrono::steady_clock::now();
-  const StudyInputs in = load_study_inputs(a.selection, a.control);
+  StudyInputs in = load_study_inputs(a.selection, a.control);
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
+  in.control.references = a.cache.open();
   prepare_output_dir(a.control.out);
   nlohmann::json manifest = make_manifest(problems, integrators, command_line);
 
@@ -72,6 +74,7 @@ int run(const Args& a, const std::string& command_line) {
               dser = drift.series_table(), st = stab.table();
   std::vector<const Table*> tables = {&points, &fits, &dsum, &dser, &st, &wp.table, &traj};
   if (has_cloth) tables.push_back(&frames);
+  report_reference_work("study", *rc.references, &manifest);
   publish(a.control, tables, fits, manifest);
   if (a.control.format.empty()) std::cout << to_markdown(dsum) << "\n" << to_markdown(st) << "\n";
   std::cerr << "odeval study: " << conv.cases.size() << " convergence, " << drift.cases.size() << " drift, "
@@ -89,6 +92,7 @@ void add_study(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("study", "The default study: convergence, drift, stability, work-precision, report");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
+  args->cache.add_options(*cmd);
   cmd->add_flag("--no-report", args->no_report, "Write the tables only");
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
 }

@@ -11,18 +11,21 @@ namespace {
 struct Args {
   Selection selection;
   Control control;
+  CacheOptions cache;
 };
 
 int run(const Args& a, const std::string& command_line) {
-  const StudyInputs in = load_study_inputs(a.selection, a.control, {"spring", "kepler-eccentric"});
+  StudyInputs in = load_study_inputs(a.selection, a.control, {"spring", "kepler-eccentric"});
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
+  in.control.references = a.cache.open();
   prepare_output_dir(a.control.out);
   const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);
   const WorkPrecisionResult r = run_workprecision(problems, conv, {}, rc);
   nlohmann::json manifest = make_manifest(problems, integrators, command_line);
   manifest["references_used"] = describe_references(conv.references, problems);
+  report_reference_work("workprecision", *rc.references, &manifest);
   publish(a.control, {&r.table}, r.table, manifest);
   return r.complete && conv.complete() ? 0 : kExitIncomplete;
 }
@@ -35,6 +38,7 @@ void add_workprecision(CLI::App& app, Invocation& inv) {
                                  "Error against force evaluations and wall time, integrators and references together");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
+  args->cache.add_options(*cmd);
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
 }
 

@@ -5,6 +5,8 @@
 #include <odeval/studies/progress.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -74,6 +76,64 @@ RunControl Control::run_control() const {
     rc.shard_count = n;
   }
   return rc;
+}
+
+void CacheOptions::add_options(CLI::App& app) {
+  auto* dir_option = app.add_option("--cache-dir", dir,
+                                    "Reference cache folder (default: $XDG_CACHE_HOME/odeval or $HOME/.cache/odeval): "
+                                    "solved references are kept there and a repeated run does no reference work");
+  app.add_flag("--no-cache", off, "Neither read nor write the reference cache: solve every reference")
+      ->excludes(dir_option);
+}
+
+namespace {
+
+// Why `dir` cannot hold the cache, or empty when it can.
+std::string cache_dir_problem(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "references", ec);
+  if (ec) return "cannot create it (" + ec.message() + ")";
+  const std::filesystem::path probe = dir / "references" / ".odeval-write-test";
+  {
+    std::ofstream out(probe);
+    if (!out) return "not writable";
+  }
+  std::filesystem::remove(probe, ec);
+  return {};
+}
+
+}  // namespace
+
+std::shared_ptr<ReferenceSource> CacheOptions::open() const {
+  std::optional<ReferenceCache> cache;
+  if (!off && !dir.empty()) {
+    if (const std::string why = cache_dir_problem(dir); !why.empty())
+      throw UsageError("--cache-dir " + dir + ": " + why);
+    cache.emplace(dir);
+  } else if (!off) {
+    const auto fallback = default_reference_cache_dir(std::getenv("XDG_CACHE_HOME"), std::getenv("HOME"));
+    const std::string why = fallback ? cache_dir_problem(*fallback) : std::string();
+    if (!fallback) {
+      std::cerr << "odeval: warning: no reference cache: neither XDG_CACHE_HOME nor HOME is an absolute path "
+                   "(give --cache-dir DIR); every reference is solved\n";
+    } else if (!why.empty()) {
+      std::cerr << "odeval: warning: no reference cache: " << fallback->string() << ": " << why
+                << " (give --cache-dir DIR); every reference is solved\n";
+    } else {
+      cache.emplace(*fallback);
+    }
+  }
+  return std::make_shared<ReferenceSource>(std::move(cache), current_build_identity(), std::cerr);
+}
+
+void report_reference_work(const std::string& command, const ReferenceSource& source, nlohmann::json* manifest) {
+  std::cerr << "odeval " << command << ": references: " << source.solves() << " solved, " << source.cache_hits()
+            << " from the cache (" << source.cache_description() << ")\n";
+  if (manifest) {
+    (*manifest)["reference_solves"] = source.solves();
+    (*manifest)["reference_cache_hits"] = source.cache_hits();
+    (*manifest)["reference_cache"] = source.cache_description();
+  }
 }
 
 StudyInputs load_study_inputs(const Selection& selection, const Control& control,

@@ -4,6 +4,7 @@
 
 #include <odeval/problems/catalog.hpp>
 #include <odeval/studies/output.hpp>
+#include <odeval/studies/reference_source.hpp>
 #include <odeval/studies/study_inputs.hpp>
 
 #include <CLI/CLI.hpp>
@@ -50,6 +51,24 @@ struct Control {
   void add_options(CLI::App& app);
   [[nodiscard]] RunControl run_control() const;  // throws UsageError on a bad --shard
 };
+
+// The reference cache of the commands that solve references: --cache-dir,
+// --no-cache.
+struct CacheOptions {
+  std::string dir;  // empty: default_reference_cache_dir(), or no cache when there is none
+  bool off = false;
+  void add_options(CLI::App& app);
+  // The run's reference source. Throws UsageError when an explicit
+  // --cache-dir cannot be created or written; an unusable default folder
+  // means no cache, with a warning on stderr.
+  [[nodiscard]] std::shared_ptr<ReferenceSource> open() const;
+};
+
+// Says on stderr how many references `command` solved and how many came
+// from the cache, and records both in the manifest (reference_solves,
+// reference_cache_hits, reference_cache) when one is given.
+void report_reference_work(const std::string& command, const ReferenceSource& source,
+                           nlohmann::json* manifest = nullptr);
 
 // What a study command runs on, loaded and validated from its options.
 struct StudyInputs {

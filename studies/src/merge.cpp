@@ -32,6 +32,18 @@ nlohmann::json read_json(const fs::path& file) {
   }
 }
 
+// The shards' reference work adds up (each solved or loaded its own).
+void add_reference_counts(nlohmann::json& manifest, const nlohmann::json& table) {
+  if (!table.contains("manifest")) return;
+  const nlohmann::json& shard = table["manifest"];
+  for (const char* count : {"reference_solves", "reference_cache_hits"}) {
+    if (manifest.contains(count) && manifest[count].is_number_integer() && shard.contains(count) &&
+        shard[count].is_number_integer()) {
+      manifest[count] = manifest[count].get<std::int64_t>() + shard[count].get<std::int64_t>();
+    }
+  }
+}
+
 }  // namespace
 
 Table table_from_json(const nlohmann::json& j, const std::string& source) {
@@ -77,11 +89,12 @@ MergedResults merge_results(const std::vector<fs::path>& dirs) {
       const nlohmann::json j = read_json(file);
       Table t = table_from_json(j, file.string());
       if (d == 0) {
-        if (j.contains("manifest") && j["manifest"].is_object()) out.manifest = j["manifest"];
+        if (j.contains("manifest") && j["manifest"].is_object() && name == names.front()) out.manifest = j["manifest"];
         merged = std::move(t);
         for (auto c : merged.case_index) owner.emplace(c, 0);
         continue;
       }
+      if (name == names.front()) add_reference_counts(out.manifest, j);
       if (t.columns != merged.columns)
         throw std::runtime_error(file.string() + ": columns differ from the first shard's");
       if (t.case_index.empty()) {
