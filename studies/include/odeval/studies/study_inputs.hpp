@@ -31,7 +31,7 @@ struct RunControl {
   unsigned shard_count = 1;
   // Where the studies get their references (solved once per key, cached on
   // disk); empty: each study solves its own, uncounted and uncached.
-  std::shared_ptr<ReferenceSource> references;
+  std::shared_ptr<ReferenceSource> references = nullptr;
 };
 
 [[nodiscard]] inline bool in_shard(const RunControl& rc, std::size_t case_index) {
