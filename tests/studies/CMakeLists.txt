@@ -1,7 +1,11 @@
 odeval_test(studies_tests
   SOURCES fit_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp stiff_stability_test.cpp
+          reference_cache_test.cpp
   LIBS odeval::studies
   LABELS unit)
+
+# The tests solve their references (--no-cache) and leave the user's cache alone,
+# except cli.reference_cache.*, which use a cache folder of their own.
 
 # Bad command lines: a clear message naming the input, exit code 2, nothing written.
 set(_expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
@@ -16,12 +20,13 @@ odeval_cli_failure(negative_dt 2 "--dt: expected a finite value > 0, got -0.1" c
 odeval_cli_failure(nan_dt 2 "--dt: expected a finite value > 0" convergence -p spring --dt nan --out ${_out}/nan_dt)
 odeval_cli_failure(dt_above_span 2 "longer than the time span" convergence -p spring --dt 1000 --out ${_out}/dt_above_span)
 odeval_cli_failure(levels_below_two 2 "--levels: expected at least 2, got 1" convergence -p spring --dt-max 0.1 --levels 1 --out ${_out}/levels_below_two)
-odeval_cli_failure(unwritable_out 1 "output folder /proc/odeval-test" convergence -p spring --out /proc/odeval-test)
+odeval_cli_failure(unwritable_out 1 "output folder /proc/odeval-test" convergence -p spring --no-cache --out /proc/odeval-test)
 odeval_cli_failure(bad_shard 2 "--shard: expected K/N" convergence -p spring --shard 3/2 --out ${_out}/bad_shard)
 odeval_cli_failure(drift_bad_periods 2 "--periods: expected a finite value > 0" drift -p spring --periods -3 --out ${_out}/drift_bad_periods)
 odeval_cli_failure(run_needs_one_problem 2 "expected exactly one --problem or --scene" run -i rk4 --dt 0.1 --out ${_out}/run_needs_one_problem/t.csv)
 odeval_cli_failure(missing_scene 2 "no-such-scene.json" run --scene ${_out}/no-such-scene.json -i rk4 --dt 0.1 --out ${_out}/missing_scene/t.csv)
 odeval_cli_failure(gate_bad_file 2 "bad-gates.json: /gates/0/metric: unknown metric 'ordr'.*did you mean 'order'" gate --gates ${CMAKE_CURRENT_SOURCE_DIR}/bad-gates.json --junit ${_out}/gate_bad_file/gates.xml)
+odeval_cli_failure(unwritable_cache_dir 2 "--cache-dir /proc/odeval-cache: cannot create it" convergence -p spring --cache-dir /proc/odeval-cache --out ${_out}/unwritable_cache_dir)
 odeval_cli_failure(gate_missing_file 2 "--gates: File does not exist" gate --gates ${_out}/no-such-gates.json --junit ${_out}/gate_missing_file/gates.xml)
 
 # Every command answers --help.
@@ -33,13 +38,13 @@ endforeach()
 # The reference cross-check must pass its bars on the closed-form problems.
 add_test(NAME cli.crosscheck COMMAND $<TARGET_FILE:odeval> crosscheck -p spring -p spring-damped-under
          -p spring-damped-critical -p spring-damped-over -p free-fall -p projectile-drag -p kepler-eccentric
-         -p kepler-circular --out ${_out}/crosscheck -q)
+         -p kepler-circular --out ${_out}/crosscheck -q --no-cache)
 set_tests_properties(cli.crosscheck PROPERTIES LABELS cli TIMEOUT 300)
 
 # A small study whose outputs the report tests read (a fixture, not committed files).
 set(ODEVAL_TEST_RESULTS ${CMAKE_BINARY_DIR}/test-results CACHE INTERNAL "")
 add_test(NAME study.small COMMAND $<TARGET_FILE:odeval> study -p spring -p spring-damped-under -p kepler-eccentric
-         -p cloth --size 6 --no-report -q --out ${ODEVAL_TEST_RESULTS})
+         -p cloth --size 6 --no-report -q --no-cache --out ${ODEVAL_TEST_RESULTS})
 set_tests_properties(study.small PROPERTIES LABELS study FIXTURES_SETUP study_results TIMEOUT 600)
 
 # The study's JSON validates against the committed schema.
@@ -54,7 +59,7 @@ endif()
 
 # The default accuracy gates (studies/gates.json) pass on the built-in
 # integrators and references; the verdicts also go to JUnit XML for CI.
-add_test(NAME gates.default COMMAND $<TARGET_FILE:odeval> gate --junit ${CMAKE_BINARY_DIR}/test-results/gates.xml)
+add_test(NAME gates.default COMMAND $<TARGET_FILE:odeval> gate --no-cache --junit ${CMAKE_BINARY_DIR}/test-results/gates.xml)
 set_tests_properties(gates.default PROPERTIES LABELS gates TIMEOUT 300)
 
 # The study's choice for implicit methods on stiff problems, from the command line.
@@ -63,3 +68,14 @@ add_test(NAME cli.stability_implicit_frame_time_only
                  --format csv -q --out ${_out}/stability_implicit_frame_time_only)
 set_tests_properties(cli.stability_implicit_frame_time_only PROPERTIES LABELS cli
                      PASS_REGULAR_EXPRESSION "implicit-euler,[^,]*,not bisected,,,unconditionally stable [(]A-stable[)],1,true")
+
+# The reference cache: the second of two identical runs with one --cache-dir
+# solves no reference and writes the same tables.
+set(_twice ${CMAKE_CURRENT_SOURCE_DIR}/reference_cache_twice.sh)
+add_test(NAME cli.reference_cache.convergence
+         COMMAND ${_twice} ${_out}/reference_cache_convergence convergence_fits --
+                 $<TARGET_FILE:odeval> convergence -p spring -p kepler-eccentric -i velocity-verlet -i rk4)
+add_test(NAME cli.reference_cache.study
+         COMMAND ${_twice} ${_out}/reference_cache_study convergence_fits,drift_series,trajectories --
+                 $<TARGET_FILE:odeval> study -p spring -p kepler-eccentric -i velocity-verlet --no-report)
+set_tests_properties(cli.reference_cache.convergence cli.reference_cache.study PROPERTIES LABELS cli TIMEOUT 120)
