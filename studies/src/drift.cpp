@@ -223,6 +223,9 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
   if (!c.samples.empty()) c.final_energy_error = c.samples.back().energy_error;
   if (!ref || !ref->ok()) c.max_position_error = kNaN;
   if (ref && !ref->ok()) c.reference_failure = ref->failure;
+  if (ref && ref->ok() && ref->name != "closed-form" && std::isfinite(c.max_position_error)) {
+    c.position_error_unresolved = c.max_position_error < 100 * s.reference_tolerance;
+  }
   std::vector<Real> t, e;
   for (const auto& smp : c.samples) {
     t.push_back(smp.t - p.t0);
@@ -279,10 +282,12 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
       const auto steps = static_cast<std::int64_t>(std::llround(span_of(p, settings) / dt));
       std::vector<Real> times;
       for (std::int64_t k : sample_steps(steps, settings.samples)) times.push_back(p.t0 + static_cast<Real>(k) * dt);
-      refs.at(keys[n]) = solve_reference(control, p, times, ReferenceRequest{settings.reference, false, 0, 0});
+      refs.at(keys[n]) = solve_reference(control, p, times,
+                                         ReferenceRequest{settings.reference, false, 0, settings.reference_tolerance});
     });
   }
   DriftResult result;
+  result.reference_tolerance = settings.reference_tolerance;
   result.cases.resize(jobs.size());
   Progress progress("drift", jobs.size(), control.progress);
   parallel_for(jobs.size(), control.jobs, [&](std::size_t n) {
@@ -331,6 +336,7 @@ Table DriftResult::summary_table() const {
       if (g->kind == DriftClass::exponential) status += " (rate " + number(g->rate) + ")";
     }
     if (!c.reference_failure.empty()) status += "; reference failed: " + c.reference_failure;
+    if (c.position_error_unresolved) status += "; position error within 100x the reference's tolerance";
     add_row(t, c.case_index,
             {c.problem, c.integrator, c.dt, c.t_end, c.budget ? "budget |E+W-E0|/Es" : "|E-E0|/Es",
              d ? Cell{} : Cell{c.max_energy_error}, d ? Cell{} : Cell{c.final_energy_error}, to_string(c.fit.kind),
@@ -342,6 +348,10 @@ Table DriftResult::summary_table() const {
       "class: bounded (envelope exponent < 0.3), secular (power law t^p, p = growth_exponent), "
       "exponential (exp(r t), r = growth_rate) or diverged; fitted on the maxima of 8 windows, the "
       "first left out.");
+  t.notes.push_back(
+      "max_position_error: against the problem's closed form, or its numerical reference at rtol = "
+      "atol = " +
+      number(reference_tolerance) + " (scaled by L and V).");
   t.notes.push_back(
       "With damping or drag the energy budget |E(t) + W(t) - E(0)| / E_s is measured, W by Simpson's rule.");
   t.notes.push_back(

@@ -22,6 +22,12 @@ struct DriftSettings {
   int samples = 240;            // sample times per run
   bool position_error = true;   // against the problem's reference (where its run settings allow)
   std::string reference;        // empty: default_reference
+  // rtol = atol (scaled by L and V) of a numerical reference for the
+  // position errors. Looser than the convergence study's (1e-13, 1e-14):
+  // long runs at the drift dt err by 1e-4 L or more on every built-in
+  // problem, and at 1e-14 the references of the cloth and the stiff chain
+  // cost a minute. An error within 100 times it is flagged in the status.
+  Real reference_tolerance = 1e-10;
 };
 
 enum class DriftClass { bounded, secular, exponential, diverged };
@@ -79,11 +85,13 @@ struct DriftCase {
   Real diverged_at = 0;
   std::string failure;  // a failed step's message (an implicit method's Newton iteration)
   std::string reference_failure;
+  bool position_error_unresolved = false;  // within 100 x the reference's tolerance
   Real wall_seconds = 0;
 };
 
 struct DriftResult {
   std::vector<DriftCase> cases;
+  Real reference_tolerance = 0;  // of the numerical references (DriftSettings)
   [[nodiscard]] Table summary_table() const;
   [[nodiscard]] Table series_table() const;  // every sample, for the plots
   [[nodiscard]] bool complete() const;
