@@ -51,13 +51,29 @@ def series_points(rows, integrators, column, t_scale, positive_t):
     return out
 
 
-def draw_series(ax, series, styles):
+def draw_series(ax, series, styles, log=True):
     for index, (name, points) in enumerate(series):
         style = styles.integrator(name)
         ax.plot([p[0] for p in points], [p[1] for p in points], color=style["color"], linestyle=style["linestyle"],
                 marker=style["marker"], markevery=marker_spacing(len(points), index), markersize=5,
                 markeredgecolor="black", markeredgewidth=0.4)
-    ax.set_yscale("log")
+    if log:
+        ax.set_yscale("log")
+
+
+def series_figure(drawn, labels_of, styles, folder, stem, x_label, y_label, title, log=True):
+    """One panel of time series with the legend below; returns the saved (png, svg)."""
+    handles = [method_handle(styles.integrator(n), label=labels_of(n)) for n, _ in drawn]
+    labels = [h.get_label() for h in handles]
+    fig, (ax,) = new_figure(1, width_per_panel=8.0, height=4.4, legend_labels=labels)
+    draw_series(ax, drawn, styles, log=log)
+    if not log:
+        ax.axhline(0, color="black", linewidth=0.8)
+    ax.set_xlabel(x_label)
+    ax.set_ylabel(y_label)
+    ax.set_title(title)
+    figure_legend_below(fig, handles, labels)
+    return save_figure(fig, folder, stem)
 
 
 def series_rows(series_table, problem):
@@ -75,15 +91,9 @@ def energy_figure(problem, series_table, drift_table, scales, styles, folder):
         return None
     classes = drift_classes(drift_table, problem, dt)
     measure = next((r.get("measure") for r in classes.values() if r.get("measure")), None)
-    handles = [method_handle(styles.integrator(n), label=class_label(n, classes.get(n))) for n, _ in drawn]
-    labels = [h.get_label() for h in handles]
-    fig, (ax,) = new_figure(1, width_per_panel=8.0, height=4.4, legend_labels=labels)
-    draw_series(ax, drawn, styles)
-    ax.set_xlabel(t_label)
-    ax.set_ylabel("relative energy error |ΔE| / E_s")
-    ax.set_title(f"{problem}: energy error, dt = {dt:.4g}")
-    figure_legend_below(fig, handles, labels)
-    png, svg = save_figure(fig, folder, f"energy_{slug(problem)}")
+    png, svg = series_figure(drawn, lambda n: class_label(n, classes.get(n)), styles, folder,
+                             f"energy_{slug(problem)}", t_label, "relative energy error |ΔE| / E_s",
+                             f"{problem}: energy error, dt = {dt:.4g}")
     caption = (f"Relative energy error against time at the common step dt = {dt:.4g}; legend: the drift class "
                "(bounded, secular with its power of t, exponential, diverged). ")
     if measure:
@@ -148,20 +158,9 @@ def dissipation_figure(problem, series_table, drift_table, scales, styles, folde
     def label(name):
         trend = (classes.get(name) or {}).get("energy_trend")
         return f"{name}: {trend}" if trend else name
-    handles = [method_handle(styles.integrator(n), label=label(n)) for n, _ in drawn]
-    labels = [h.get_label() for h in handles]
-    fig, (ax,) = new_figure(1, width_per_panel=8.0, height=4.4, legend_labels=labels)
-    for index, (name, points) in enumerate(drawn):
-        style = styles.integrator(name)
-        ax.plot([p[0] for p in points], [p[1] for p in points], color=style["color"], linestyle=style["linestyle"],
-                marker=style["marker"], markevery=marker_spacing(len(points), index), markersize=5,
-                markeredgecolor="black", markeredgewidth=0.4)
-    ax.axhline(0, color="black", linewidth=0.8)
-    ax.set_xlabel(t_label)
-    ax.set_ylabel("energy change (E + W - E0) / E_s")
-    ax.set_title(f"{problem}: energy gained or lost, dt = {dt:.4g}")
-    figure_legend_below(fig, handles, labels)
-    png, svg = save_figure(fig, folder, f"dissipation_{slug(problem)}")
+    png, svg = series_figure(drawn, label, styles, folder, f"dissipation_{slug(problem)}", t_label,
+                             "energy change (E + W - E0) / E_s", f"{problem}: energy gained or lost, dt = {dt:.4g}",
+                             log=False)
     caption = (f"Signed energy change against time at dt = {dt:.4g} (linear scale); legend: the sign over the run "
                "(loss: below E0 at every sample, the method damps; mixed: it oscillates about E0; rounding: "
                "never beyond 1e-11). Backward Euler and its linearised form remove the energy of every "
