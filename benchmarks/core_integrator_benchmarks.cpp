@@ -51,10 +51,9 @@ void step_core_integrator(benchmark::State& state, const BenchCase& c, std::stri
 }
 
 void register_integrator(CaseLibrary& cases, std::string_view integrator, std::string_view case_name) {
-  const std::string name = "core/" + std::string(integrator) + "/" + std::string(case_name);
-  benchmark::RegisterBenchmark(name.c_str(), [&cases, integrator, case_name](benchmark::State& state) {
-    step_core_integrator(state, cases.get(case_name), integrator);
-  })->Unit(benchmark::kMicrosecond);
+  register_case(
+      cases, "core/" + std::string(integrator), case_name,
+      [integrator](benchmark::State& state, const BenchCase& c) { step_core_integrator(state, c, integrator); });
 }
 
 }  // namespace

@@ -129,10 +129,6 @@ void step_cvode_adams(benchmark::State& state, const BenchCase& c) {
 
 }  // namespace
 
-void register_cvode_benchmarks(CaseLibrary& cases) {
-  benchmark::RegisterBenchmark("cvode/adams/cloth64", [&cases](benchmark::State& state) {
-    step_cvode_adams(state, cases.get("cloth64"));
-  })->Unit(benchmark::kMicrosecond);
-}
+void register_cvode_benchmarks(CaseLibrary& cases) { register_case(cases, "cvode/adams", "cloth64", step_cvode_adams); }
 
 }  // namespace odeval::bench

@@ -46,19 +46,10 @@ void evaluate_plain_force(benchmark::State& state, const BenchCase& c) {
 
 void register_force_benchmarks(CaseLibrary& cases) {
   for (const auto case_name : kCases) {
-    const std::string core_name = "force/core/" + std::string(case_name);
-    benchmark::RegisterBenchmark(core_name.c_str(), [&cases, case_name](benchmark::State& state) {
-      evaluate_core_force(state, cases.get(case_name));
-    })->Unit(benchmark::kMicrosecond);
+    register_case(cases, "force/core", case_name, evaluate_core_force);
     if (case_name.starts_with("nbody")) continue;
-    const std::string raw_name = "force/raw/" + std::string(case_name);
-    benchmark::RegisterBenchmark(raw_name.c_str(), [&cases, case_name](benchmark::State& state) {
-      if (case_name.ends_with("-undamped")) {
-        evaluate_plain_force<false>(state, cases.get(case_name));
-      } else {
-        evaluate_plain_force<true>(state, cases.get(case_name));
-      }
-    })->Unit(benchmark::kMicrosecond);
+    register_case(cases, "force/raw", case_name,
+                  case_name.ends_with("-undamped") ? evaluate_plain_force<false> : evaluate_plain_force<true>);
   }
 }
 

@@ -76,12 +76,7 @@ void step_gsl_rk4(benchmark::State& state, const BenchCase& c) {
 }  // namespace
 
 void register_gsl_benchmarks(CaseLibrary& cases) {
-  for (const auto case_name : kCases) {
-    const std::string name = "gsl/rk4/" + std::string(case_name);
-    benchmark::RegisterBenchmark(name.c_str(), [&cases, case_name](benchmark::State& state) {
-      step_gsl_rk4(state, cases.get(case_name));
-    })->Unit(benchmark::kMicrosecond);
-  }
+  for (const auto case_name : kCases) register_case(cases, "gsl/rk4", case_name, step_gsl_rk4);
 }
 
 }  // namespace odeval::bench

@@ -81,17 +81,9 @@ void step_odeint_rk4(benchmark::State& state, const BenchCase& c) {
 
 void register_odeint_benchmarks(CaseLibrary& cases) {
   for (const auto case_name : kUndampedCases) {
-    const std::string name = "odeint/symplectic_euler/" + std::string(case_name);
-    benchmark::RegisterBenchmark(name.c_str(), [&cases, case_name](benchmark::State& state) {
-      step_odeint_symplectic_euler(state, cases.get(case_name));
-    })->Unit(benchmark::kMicrosecond);
+    register_case(cases, "odeint/symplectic_euler", case_name, step_odeint_symplectic_euler);
   }
-  for (const auto case_name : kDampedCases) {
-    const std::string name = "odeint/runge_kutta4/" + std::string(case_name);
-    benchmark::RegisterBenchmark(name.c_str(), [&cases, case_name](benchmark::State& state) {
-      step_odeint_rk4(state, cases.get(case_name));
-    })->Unit(benchmark::kMicrosecond);
-  }
+  for (const auto case_name : kDampedCases) register_case(cases, "odeint/runge_kutta4", case_name, step_odeint_rk4);
 }
 
 }  // namespace odeval::bench

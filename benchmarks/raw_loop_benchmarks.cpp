@@ -68,16 +68,10 @@ void step_raw_symplectic_euler(benchmark::State& state, const BenchCase& c) {
 
 void register_raw_loop_benchmarks(CaseLibrary& cases) {
   for (const auto case_name : kDampedLoopCases) {
-    const std::string name = "raw/symplectic-euler/" + std::string(case_name);
-    benchmark::RegisterBenchmark(name.c_str(), [&cases, case_name](benchmark::State& state) {
-      step_raw_symplectic_euler<true>(state, cases.get(case_name));
-    })->Unit(benchmark::kMicrosecond);
+    register_case(cases, "raw/symplectic-euler", case_name, step_raw_symplectic_euler<true>);
   }
   for (const auto case_name : kElasticLoopCases) {
-    const std::string name = "raw/symplectic-euler-elastic/" + std::string(case_name);
-    benchmark::RegisterBenchmark(name.c_str(), [&cases, case_name](benchmark::State& state) {
-      step_raw_symplectic_euler<false>(state, cases.get(case_name));
-    })->Unit(benchmark::kMicrosecond);
+    register_case(cases, "raw/symplectic-euler-elastic", case_name, step_raw_symplectic_euler<false>);
   }
 }
 

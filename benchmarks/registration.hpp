@@ -4,7 +4,23 @@
 
 #include "cases.hpp"
 
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <string_view>
+
 namespace odeval::bench {
+
+// Registers run(state, case) as "<prefix>/<case>", timed in microseconds.
+// The case is looked up when the benchmark runs, so only the selected
+// benchmarks build their (possibly large) cases.
+template <class Run>
+void register_case(CaseLibrary& cases, std::string_view prefix, std::string_view case_name, Run run) {
+  const std::string name = std::string(prefix) + "/" + std::string(case_name);
+  benchmark::RegisterBenchmark(name.c_str(), [&cases, case_name, run](benchmark::State& state) {
+    run(state, cases.get(case_name));
+  })->Unit(benchmark::kMicrosecond);
+}
 
 void register_core_integrator_benchmarks(CaseLibrary& cases);  // core/<integrator>/<case>
 void register_force_benchmarks(CaseLibrary& cases);            // force/core|raw/<case>
