@@ -25,6 +25,7 @@ odeval_test(core_tests
     core/integrate_test.cpp
     core/implicit_test.cpp
     core/pairwise_test.cpp
+    core/block_sparse_matrix_test.cpp
   LIBS odeval::core
   LABELS unit)
 

@@ -105,16 +105,10 @@ void SpringNetwork::add_jacobian(const ForceInput& in, JacobianSink& sink) const
       const Mat3 P = I - uu;
       if (!definite) K += (s.damping / r) * (u * (w.transpose() * P) + w.dot(u) * P);
       const Mat3 D = s.damping * uu;
-      sink.add_blocks(s.i, s.j, K, D);
-      sink.add_blocks(s.i, s.i, -K, -D);
-      sink.add_blocks(s.j, s.i, K, D);
-      sink.add_blocks(s.j, s.j, -K, -D);
+      sink.add_pair_blocks(s.i, s.j, K, &D);
       continue;
     }
-    sink.add_position_block(s.i, s.j, K);
-    sink.add_position_block(s.i, s.i, -K);
-    sink.add_position_block(s.j, s.i, K);
-    sink.add_position_block(s.j, s.j, -K);
+    sink.add_pair_blocks(s.i, s.j, K, nullptr);
   }
 }
 

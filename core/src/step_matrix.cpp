@@ -14,10 +14,12 @@ void StepMatrix::begin(const ParticleSystem& system, Real cv, Real cx) {
     for (const auto& f : system.forces()) blocks += f->jacobian_blocks(n);
     dense_ = n <= kTinyLimit || (n <= kDenseLimit && 4 * blocks >= n * n);
     sparse_lu_ready_ = false;
+    reuse_pattern_ = false;  // another system: its own pattern
     if (dense_) {
       dense_matrix_.resize(3 * n, 3 * n);
     } else {
-      triplets_.reserve(static_cast<std::size_t>(3 * n + 18 * blocks));  // position and velocity blocks
+      new_coords_.reserve(static_cast<std::size_t>(2 * blocks));  // position and velocity blocks
+      new_blocks_.reserve(static_cast<std::size_t>(2 * blocks));
     }
     rhs_.resize(3 * n);
     solution_.resize(3 * n);
@@ -30,16 +32,11 @@ void StepMatrix::begin(const ParticleSystem& system, Real cv, Real cx) {
     dense_matrix_.setIdentity();
     return;
   }
-  triplets_.clear();
+  new_coords_.clear();
+  new_blocks_.clear();
   next_block_ = 0;
   pattern_broken_ = false;
-  if (reuse_pattern_) {
-    Real* values = sparse_.valuePtr();
-    std::fill(values, values + sparse_.nonZeros(), Real{0});
-    for (Index slot : diagonal_slots_) values[slot] = 1;
-  } else {
-    for (Index k = 0; k < 3 * n; ++k) triplets_.emplace_back(k, k, Real{1});
-  }
+  if (reuse_pattern_) sparse_.set_identity();
 }
 
 void StepMatrix::add(Index row, Index col, Real c, const Mat3& block) {
@@ -52,21 +49,17 @@ void StepMatrix::add(Index row, Index col, Real c, const Mat3& block) {
   }
   if (reuse_pattern_ && !pattern_broken_) {
     if (next_block_ < slots_.size() && slots_[next_block_].row == row && slots_[next_block_].col == col) {
-      Real* values = sparse_.valuePtr();
-      for (int s = 0; s < 3; ++s) {
-        const Index start = slots_[next_block_].start[static_cast<std::size_t>(s)];
-        for (int r = 0; r < 3; ++r) values[start + r] += b(r, s);
-      }
+      sparse_.block(slots_[next_block_].block) += b;
       ++next_block_;
       return;
     }
-    pattern_broken_ = true;  // finish() rebuilds from the triplets of this assembly
+    pattern_broken_ = true;  // finish() asks for this assembly again, from scratch
+    return;
   }
-  // Zeros too: the pattern then depends on the forces' structure only, and
-  // the sparse LU's symbolic analysis stays valid from step to step.
-  for (int r = 0; r < 3; ++r) {
-    for (int s = 0; s < 3; ++s) triplets_.emplace_back(3 * row + r, 3 * col + s, b(r, s));
-  }
+  // Zero blocks too: the pattern then depends on the forces' structure only,
+  // and the sparse LU's symbolic analysis stays valid from step to step.
+  new_coords_.emplace_back(row, col);
+  new_blocks_.push_back(b);
 }
 
 bool StepMatrix::finish() {
@@ -77,57 +70,38 @@ bool StepMatrix::finish() {
   }
   if (reuse_pattern_ && (pattern_broken_ || next_block_ != slots_.size())) {
     // The forces emitted other blocks than last time: assemble this Jacobian
-    // again from scratch, with triplets for every block.
+    // again from scratch, collecting every block.
     reuse_pattern_ = false;
     sparse_lu_ready_ = false;
     return false;
   }
-  if (!reuse_pattern_) {
-    // setFromTriplets sums the blocks that several forces (or both ends of a
-    // spring) contribute to one entry.
-    sparse_.resize(3 * n_, 3 * n_);
-    sparse_.setFromTriplets(triplets_.begin(), triplets_.end());
-    record_slots();
-  }
-  row_sums_.setZero(3 * n_);
-  for (Index c = 0; c < sparse_.outerSize(); ++c) {
-    for (Sparse::InnerIterator it(sparse_, c); it; ++it) {
-      row_sums_[it.row()] += std::abs(it.value() - (it.row() == it.col() ? 1 : 0));
-    }
-  }
+  if (!reuse_pattern_) record_pattern();
+  sparse_.off_identity_row_sums(row_sums_);
   coupling_ = row_sums_.maxCoeff();
   factored_ = false;
   direct_ = coupling_ > kIterativeCouplingLimit;
   if (!direct_) {
-    inverse_diagonal_.resize(3 * n_);
+    sparse_.diagonal(inverse_diagonal_);
     for (Index k = 0; k < 3 * n_; ++k) {
-      const Real d = sparse_.coeff(k, k);
+      const Real d = inverse_diagonal_[k];
       inverse_diagonal_[k] = d != 0 ? 1 / d : 1;
     }
   }
   return true;
 }
 
-void StepMatrix::record_slots() {
-  // The triplets hold the identity first, then 9 entries per block in the
-  // order the blocks arrived.
-  const auto find = [&](Index r, Index c) {
-    const int* rows = sparse_.innerIndexPtr();
-    const int* first = rows + sparse_.outerIndexPtr()[c];
-    const int* last = rows + sparse_.outerIndexPtr()[c + 1];
-    return static_cast<Index>(std::lower_bound(first, last, static_cast<int>(r)) - rows);
-  };
-  diagonal_slots_.clear();
-  for (Index k = 0; k < 3 * n_; ++k) diagonal_slots_.push_back(find(k, k));
+void StepMatrix::record_pattern() {
+  // Blocks that several forces (or both ends of a spring) contribute to one
+  // place share a block: the values are summed there.
+  sparse_.set_pattern(n_, new_coords_, new_slots_);
+  sparse_.set_identity();
   slots_.clear();
-  for (std::size_t k = static_cast<std::size_t>(3 * n_); k < triplets_.size(); k += 9) {
-    const Index row = triplets_[k].row() / 3;
-    const Index col = triplets_[k].col() / 3;
-    BlockSlot slot{row, col, {}};
-    for (int s = 0; s < 3; ++s) slot.start[static_cast<std::size_t>(s)] = find(3 * row, 3 * col + s);
-    slots_.push_back(slot);
+  for (std::size_t k = 0; k < new_coords_.size(); ++k) {
+    slots_.push_back({new_coords_[k].first, new_coords_[k].second, new_slots_[k]});
+    sparse_.block(new_slots_[k]) += new_blocks_[k];
   }
   reuse_pattern_ = true;
+  sparse_lu_ready_ = false;
 }
 
 bool StepMatrix::solve(ConstPoints r, Points y, Real accuracy) {
@@ -193,7 +167,8 @@ bool StepMatrix::solve_iterative(Real tolerance, int max_iterations) {
     rho = r0_.dot(r_);
     if (std::abs(rho) < eps2 * r0_norm2) {
       // r0 and r are (nearly) orthogonal: restart from the current x.
-      r_.noalias() = rhs_ - sparse_ * x;
+      sparse_.multiply(x, r_);
+      r_ = rhs_ - r_;
       r0_ = r_;
       rho = r0_norm2 = r_.squaredNorm();
       if (restarts++ == 0) i = 0;
@@ -201,11 +176,11 @@ bool StepMatrix::solve_iterative(Real tolerance, int max_iterations) {
     const Real beta = (rho / rho_old) * (alpha / w);
     p_ = r_ + beta * (p_ - w * v_);
     y_ = inverse_diagonal_.cwiseProduct(p_);
-    v_.noalias() = sparse_ * y_;
+    sparse_.multiply(y_, v_);
     alpha = rho / r0_.dot(v_);
     s_ = r_ - alpha * v_;
     z_ = inverse_diagonal_.cwiseProduct(s_);
-    t_.noalias() = sparse_ * z_;
+    sparse_.multiply(z_, t_);
     const Real t_norm2 = t_.squaredNorm();
     w = t_norm2 > 0 ? t_.dot(s_) / t_norm2 : 0;
     x += alpha * y_ + w * z_;
@@ -217,11 +192,12 @@ bool StepMatrix::solve_iterative(Real tolerance, int max_iterations) {
 bool StepMatrix::solve_direct() {
   method_ = "sparse LU";
   if (!factored_) {
+    if (sparse_.to_compressed(compressed_)) sparse_lu_ready_ = false;
     if (!sparse_lu_ready_) {
-      sparse_lu_.analyzePattern(sparse_);
+      sparse_lu_.analyzePattern(compressed_);
       sparse_lu_ready_ = true;
     }
-    sparse_lu_.factorize(sparse_);
+    sparse_lu_.factorize(compressed_);
     if (sparse_lu_.info() != Eigen::Success) {
       why_ = "the step matrix is singular (sparse LU: " + sparse_lu_.lastErrorMessage() + ")";
       return false;

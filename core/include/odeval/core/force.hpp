@@ -25,6 +25,25 @@ class JacobianSink {
     add_position_block(row, col, dfdx);
     add_velocity_block(row, col, dfdv);
   }
+  // The four blocks of an interaction of i and j whose force on i depends on
+  // x_j - x_i (and v_j - v_i) only, with f_j = -f_i (a spring, a
+  // gravitational pair): d f_i / d x_j = K, d f_i / d x_i = -K,
+  // d f_j / d x_i = K, d f_j / d x_j = -K, and the same with D for the
+  // velocities (none when D is null), in that order. A receiver that forms one
+  // combination of K and D (the implicit steps) forms it once, not four times.
+  virtual void add_pair_blocks(Index i, Index j, const Mat3& K, const Mat3* D) {
+    if (D) {
+      add_blocks(i, j, K, *D);
+      add_blocks(i, i, -K, -*D);
+      add_blocks(j, i, K, *D);
+      add_blocks(j, j, -K, -*D);
+      return;
+    }
+    add_position_block(i, j, K);
+    add_position_block(i, i, -K);
+    add_position_block(j, i, K);
+    add_position_block(j, j, -K);
+  }
   // True when the receiver wants the definite part of the position
   // Jacobian where a force's exact one is indefinite (a compressed spring's
   // negative transverse stiffness, a damper's position derivative dropped), as

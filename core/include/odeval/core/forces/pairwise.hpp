@@ -47,10 +47,7 @@ void add_pair_jacobian(const Law& law, const ForceInput& in, JacobianSink& sink)
   for (Index i = 0; i < n; ++i) {
     for (Index j = i + 1; j < n; ++j) {
       const Mat3 K = law.stiffness(in.x.col(j) - in.x.col(i), in.mass[i], in.mass[j]);
-      sink.add_position_block(i, j, K);
-      sink.add_position_block(i, i, -K);
-      sink.add_position_block(j, i, K);
-      sink.add_position_block(j, j, -K);
+      sink.add_pair_blocks(i, j, K, nullptr);
     }
   }
 }

@@ -67,9 +67,10 @@ class NewtonVelocityStep : public Integrator {
   // expanded about (x0, v0, t) turns R(dv) = 0 into
   //     J dv = h a0 + h^2 p0 W K v0,   J = I - W (h q D + h^2 p1 K) at (x0, v0).
   // Leaves dv in dv() and J factored for the iterations. Throws StepFailure
-  // on a singular J.
+  // on a singular J. `accuracy` bounds the solve's error in dv (0: to
+  // rounding, where the linearised step is the method itself).
   void predict_velocity_change(const ParticleSystem& system, const State& s, Real t, Real h,
-                               const StageCoefficients& c) {
+                               const StageCoefficients& c, Real accuracy = 0) {
     matrix_.use_definite_part(options_.definite_jacobian);
     const Index n = s.size();
     stage_.resize(n);
@@ -84,7 +85,7 @@ class NewtonVelocityStep : public Integrator {
     matrix_.assemble(
         system, c.q * h, c.p1 * h * h, [&](JacobianSink& sink) { system.add_jacobian(t, stage_, sink); }, &v0_, &rhs_);
     rhs_ = h * a_ + (c.p0 * h * h) * rhs_;
-    if (!matrix_.solve(rhs_, dv_, 0)) fail(t, h, matrix_.why());
+    if (!matrix_.solve(rhs_, dv_, accuracy)) fail(t, h, matrix_.why());
   }
 
   // Solves R(dv) = 0 for the step from (x0, v0) at t; leaves dv in dv().
@@ -93,14 +94,17 @@ class NewtonVelocityStep : public Integrator {
   // against the stiff modes (a cloth at its frame time).
   void solve_velocity_change(const ParticleSystem& system, const State& s, Real t, Real h, const StageCoefficients& c) {
     const Index n = s.size();
-    predict_velocity_change(system, s, t, h, c);
+    const Real v_scale = s.v().cwiseAbs().maxCoeff();
+    // The predictor is only Newton's starting point: solved to the accuracy
+    // asked of an update, since Newton corrects the rest (solving it to
+    // rounding took half of BiCGSTAB's iterations on the 16 x 16 cloth).
+    predict_velocity_change(system, s, t, h, c, Real{0.1} * options_.tolerance * v_scale);
     residual_.resize(3, n);
     trial_.resize(3, n);
     trial_residual_.resize(3, n);
     update_.resize(3, n);
     next_update_.resize(3, n);
     const Real ts = t + c.ct * h;
-    const Real v_scale = s.v().cwiseAbs().maxCoeff();
     const auto residual_at = [&](const Matrix3X& dv, Matrix3X& r) {
       stage_.x() = s.x() + h * (c.p0 * s.v() + c.p1 * dv);
       stage_.v() = s.v() + c.q * dv;

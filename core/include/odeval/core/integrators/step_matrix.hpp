@@ -26,18 +26,19 @@
 //
 // Assembly reuses the sparsity pattern: the forces emit their blocks in the
 // same order at every evaluation, so after the first assembly each block's
-// place in the compressed matrix is known and later assemblies write the
-// values in place instead of sorting triplets again (a changed block
-// sequence is detected and rebuilds the pattern).
+// place in the block matrix (block_sparse_matrix.hpp) is known and later
+// assemblies add the values in place instead of sorting coordinates again (a
+// changed block sequence is detected and rebuilds the pattern).
 
+#include <odeval/core/integrators/block_sparse_matrix.hpp>
 #include <odeval/core/particle_system.hpp>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
-#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace odeval {
@@ -110,6 +111,18 @@ class StepMatrix {
       owner->add(row, col, 1, owner->cx_ * dfdx + owner->cv_ * dfdv);
       if (owner->wku_) owner->wku_->col(row) += owner->inverse_mass_[row] * (dfdx * owner->u_->col(col));
     }
+    void add_pair_blocks(Index i, Index j, const Mat3& dfdx, const Mat3* dfdv) override {
+      const Mat3 b = dfdv ? Mat3(owner->cx_ * dfdx + owner->cv_ * *dfdv) : Mat3(owner->cx_ * dfdx);
+      owner->add(i, j, 1, b);
+      owner->add(i, i, -1, b);
+      owner->add(j, i, 1, b);
+      owner->add(j, j, -1, b);
+      if (owner->wku_) {
+        const Vec3 ku = dfdx * (owner->u_->col(j) - owner->u_->col(i));
+        owner->wku_->col(i) += owner->inverse_mass_[i] * ku;
+        owner->wku_->col(j) -= owner->inverse_mass_[j] * ku;
+      }
+    }
     [[nodiscard]] bool definite_part() const override { return owner->definite_; }
   };
 
@@ -118,19 +131,23 @@ class StepMatrix {
   [[nodiscard]] bool finish();  // false: assemble again
 
   using Sparse = Eigen::SparseMatrix<Real>;
-  // Where a block's three columns start in the compressed values (each
-  // column's three rows are consecutive there).
+  // Where the k-th block of an assembly goes: checked against the recorded
+  // coordinates, so that a changed block sequence is detected.
   struct BlockSlot {
     Index row;
     Index col;
-    std::array<Index, 3> start;
+    Index block;
   };
   bool reuse_pattern_ = false;   // the slots are valid for the next assembly
   bool pattern_broken_ = false;  // this assembly's blocks differ from the recorded ones
   std::vector<BlockSlot> slots_;
-  std::vector<Index> diagonal_slots_;
   std::size_t next_block_ = 0;
-  void record_slots();
+  // The first assembly (or one after a changed sequence) collects its
+  // blocks here, and finish() builds the pattern from them.
+  std::vector<std::pair<Index, Index>> new_coords_;
+  std::vector<Mat3> new_blocks_;
+  std::vector<Index> new_slots_;
+  void record_pattern();
   Index n_ = 0;  // particles
   bool definite_ = false;
   Real coupling_ = 0;
@@ -143,8 +160,8 @@ class StepMatrix {
   Sink sink_;
   Eigen::MatrixXd dense_matrix_;
   Eigen::PartialPivLU<Eigen::MatrixXd> dense_lu_;
-  std::vector<Eigen::Triplet<Real>> triplets_;
-  Sparse sparse_;
+  BlockSparseMatrix sparse_;
+  Sparse compressed_;  // sparse_ in compressed-column form, for the sparse LU
   // BiCGSTAB with a diagonal (Jacobi) preconditioner on member work vectors:
   // Eigen's allocates about ten vectors per solve, and the step loop must
   // not allocate.
