@@ -1,3 +1,5 @@
+add_subdirectory(sundials)  # odeval::sundials: the contiguous N_Vector, handle owners
+
 # odeval::reference: CVODE, GSL odeiv2 and closed-form reference solutions
 # behind one interface (include/odeval/reference/reference.hpp).
 # SUNDIALS and GSL are PRIVATE: their headers appear only in src/*.cpp, so the
@@ -16,6 +18,7 @@ target_include_directories(odeval_reference PUBLIC
 target_link_libraries(odeval_reference
   PUBLIC odeval::core
   PRIVATE
+    odeval::sundials
     SUNDIALS::cvode_shared
     SUNDIALS::nvecserial_shared
     SUNDIALS::sunmatrixdense_shared

@@ -1,5 +1,6 @@
 # Tests of odeval::reference: the closed forms, the bars of issue 3 for CVODE
-# and GSL, failures, large sparse systems and the catalog.
+# and GSL, failures, large sparse systems, the catalog, and odeval's N_Vector
+# (odeval::sundials) against SUNDIALS' serial one.
 odeval_test(reference_tests
   SOURCES
     closed_forms_test.cpp
@@ -9,7 +10,8 @@ odeval_test(reference_tests
     large_system_test.cpp
     jacobian_test.cpp
     catalog_test.cpp
-  LIBS odeval::reference
+    contiguous_vector_test.cpp
+  LIBS odeval::reference odeval::sundials
   LABELS unit)
 # White-box access to the library's private Jacobian assembly (jacobian_test).
 target_include_directories(reference_tests PRIVATE ${PROJECT_SOURCE_DIR}/reference/src)
