@@ -9,7 +9,12 @@
 //                springs.
 // Tolerances: scalar rtol and the per-component atol vector (CVodeSVtolerances):
 // atol * L on positions, atol * V on velocities. The state is integrated in
-// place in a State buffer that CVODE sees through N_VMake_Serial (no copies).
+// place in a State buffer that CVODE sees through an N_Vector over it (no
+// copies): odeval's contiguous vector by default (odeval/sundials/
+// contiguous_vector.hpp: the same roundings, compiled optimised), or
+// SUNDIALS' serial vector (N_VMake_Serial) with options.vector =
+// "sundials-serial". Every combination of method and linear solver works with
+// both.
 // Every SUNDIALS object is owned by a unique_ptr with its deleter; every flag
 // is checked and a failure becomes a ReferenceFailure naming the flag
 // (CVodeGetReturnFlagName) and the time reached (CVodeGetCurrentTime).
@@ -34,12 +39,16 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 #include <sunnonlinsol/sunnonlinsol_newton.h>
 
+#include <odeval/sundials/contiguous_vector.hpp>
+#include <odeval/sundials/handles.hpp>
+
 #include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
@@ -61,38 +70,21 @@ struct CvodeSettings {
   long max_steps = 0;
   int max_order = 0;          // 0: CVODE's maximum (12 Adams, 5 BDF)
   std::string linear_solver;  // as requested; empty: by system size
-  ReferenceOptions options;   // the scales
+  sundials::VectorKind vector = sundials::VectorKind::odeval;
+  ReferenceOptions options;  // the scales
 };
 
-// Owners of the SUNDIALS handles.
-struct ContextDeleter {
-  void operator()(SUNContext context) const noexcept { SUNContext_Free(&context); }
-};
-struct VectorDeleter {
-  void operator()(N_Vector v) const noexcept { N_VDestroy(v); }
-};
-struct MatrixDeleter {
-  void operator()(SUNMatrix m) const noexcept { SUNMatDestroy(m); }
-};
-struct LinearSolverDeleter {
-  void operator()(SUNLinearSolver s) const noexcept { SUNLinSolFree(s); }
-};
-struct NonlinearSolverDeleter {
-  void operator()(SUNNonlinearSolver s) const noexcept { SUNNonlinSolFree(s); }
-};
-struct CvodeMemoryDeleter {
-  void operator()(void* memory) const noexcept { CVodeFree(&memory); }
-};
 struct FreeDeleter {
   void operator()(char* p) const noexcept { std::free(p); }
 };
 
-using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
-using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
-using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
-using LinearSolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
-using NonlinearSolverPtr = std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter>;
-using CvodeMemoryPtr = std::unique_ptr<void, CvodeMemoryDeleter>;
+using sundials::ContextPtr;
+using sundials::CvodeMemoryPtr;
+using sundials::LinearSolverPtr;
+using sundials::MatrixPtr;
+using sundials::NonlinearSolverPtr;
+using sundials::VectorKind;
+using sundials::VectorPtr;
 
 using SparseJacobian = Eigen::SparseMatrix<Real, Eigen::ColMajor, sunindextype>;
 
@@ -163,6 +155,10 @@ class CvodeIntegration {
   ContextPtr context_;
   VectorPtr y_vector_;
   VectorPtr abstol_;
+  // With odeval's vector: a serial vector over y_'s buffer for the dense and
+  // KLU solvers' constructors, which accept serial vectors only and read no
+  // more than their ID and length (contiguous_vector.hpp); CVODE never sees it.
+  VectorPtr serial_template_;
   MatrixPtr matrix_;
   LinearSolverPtr linear_solver_;
   NonlinearSolverPtr nonlinear_solver_;
@@ -182,9 +178,14 @@ CvodeIntegration::CvodeIntegration(const ParticleSystem& system, const CvodeSett
   context_.reset(context);
   if (context_flag != 0 || !context_) fail("CV_MEM_FAIL", "SUNContext_Create");
 
-  // Zero copy: CVODE integrates directly in y_'s buffer.
-  y_vector_.reset(require(N_VMake_Serial(dim, y_.data().data(), context_.get()), "N_VMake_Serial"));
-  abstol_.reset(require(N_VNew_Serial(dim, context_.get()), "N_VNew_Serial"));
+  // Zero copy: CVODE integrates directly in y_'s buffer. The tolerance
+  // vector is of the same kind (CVODE copies it with y's operations).
+  const VectorKind kind = settings_.vector;
+  const char* maker = kind == VectorKind::odeval ? "make_contiguous_vector" : "N_VMake_Serial";
+  y_vector_ = sundials::make_vector(kind, dim, y_.data().data(), context_.get());
+  require(y_vector_.get(), maker);
+  abstol_ = sundials::make_owned_vector(kind, dim, context_.get());
+  require(abstol_.get(), maker);
   const std::vector<Real> atol = detail::absolute_tolerance_vector(n_, settings_.atol, settings_.options);
   std::copy(atol.begin(), atol.end(), N_VGetArrayPointer(abstol_.get()));
 
@@ -221,10 +222,15 @@ void CvodeIntegration::setup_linear_solver() {
     solver_ = LinearSolver::spgmr;  // validated by the factory
   }
   const auto dim = static_cast<sunindextype>(6 * n_);
+  N_Vector matrix_template = y_vector_.get();
+  if (solver_ != LinearSolver::spgmr && settings_.vector != VectorKind::serial) {
+    serial_template_.reset(require(N_VMake_Serial(dim, y_.data().data(), context_.get()), "N_VMake_Serial"));
+    matrix_template = serial_template_.get();
+  }
   switch (solver_) {
     case LinearSolver::dense:
       matrix_.reset(require(SUNDenseMatrix(dim, dim, context_.get()), "SUNDenseMatrix"));
-      linear_solver_.reset(require(SUNLinSol_Dense(y_vector_.get(), matrix_.get(), context_.get()), "SUNLinSol_Dense"));
+      linear_solver_.reset(require(SUNLinSol_Dense(matrix_template, matrix_.get(), context_.get()), "SUNLinSol_Dense"));
       check_ls(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
       check_ls(CVodeSetJacFn(memory_.get(), dense_jacobian), "CVodeSetJacFn");
       jacobian_storage_ = static_cast<long>(dim) * static_cast<long>(dim);
@@ -239,7 +245,7 @@ void CvodeIntegration::setup_linear_solver() {
       // its last (sparse_jacobian refills only the values when it is unchanged).
       std::copy(sparse_.outerIndexPtr(), sparse_.outerIndexPtr() + dim + 1, SM_INDEXPTRS_S(matrix_.get()));
       std::copy(sparse_.innerIndexPtr(), sparse_.innerIndexPtr() + sparse_.nonZeros(), SM_INDEXVALS_S(matrix_.get()));
-      linear_solver_.reset(require(SUNLinSol_KLU(y_vector_.get(), matrix_.get(), context_.get()), "SUNLinSol_KLU"));
+      linear_solver_.reset(require(SUNLinSol_KLU(matrix_template, matrix_.get(), context_.get()), "SUNLinSol_KLU"));
       // AMD on the symmetrized pattern: the blocks of a spring network are
       // structurally symmetric, and AMD fills in less than KLU's default COLAMD.
       if (SUNLinSol_KLUSetOrdering(linear_solver_.get(), 0) != SUNLS_SUCCESS) {
@@ -320,6 +326,7 @@ std::string CvodeIntegration::describe() const {
         break;
     }
   }
+  s += settings_.vector == VectorKind::odeval ? ", odeval N_Vector" : ", SUNDIALS serial N_Vector";
   const int max_order = settings_.max_order > 0 ? settings_.max_order : (settings_.method == Method::adams ? 12 : 5);
   s += ", max order " + std::to_string(max_order);
   s += detail::tolerance_text(settings_.rtol, settings_.atol, settings_.options, settings_.max_steps);
@@ -516,8 +523,15 @@ std::unique_ptr<Reference> make_cvode(Method method, const ReferenceOptions& opt
     throw std::invalid_argument(std::string(who) + ": linear solver '" + ls +
                                 "' is not one of: dense, klu, spgmr (empty: by size)");
   }
+  const std::optional<VectorKind> vector =
+      options.vector.empty() ? VectorKind::odeval : sundials::parse_vector_kind(options.vector);
+  if (!vector) {
+    throw std::invalid_argument(std::string(who) + ": vector '" + options.vector +
+                                "' is not one of: odeval, sundials-serial (empty: odeval)");
+  }
   CvodeSettings s;
   s.method = method;
+  s.vector = *vector;
   s.rtol = options.relative_tolerance > 0 ? options.relative_tolerance : defaults::kCvodeRelativeTolerance;
   s.atol = options.absolute_tolerance > 0 ? options.absolute_tolerance : defaults::kCvodeAbsoluteTolerance;
   s.max_steps = options.max_steps > 0 ? options.max_steps : defaults::kMaxStepsPerOutput;

@@ -11,6 +11,7 @@ odeval_test(reference_tests
     jacobian_test.cpp
     catalog_test.cpp
     contiguous_vector_test.cpp
+    cvode_vector_test.cpp
   LIBS odeval::reference odeval::sundials
   LABELS unit)
 # White-box access to the library's private Jacobian assembly (jacobian_test).

@@ -63,6 +63,10 @@ struct ReferenceOptions {
   long max_steps = 0;         // per output interval
   std::string linear_solver;  // CVODE BDF: "dense", "klu", "spgmr"; empty: by size
   int max_order = 0;          // CVODE: cap on the method order
+  // CVODE's N_Vector: "odeval" (odeval's own, compiled with the project's
+  // flags) or "sundials-serial" (SUNDIALS' serial vector); empty: "odeval".
+  // Both give the same solution bit for bit (tests/reference).
+  std::string vector;
 };
 
 // A reference that did not reach the requested time. `flag` is the solver's
