@@ -84,6 +84,10 @@ void CacheOptions::add_options(CLI::App& app) {
                                     "solved references are kept there and a repeated run does no reference work");
   app.add_flag("--no-cache", off, "Neither read nor write the reference cache: solve every reference")
       ->excludes(dir_option);
+  app.add_option("--cvode-vector", cvode_vector,
+                 "N_Vector of the CVODE references: odeval (default: odeval's own, optimised) or sundials-serial "
+                 "(SUNDIALS' serial vector); the same results bit for bit")
+      ->check(CLI::IsMember({"odeval", "sundials-serial"}));
 }
 
 namespace {
@@ -123,7 +127,7 @@ std::shared_ptr<ReferenceSource> CacheOptions::open() const {
       cache.emplace(*fallback);
     }
   }
-  return std::make_shared<ReferenceSource>(std::move(cache), current_build_identity(), std::cerr);
+  return std::make_shared<ReferenceSource>(std::move(cache), current_build_identity(), std::cerr, cvode_vector);
 }
 
 void report_reference_work(const std::string& command, const ReferenceSource& source, nlohmann::json* manifest) {

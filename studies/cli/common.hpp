@@ -53,10 +53,11 @@ struct Control {
 };
 
 // The reference cache of the commands that solve references: --cache-dir,
-// --no-cache.
+// --no-cache; and --cvode-vector, the N_Vector their CVODE references use.
 struct CacheOptions {
   std::string dir;  // empty: default_reference_cache_dir(), or no cache when there is none
   bool off = false;
+  std::string cvode_vector;  // empty: the reference library's default (odeval)
   void add_options(CLI::App& app);
   // The run's reference source. Throws UsageError when an explicit
   // --cache-dir cannot be created or written; an unusable default folder

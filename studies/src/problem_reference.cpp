@@ -26,6 +26,13 @@ ReferenceOptions reference_options(const Problem& p, const ReferenceRequest& req
   o.max_steps = request.max_steps;
   o.relative_tolerance = request.tolerance;
   o.absolute_tolerance = request.tolerance;
+  o.vector = request.vector;
+  return o;
+}
+
+ReferenceOptions cross_check_options(const Problem& p, const ReferenceRequest& request) {
+  ReferenceOptions o = reference_options(p);
+  o.vector = request.vector;
   return o;
 }
 
@@ -84,7 +91,7 @@ ProblemReference solve_problem_reference(const Problem& p, const std::vector<Rea
   out.second_name = second_reference(out.name);
   try {
     const ReferenceSolution second =
-        make_named(p, out.second_name, reference_options(p))->solve(p.system, p.initial, p.t0, times);
+        make_named(p, out.second_name, cross_check_options(p, request))->solve(p.system, p.initial, p.t0, times);
     Real worst = 0;
     for (std::size_t k = 0; k < times.size(); ++k) {
       worst = std::max(worst, position_error(second.states[k], out.states[k], p.scales));

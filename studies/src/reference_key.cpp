@@ -23,7 +23,7 @@ std::string options_text(const ReferenceOptions& o) {
   return "rtol " + hex(o.relative_tolerance) + ", atol " + hex(o.absolute_tolerance) + ", length_scale " +
          hex(o.length_scale) + ", velocity_scale " + hex(o.velocity_scale) + ", max_steps " +
          std::to_string(o.max_steps) + ", linear_solver '" + o.linear_solver + "', max_order " +
-         std::to_string(o.max_order);
+         std::to_string(o.max_order) + ", vector '" + o.vector + "'";
 }
 
 }  // namespace
@@ -59,7 +59,7 @@ std::optional<std::string> reference_key_text(const Problem& p, const std::vecto
   key += "options: " + options_text(reference_options(p, request)) + "\n";
   if (request.cross_check) {
     const std::string second = second_reference(name);
-    key += "cross-check: " + second + ", options: " + options_text(reference_options(p)) + "\n";
+    key += "cross-check: " + second + ", options: " + options_text(cross_check_options(p, request)) + "\n";
   } else {
     key += "cross-check: none\n";
   }

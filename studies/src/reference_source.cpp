@@ -3,8 +3,9 @@
 
 namespace odeval {
 
-ReferenceSource::ReferenceSource(std::optional<ReferenceCache> cache, BuildIdentity build, std::ostream& warnings)
-    : cache_(std::move(cache)), build_(std::move(build)), warnings_(warnings) {
+ReferenceSource::ReferenceSource(std::optional<ReferenceCache> cache, BuildIdentity build, std::ostream& warnings,
+                                 std::string cvode_vector)
+    : cache_(std::move(cache)), build_(std::move(build)), warnings_(warnings), cvode_vector_(std::move(cvode_vector)) {
   if (cache_ && !build_.trusted()) {
     warnings_ << "odeval: warning: reference cache off: this build cannot tell its code from other code (git "
                  "revision '"
@@ -30,8 +31,9 @@ ProblemReference ReferenceSource::solve_or_load(const Problem& p, const std::vec
   return ref;
 }
 
-ProblemReference ReferenceSource::get(const Problem& p, const std::vector<Real>& times,
-                                      const ReferenceRequest& request) {
+ProblemReference ReferenceSource::get(const Problem& p, const std::vector<Real>& times, const ReferenceRequest& asked) {
+  ReferenceRequest request = asked;
+  if (request.vector.empty()) request.vector = cvode_vector_;
   const std::optional<std::string> key_text = reference_key_text(p, times, request, build_);
   if (!key_text) {
     // Not describable completely (a force no scene can express): never

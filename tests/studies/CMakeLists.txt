@@ -27,6 +27,7 @@ odeval_cli_failure(run_needs_one_problem 2 "expected exactly one --problem or --
 odeval_cli_failure(missing_scene 2 "no-such-scene.json" run --scene ${_out}/no-such-scene.json -i rk4 --dt 0.1 --out ${_out}/missing_scene/t.csv)
 odeval_cli_failure(gate_bad_file 2 "bad-gates.json: /gates/0/metric: unknown metric 'ordr'.*did you mean 'order'" gate --gates ${CMAKE_CURRENT_SOURCE_DIR}/bad-gates.json --junit ${_out}/gate_bad_file/gates.xml)
 odeval_cli_failure(unwritable_cache_dir 2 "--cache-dir /proc/odeval-cache: cannot create it" convergence -p spring --cache-dir /proc/odeval-cache --out ${_out}/unwritable_cache_dir)
+odeval_cli_failure(bad_cvode_vector 2 "--cvode-vector: serial not in" convergence -p kepler-eccentric --cvode-vector serial --out ${_out}/bad_cvode_vector)
 odeval_cli_failure(gate_missing_file 2 "--gates: File does not exist" gate --gates ${_out}/no-such-gates.json --junit ${_out}/gate_missing_file/gates.xml)
 
 # Every command answers --help.
@@ -40,6 +41,10 @@ add_test(NAME cli.crosscheck COMMAND $<TARGET_FILE:odeval> crosscheck -p spring 
          -p spring-damped-critical -p spring-damped-over -p free-fall -p projectile-drag -p kepler-eccentric
          -p kepler-circular --out ${_out}/crosscheck -q --no-cache)
 set_tests_properties(cli.crosscheck PROPERTIES LABELS cli TIMEOUT 300)
+# ... and with SUNDIALS' serial N_Vector under CVODE instead of odeval's.
+add_test(NAME cli.crosscheck_serial_vector COMMAND $<TARGET_FILE:odeval> crosscheck -p kepler-eccentric -p spring-damped-under
+         --cvode-vector sundials-serial --out ${_out}/crosscheck_serial_vector -q --no-cache)
+set_tests_properties(cli.crosscheck_serial_vector PROPERTIES LABELS cli TIMEOUT 300)
 
 # A small study whose outputs the report tests read (a fixture, not committed files).
 set(ODEVAL_TEST_RESULTS ${CMAKE_BINARY_DIR}/test-results CACHE INTERNAL "")

@@ -142,6 +142,29 @@ TEST(ReferenceKey, ChangesWithTheProblemTheTimesAndTheSettings) {
             key_of(make_problem("cloth", {.cloth_size = 5}), times, {"gsl-rk8pd"}));
   // The default reference is named in the key as what it resolves to.
   EXPECT_EQ(key_of(p, times, {""}), key_of(p, times, {"closed-form"}));
+  // CVODE's N_Vector, for the first solver and for the cross-check's.
+  const std::string adams = key_of(p, times, {"cvode-adams"});
+  EXPECT_NE(key_of(p, times, {"cvode-adams", false, 0, 0, "sundials-serial"}), adams);
+  EXPECT_NE(key_of(p, times, {"gsl-rk8pd", true, 0, 0, "sundials-serial"}), key_of(p, times, {"gsl-rk8pd", true}));
+}
+
+TEST(ReferenceSource, ItsCvodeVectorIsThatOfEveryRequestThatNamesNone) {
+  const TempDir dir;
+  const Problem p = make_problem("kepler-eccentric");
+  const auto times = output_times(p.t0, p.t0 + p.scales.time, p.scales.time / 5);
+  std::ostringstream warnings;
+  ReferenceSource serial(ReferenceCache(dir.path()), test_build(), warnings, "sundials-serial");
+  const ProblemReference a = serial.get(p, times, {"cvode-adams"});
+  EXPECT_NE(a.settings.find("serial N_Vector"), std::string::npos) << a.settings;
+  // The same request through a source with the default vector: another key.
+  ReferenceSource odeval(ReferenceCache(dir.path()), test_build(), warnings);
+  const ProblemReference b = odeval.get(p, times, {"cvode-adams"});
+  EXPECT_EQ(odeval.solves(), 1);
+  EXPECT_NE(b.settings.find("odeval N_Vector"), std::string::npos) << b.settings;
+  // Named in the request, the source's vector does not apply.
+  const ProblemReference c = serial.get(p, times, {"cvode-adams", false, 0, 0, "odeval"});
+  EXPECT_NE(c.settings.find("odeval N_Vector"), std::string::npos) << c.settings;
+  for (std::size_t k = 0; k < a.states.size(); ++k) EXPECT_TRUE(a.states[k].data() == b.states[k].data()) << k;
 }
 
 TEST(ReferenceKey, NoneForAClosedFormHeldOnlyAsCode) {

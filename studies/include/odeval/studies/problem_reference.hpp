@@ -38,6 +38,9 @@ struct ReferenceRequest {
   bool cross_check = false;  // also solve the second reference and measure the agreement
   long max_steps = 0;        // the first solver's steps per output (0: its default)
   Real tolerance = 0;        // the first solver's rtol = atol (scaled by L, V); 0: its default
+  // CVODE's N_Vector, for the first solver and the cross-check's alike:
+  // "odeval", "sundials-serial" (ReferenceOptions::vector); empty: the default.
+  std::string vector{};
 };
 
 // The reference used when none is named: the closed form where there is one,
@@ -49,9 +52,12 @@ struct ReferenceRequest {
 // problem's length and velocity scales).
 [[nodiscard]] ReferenceOptions reference_options(const Problem& p);
 
-// The options the first solver of `request` gets on `p` (the second, the
-// cross-check's, gets reference_options(p)).
+// The options the first solver of `request` gets on `p`.
 [[nodiscard]] ReferenceOptions reference_options(const Problem& p, const ReferenceRequest& request);
+
+// The options the cross-check's solver of `request` gets on `p`: the
+// defaults of reference_options(p), with the request's vector.
+[[nodiscard]] ReferenceOptions cross_check_options(const Problem& p, const ReferenceRequest& request);
 
 // The cross-check's solver for a first reference `first`: one of another family.
 [[nodiscard]] std::string second_reference(const std::string& first);

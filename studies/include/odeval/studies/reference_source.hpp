@@ -23,7 +23,10 @@ class ReferenceSource {
  public:
   // `cache` empty: no disk cache (--no-cache). An untrusted build (see
   // BuildIdentity::trusted) turns the cache off with a warning.
-  ReferenceSource(std::optional<ReferenceCache> cache, BuildIdentity build, std::ostream& warnings);
+  // `cvode_vector`: the N_Vector of every request that names none
+  // (ReferenceRequest::vector; empty: the reference library's default).
+  ReferenceSource(std::optional<ReferenceCache> cache, BuildIdentity build, std::ostream& warnings,
+                  std::string cvode_vector = {});
   ReferenceSource(const ReferenceSource&) = delete;
   ReferenceSource& operator=(const ReferenceSource&) = delete;
 
@@ -44,6 +47,7 @@ class ReferenceSource {
   BuildIdentity build_;
   std::ostream& warnings_;
   std::string description_;
+  std::string cvode_vector_;
   std::atomic<long> solves_{0};
   std::atomic<long> cache_hits_{0};
   std::mutex mutex_;
