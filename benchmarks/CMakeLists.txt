@@ -19,8 +19,8 @@ target_link_libraries(odeval_benchmarks PRIVATE
   benchmark::benchmark
   Boost::headers
   GSL::gsl
+  odeval::sundials
   SUNDIALS::cvode_shared
-  SUNDIALS::nvecserial_shared
   SUNDIALS::sunnonlinsolfixedpoint_shared)
 odeval_target_options(odeval_benchmarks)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type_upper)

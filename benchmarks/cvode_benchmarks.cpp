@@ -1,7 +1,9 @@
 // CVODE Adams-Moulton with fixed-point iteration (the project's cvode-adams
 // reference settings, at rtol 1e-8) on the plain copy of the damped 64 x 64
-// cloth, one internal step per iteration (CV_ONE_STEP):
-//   cvode/adams/cloth64
+// cloth, one internal step per iteration (CV_ONE_STEP), 400 steps from t = 0
+// per repetition, on each N_Vector:
+//   cvode/adams-serial/cloth64   SUNDIALS' serial vector (Debian's library)
+//   cvode/adams-odeval/cloth64   odeval's contiguous vector (odeval::sundials)
 // Its steps vary in size and in evaluations, so the figure to compare is
 // particle_eval, the cost per right-hand-side evaluation: the evaluation
 // itself plus CVODE's vector work per evaluation.
@@ -10,15 +12,16 @@
 #include "plain_state.hpp"
 #include "registration.hpp"
 
+#include <odeval/sundials/contiguous_vector.hpp>
+#include <odeval/sundials/handles.hpp>
+
 #include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace odeval::bench {
@@ -29,22 +32,11 @@ constexpr double kRelativeTolerance = 1e-8;
 constexpr double kAbsoluteTolerance = 1e-10;  // m and m/s: the cloth is 1 m across
 constexpr double kFarTime = 1e6;              // CV_ONE_STEP never reaches it
 
-struct ContextDeleter {
-  void operator()(SUNContext context) const noexcept { SUNContext_Free(&context); }
-};
-struct VectorDeleter {
-  void operator()(N_Vector v) const noexcept { N_VDestroy(v); }
-};
-struct NonlinearSolverDeleter {
-  void operator()(SUNNonlinearSolver s) const noexcept { SUNNonlinSolFree(s); }
-};
-struct CvodeMemoryDeleter {
-  void operator()(void* memory) const noexcept { CVodeFree(&memory); }
-};
-using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
-using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
-using NonlinearSolverPtr = std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter>;
-using CvodeMemoryPtr = std::unique_ptr<void, CvodeMemoryDeleter>;
+using sundials::ContextPtr;
+using sundials::CvodeMemoryPtr;
+using sundials::NonlinearSolverPtr;
+using sundials::VectorKind;
+using sundials::VectorPtr;
 
 struct RightHandSide {
   const PlainSpringSystem* plain;
@@ -63,12 +55,13 @@ int cvode_derivative(realtype /*t*/, N_Vector y, N_Vector ydot, void* user) noex
 // keeps a pointer to rhs_.
 class CvodeAdams {
  public:
-  CvodeAdams(const PlainSpringSystem& plain, const std::vector<double>& y0) : rhs_{&plain}, y0_(y0) {
+  CvodeAdams(const PlainSpringSystem& plain, const std::vector<double>& y0, VectorKind kind) : rhs_{&plain}, y0_(y0) {
     SUNContext context = nullptr;
     if (SUNContext_Create(nullptr, &context) != 0) throw std::runtime_error("SUNContext_Create failed");
     context_.reset(context);
     const auto dim = static_cast<sunindextype>(y0_.size());
-    y_.reset(require(N_VNew_Serial(dim, context_.get()), "N_VNew_Serial"));
+    y_ = sundials::make_owned_vector(kind, dim, context_.get());
+    require(y_.get(), "make_owned_vector");
     load_initial();
     // m = 0: plain fixed-point iteration, no Anderson acceleration.
     solver_.reset(require(SUNNonlinSol_FixedPoint(y_.get(), 0, context_.get()), "SUNNonlinSol_FixedPoint"));
@@ -114,8 +107,9 @@ class CvodeAdams {
   CvodeMemoryPtr memory_;
 };
 
+template <VectorKind Kind>
 void step_cvode_adams(benchmark::State& state, const BenchCase& c) {
-  CvodeAdams cvode(*c.plain, plain_state(c.initial));
+  CvodeAdams cvode(*c.plain, plain_state(c.initial), Kind);
   for (auto _ : state) {
     const int flag = cvode.step();
     if (flag < 0) {
@@ -129,6 +123,14 @@ void step_cvode_adams(benchmark::State& state, const BenchCase& c) {
 
 }  // namespace
 
-void register_cvode_benchmarks(CaseLibrary& cases) { register_case(cases, "cvode/adams", "cloth64", step_cvode_adams); }
+void register_cvode_benchmarks(CaseLibrary& cases) {
+  // A fixed number of steps from t = 0 in every repetition: both vectors then
+  // time the same steps (the same orders and evaluations, bit for bit), where
+  // a timed count would take the faster one further, to higher orders, whose
+  // Nordsieck updates cost more per step.
+  constexpr benchmark::IterationCount kSteps = 400;
+  register_case(cases, "cvode/adams-serial", "cloth64", step_cvode_adams<VectorKind::serial>)->Iterations(kSteps);
+  register_case(cases, "cvode/adams-odeval", "cloth64", step_cvode_adams<VectorKind::odeval>)->Iterations(kSteps);
+}
 
 }  // namespace odeval::bench

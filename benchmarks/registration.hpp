@@ -11,15 +11,17 @@
 
 namespace odeval::bench {
 
-// Registers run(state, case) as "<prefix>/<case>", timed in microseconds.
+// Registers run(state, case) as "<prefix>/<case>", timed in microseconds,
+// and returns it (for settings such as a fixed number of iterations).
 // The case is looked up when the benchmark runs, so only the selected
 // benchmarks build their (possibly large) cases.
 template <class Run>
-void register_case(CaseLibrary& cases, std::string_view prefix, std::string_view case_name, Run run) {
+benchmark::internal::Benchmark* register_case(CaseLibrary& cases, std::string_view prefix, std::string_view case_name,
+                                              Run run) {
   const std::string name = std::string(prefix) + "/" + std::string(case_name);
-  benchmark::RegisterBenchmark(name.c_str(), [&cases, case_name, run](benchmark::State& state) {
-    run(state, cases.get(case_name));
-  })->Unit(benchmark::kMicrosecond);
+  return benchmark::RegisterBenchmark(
+             name.c_str(), [&cases, case_name, run](benchmark::State& state) { run(state, cases.get(case_name)); })
+      ->Unit(benchmark::kMicrosecond);
 }
 
 void register_core_integrator_benchmarks(CaseLibrary& cases);  // core/<integrator>/<case>
@@ -27,6 +29,6 @@ void register_force_benchmarks(CaseLibrary& cases);            // force/core|raw
 void register_raw_loop_benchmarks(CaseLibrary& cases);         // raw/symplectic-euler.../<case>
 void register_odeint_benchmarks(CaseLibrary& cases);           // odeint/<stepper>/<case>
 void register_gsl_benchmarks(CaseLibrary& cases);              // gsl/rk4/<case>
-void register_cvode_benchmarks(CaseLibrary& cases);            // cvode/adams/<case>
+void register_cvode_benchmarks(CaseLibrary& cases);            // cvode/adams-serial|adams-odeval/<case>
 
 }  // namespace odeval::bench

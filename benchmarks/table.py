@@ -17,6 +17,7 @@ import datetime
 import json
 import math
 import platform
+import re
 import subprocess
 import sys
 import tempfile
@@ -90,7 +91,9 @@ def medians(report):
             continue
         if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
             continue
-        family, method, case = b["run_name"].split("/", 2)
+        # A benchmark with a fixed iteration count carries it in its name (CVODE's).
+        run_name = re.sub(r"/iterations:[0-9]+$", "", b["run_name"])
+        family, method, case = run_name.split("/", 2)
         results[(family, method, case)] = b
     return results, failures
 
@@ -164,7 +167,13 @@ def print_table(report):
 
 
 def print_scaling(results):
-    """Two figures the issue's targets name: flatness in N of the spring systems, N^2 of gravitation."""
+    """The figures the issue's targets name: flatness in N of the spring systems, N^2 of gravitation,
+    and CVODE's cost per right-hand-side evaluation against the bare force evaluation."""
+    for (family, method, case), b in sorted(results.items()):
+        force = results.get(("force", "raw", case))
+        if family == "cvode" and force:
+            print(f"- cvode {method} on {case}: ns/particle-eval / bare force evaluation (raw) = "
+                  f"{b['particle_eval'] / force['particle_eval']:.2f}")
     for method in CORE_ORDER:
         a, b = results.get(("core", method, "cloth64")), results.get(("core", method, "cloth256"))
         if a and b:
