@@ -3,6 +3,12 @@ function(odeval_target_options target)
   target_compile_features(${target} PUBLIC cxx_std_20)
   set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # std::sqrt must set errno on a negative argument unless told otherwise, so
+  # GCC keeps a scalar call beside every inlined sqrt and cannot vectorise a
+  # loop that takes one (the grid springs' stencil kernel). Nothing here reads
+  # errno after a math function, and sqrt is correctly rounded either way:
+  # no result changes, only the instructions that compute it.
+  target_compile_options(${target} PRIVATE -fno-math-errno)
   # GCC 12 reports -Wmaybe-uninitialized falsely inside std::variant holding a
   # std::string at -O2 and above (GCC bug 107138 and relatives), which the
   # result tables use; the warning stays on under clang and at -O0.
