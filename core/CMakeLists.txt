@@ -5,6 +5,7 @@ add_library(odeval_core
   src/uniform_gravity.cpp
   src/gravitation.cpp
   src/springs.cpp
+  src/grid_springs.cpp
   src/linear_drag.cpp
   src/integrator_catalog.cpp
   src/step_matrix.cpp)

@@ -15,6 +15,7 @@ endfunction()
 odeval_test(core_tests
   SOURCES
     core/springs_test.cpp
+    core/grid_springs_test.cpp
     core/gravitation_test.cpp
     core/newton_third_law_test.cpp
     core/jacobian_test.cpp

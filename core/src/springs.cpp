@@ -1,7 +1,6 @@
 #include <odeval/core/forces/springs.hpp>
 
-#include <algorithm>
-
+#include "spring_terms.hpp"
 #include "text.hpp"
 
 #include <cmath>
@@ -65,57 +64,18 @@ void SpringNetwork::accumulate(const ForceInput& in, Points f) const {
 
 Real SpringNetwork::potential_energy(const ForceInput& in) const {
   Real u = 0;
-  for (const Spring& s : springs_) {
-    const Real stretch = (in.x.col(s.j) - in.x.col(s.i)).norm() - s.rest_length;
-    u += Real{0.5} * s.stiffness * stretch * stretch;
-  }
+  for (const Spring& s : springs_) u += detail::spring_potential(s, in);
   return u;
 }
 
 Real SpringNetwork::dissipated_power(const ForceInput& in) const {
   Real p = 0;
-  for (const Spring& s : springs_) {
-    if (s.damping == 0) continue;
-    const Vec3 d = in.x.col(s.j) - in.x.col(s.i);
-    const Real rate = (in.v.col(s.j) - in.v.col(s.i)).dot(d) / d.norm();
-    p += s.damping * rate * rate;
-  }
+  for (const Spring& s : springs_) p += detail::spring_power(s, in);
   return p;
 }
 
 void SpringNetwork::add_jacobian(const ForceInput& in, JacobianSink& sink) const {
-  // With d = x_j - x_i, w = v_j - v_i, P = I - u u^T, f_i = g(d, w):
-  //   dg/dd = k [(1 - l/r) I + (l/r) u u^T] + (nu / r) [u w^T P + (w . u) P]
-  //   dg/dw = nu u u^T
-  // and d/dx_i = -d/dd, d/dx_j = +d/dd; f_j = -f_i.
-  for (const Spring& s : springs_) {
-    const Vec3 d = in.x.col(s.j) - in.x.col(s.i);
-    const Real r = d.norm();
-    const Vec3 u = d / r;
-    const Mat3 uu = u * u.transpose();
-    const Mat3 I = Mat3::Identity();
-    // Compressed (r < l), the transverse stiffness k (1 - l / r) is negative:
-    // the definite part clamps it at zero and leaves out the damper's
-    // position derivative, as cloth codes do.
-    const bool definite = sink.definite_part();
-    const Real transverse = definite ? std::max(Real{0}, 1 - s.rest_length / r) : 1 - s.rest_length / r;
-    Mat3 K = s.stiffness * (transverse * I + (1 - transverse) * uu);
-    if (s.damping != 0) {
-      const Vec3 w = in.v.col(s.j) - in.v.col(s.i);
-      const Mat3 P = I - uu;
-      if (!definite) K += (s.damping / r) * (u * (w.transpose() * P) + w.dot(u) * P);
-      const Mat3 D = s.damping * uu;
-      sink.add_blocks(s.i, s.j, K, D);
-      sink.add_blocks(s.i, s.i, -K, -D);
-      sink.add_blocks(s.j, s.i, K, D);
-      sink.add_blocks(s.j, s.j, -K, -D);
-      continue;
-    }
-    sink.add_position_block(s.i, s.j, K);
-    sink.add_position_block(s.i, s.i, -K);
-    sink.add_position_block(s.j, s.i, K);
-    sink.add_position_block(s.j, s.j, -K);
-  }
+  for (const Spring& s : springs_) detail::add_spring_jacobian(s, in, sink);
 }
 
 }  // namespace odeval

@@ -1,0 +1,92 @@
+#pragma once
+// Damped springs on a structured nx x ny grid: particle j nx + i sits at
+// column i, row j (the first nx ny particles of the system). A family with
+// offset (di, dj) joins every (i, j) to (i + di, j + dj) where both exist,
+// with one stiffness k and damping nu; e.g. a cloth's structural (1, 0) and
+// (0, 1), shear (1, 1) and (-1, 1), bending (2, 0) and (0, 2). Each spring
+// follows the force law of springs.hpp (SpringNetwork), with i the base
+// (i, j) and j the far end:
+//   f_i = (k (r - l) + nu ((v_j - v_i) . u)) u,   f_j = -f_i.
+//
+// Why a second spring force: accumulate is a stencil kernel. It walks each
+// family row by row over contiguous particles, with no index list to load
+// and no scattered writes, and the compiler vectorises it; on the cloth it
+// is several times faster than SpringNetwork's edge loop (README,
+// Performance). It sums each particle's springs in another order than the
+// edge loop, so the two agree to rounding (1e-13 of the force), not bit for
+// bit. The cold paths (energy, dissipated power, Jacobian) visit the springs
+// in the order of edges() with SpringNetwork's per-spring code, so they
+// equal those of SpringNetwork(edges()) exactly.
+
+#include <odeval/core/force.hpp>
+#include <odeval/core/forces/springs.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace odeval {
+
+struct GridSpringFamily {
+  Index di;  // column offset, any sign
+  Index dj;  // row offset >= 0; (di, 0) needs di > 0, so each pair is one spring once
+  Real stiffness;
+  Real damping = 0;
+  // None: every spring's own length in the positions given to the
+  // constructor (what an edge list built from the initial positions holds;
+  // on a grid of rounded coordinates these differ in the last bits).
+  std::optional<Real> rest_length = std::nullopt;
+};
+
+class GridSprings final : public Force {
+ public:
+  // Throws std::invalid_argument naming the family on nx or ny < 1, a grid of
+  // more particles than `positions` has columns, an offset outside the grid
+  // or not in the canonical direction above, a negative or non-finite k, nu
+  // or rest length.
+  GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> families, ConstPoints positions);
+
+  [[nodiscard]] Index nx() const { return nx_; }
+  [[nodiscard]] Index ny() const { return ny_; }
+  [[nodiscard]] const std::vector<GridSpringFamily>& families() const { return families_; }
+  [[nodiscard]] Index spring_count() const { return static_cast<Index>(rest_.size()); }
+
+  // The same springs as an edge list, cell by cell (row j, then column),
+  // each cell's springs in family order; a family with di < 0 is listed at
+  // the cell of its left end, (i + di, j). For the built-in cloth this is
+  // the order its SpringNetwork had.
+  [[nodiscard]] std::vector<Spring> edges() const;
+
+  [[nodiscard]] std::string describe() const override;
+  void accumulate(const ForceInput& in, Points f) const override;
+  [[nodiscard]] Real potential_energy(const ForceInput& in) const override;
+  [[nodiscard]] Real dissipated_power(const ForceInput& in) const override;
+  [[nodiscard]] bool velocity_dependent() const override { return damped_; }
+  void add_jacobian(const ForceInput& in, JacobianSink& sink) const override;
+  [[nodiscard]] Index jacobian_blocks(Index /*particles*/) const override { return 4 * spring_count(); }
+
+ private:
+  // Where a family's springs are: bases (i, j) for i in [first, first +
+  // width), j in [0, rows); rest lengths at rest_[offset + j width + i - first].
+  struct Span {
+    Index first;
+    Index width;
+    Index rows;
+    std::size_t offset;
+  };
+
+  // Calls visit(spring) for every spring in the order of edges().
+  template <class Visit>
+  void for_each_spring(Visit&& visit) const;
+  // Adds the forces of one family's springs based on row j.
+  template <bool Damped>
+  void accumulate_row(std::size_t family, Index j, const Real* x, const Real* v, Real* f) const;
+
+  Index nx_;
+  Index ny_;
+  std::vector<GridSpringFamily> families_;
+  std::vector<Span> spans_;
+  std::vector<Real> rest_;
+  bool damped_ = false;
+};
+
+}  // namespace odeval

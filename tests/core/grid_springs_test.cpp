@@ -1,0 +1,210 @@
+// GridSprings (the stencil kernel) against SpringNetwork on the same springs,
+// its edges(): the force to rounding (another order of summation), the
+// energy, dissipated power and Jacobian exactly (the same per-spring code in
+// the same order), on deformed, moving grids.
+#include <odeval/core/forces/grid_springs.hpp>
+#include <odeval/core/forces/springs.hpp>
+#include <odeval/core/state.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace odeval {
+namespace {
+
+// The bar the issue sets: rounding of a few springs' sums at each particle.
+constexpr Real kAgreement = 1e-13;
+
+// An nx x ny grid of spacing h in the x-z plane (coordinates rounded as the
+// cloth's are, so rest lengths from them differ in the last bits).
+Matrix3X grid_positions(Index nx, Index ny, Real h) {
+  Matrix3X x(3, nx * ny);
+  for (Index j = 0; j < ny; ++j) {
+    for (Index i = 0; i < nx; ++i) x.col(j * nx + i) = Vec3(h * static_cast<Real>(i), 0, h * static_cast<Real>(j));
+  }
+  return x;
+}
+
+// Every cloth family with its own stiffness and damping; `damping` scales
+// them (0: undamped). The shear (1, 1) family takes an explicit rest length.
+std::vector<GridSpringFamily> cloth_families(Real damping, Real h) {
+  return {
+      {1, 0, 50, 0.02 * damping, std::nullopt},  {0, 1, 40, 0.03 * damping, std::nullopt},
+      {1, 1, 30, 0.01 * damping, 1.5 * h},       {-1, 1, 35, 0.04 * damping, std::nullopt},
+      {2, 0, 10, 0.005 * damping, std::nullopt}, {0, 2, 12, 0.0, std::nullopt},
+  };
+}
+
+// The grid moved off its rest state: every spring stretched or compressed
+// by up to 30 % of the spacing, in all three directions, and moving.
+State deformed(const Matrix3X& rest, Real h, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  State s(rest.cols());
+  for (Index p = 0; p < rest.cols(); ++p) {
+    s.x().col(p) = rest.col(p) + 0.3 * h * Vec3(u(rng), u(rng), u(rng));
+    s.v().col(p) = Vec3(u(rng), u(rng), u(rng));
+  }
+  return s;
+}
+
+Matrix3X force_of(const Force& force, const State& s, const VectorX& m) {
+  Matrix3X f = Matrix3X::Zero(3, s.size());
+  force.accumulate({0, s.x(), s.v(), m}, f);
+  return f;
+}
+
+Real relative_difference(const Matrix3X& a, const Matrix3X& b) {
+  return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+}
+
+struct Block {
+  Index row;
+  Index col;
+  Mat3 dfdx;
+  Mat3 dfdv;
+  bool operator==(const Block&) const = default;
+};
+
+// Records every block in the order it arrives.
+class RecordingSink final : public JacobianSink {
+ public:
+  explicit RecordingSink(bool definite) : definite_(definite) {}
+  void add_position_block(Index r, Index c, const Mat3& b) override { blocks.push_back({r, c, b, Mat3::Zero()}); }
+  void add_velocity_block(Index r, Index c, const Mat3& b) override { blocks.push_back({r, c, Mat3::Zero(), b}); }
+  void add_blocks(Index r, Index c, const Mat3& dx, const Mat3& dv) override { blocks.push_back({r, c, dx, dv}); }
+  [[nodiscard]] bool definite_part() const override { return definite_; }
+  std::vector<Block> blocks;
+
+ private:
+  bool definite_;
+};
+
+// (nx, ny, damping scale): square and oblong grids, one wider than the
+// kernel's chunk of 128 springs, damped and undamped.
+class GridAgainstEdgeList : public testing::TestWithParam<std::tuple<Index, Index, Real>> {};
+
+TEST_P(GridAgainstEdgeList, ForcesAgreeToRoundingAndColdPathsExactly) {
+  const auto [nx, ny, damping] = GetParam();
+  const Real h = 1 / static_cast<Real>(nx - 1);
+  const Matrix3X rest = grid_positions(nx, ny, h);
+  const GridSprings grid(nx, ny, cloth_families(damping, h), rest);
+  const SpringNetwork edges(grid.edges(), nx * ny);
+  EXPECT_EQ(grid.velocity_dependent(), edges.velocity_dependent());
+  EXPECT_EQ(grid.jacobian_blocks(nx * ny), edges.jacobian_blocks(nx * ny));
+  const VectorX m = VectorX::Constant(nx * ny, 0.01);
+
+  for (const unsigned seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE(seed);
+    const State s = deformed(rest, h, seed);
+    const ForceInput in{0, s.x(), s.v(), m};
+    const Matrix3X f_edges = force_of(edges, s, m);
+    EXPECT_LE(relative_difference(force_of(grid, s, m), f_edges), kAgreement);
+    // The net force of internal springs is zero (to rounding).
+    EXPECT_LE(force_of(grid, s, m).rowwise().sum().cwiseAbs().maxCoeff(), 1e-12 * f_edges.cwiseAbs().maxCoeff() * nx);
+
+    EXPECT_EQ(grid.potential_energy(in), edges.potential_energy(in));
+    EXPECT_EQ(grid.dissipated_power(in), edges.dissipated_power(in));
+    for (const bool definite : {false, true}) {
+      RecordingSink a(definite), b(definite);
+      grid.add_jacobian(in, a);
+      edges.add_jacobian(in, b);
+      EXPECT_TRUE(a.blocks == b.blocks) << "definite part: " << definite;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Grids, GridAgainstEdgeList,
+                         testing::Values(std::make_tuple(Index{6}, Index{6}, Real{1}),
+                                         std::make_tuple(Index{9}, Index{4}, Real{1}),
+                                         std::make_tuple(Index{300}, Index{3}, Real{1}),
+                                         std::make_tuple(Index{7}, Index{5}, Real{0})));
+
+TEST(GridSprings, AtRestLengthsExertExactlyNothing) {
+  const Index n = 17;
+  const Real h = 1 / static_cast<Real>(n - 1);
+  const Matrix3X rest = grid_positions(n, n, h);
+  std::vector<GridSpringFamily> families = cloth_families(1, h);
+  families[2].rest_length.reset();  // every rest length from the positions
+  const GridSprings grid(n, n, families, rest);
+  State s(n * n);
+  s.x() = rest;
+  const VectorX m = VectorX::Constant(n * n, 1);
+  // r is computed as the edge list computes it, so r - l is exactly 0.
+  EXPECT_EQ(force_of(grid, s, m).cwiseAbs().maxCoeff(), 0);
+  EXPECT_EQ(grid.potential_energy({0, s.x(), s.v(), m}), 0);
+}
+
+TEST(GridSprings, EdgesAreListedCellByCellInFamilyOrder) {
+  const Matrix3X x = grid_positions(3, 2, 1);
+  const GridSprings grid(3, 2, {{1, 0, 1, 0, std::nullopt}, {-1, 1, 2, 0, std::nullopt}, {0, 1, 3, 0, 7.0}}, x);
+  // Particle j nx + i. Cell (0, 0): (0,1) then the (-1, 1) spring from (1, 0)
+  // to (0, 1), then (0, 3); cell (1, 0): (1, 2), (2, 4), (1, 4); cell (2, 0):
+  // (2, 5); row 1: (3, 4), (4, 5).
+  const std::vector<std::tuple<Index, Index, Real>> expected = {{0, 1, 1}, {1, 3, 2}, {0, 3, 3}, {1, 2, 1}, {2, 4, 2},
+                                                                {1, 4, 3}, {2, 5, 3}, {3, 4, 1}, {4, 5, 1}};
+  const std::vector<Spring> edges = grid.edges();
+  ASSERT_EQ(edges.size(), expected.size());
+  ASSERT_EQ(grid.spring_count(), static_cast<Index>(expected.size()));
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(edges[k].i, std::get<0>(expected[k]));
+    EXPECT_EQ(edges[k].j, std::get<1>(expected[k]));
+    EXPECT_EQ(edges[k].stiffness, std::get<2>(expected[k]));
+    EXPECT_EQ(edges[k].rest_length, edges[k].stiffness == 3 ? 7.0 : (x.col(edges[k].j) - x.col(edges[k].i)).norm());
+  }
+}
+
+// A view with an outer stride other than 3 takes the spring-by-spring path:
+// the same figures.
+TEST(GridSprings, StridedViewsGiveTheSameForce) {
+  const Index n = 5;
+  const Matrix3X rest = grid_positions(n, n, 0.25);
+  const GridSprings grid(n, n, cloth_families(1, 0.25), rest);
+  const State s = deformed(rest, 0.25, 9);
+  const VectorX m = VectorX::Constant(n * n, 1);
+  Eigen::Matrix<Real, 6, Eigen::Dynamic> xv(6, n * n);
+  xv.topRows<3>() = s.x();
+  xv.bottomRows<3>() = s.v();
+  Eigen::Matrix<Real, 6, Eigen::Dynamic> f = Eigen::Matrix<Real, 6, Eigen::Dynamic>::Zero(6, n * n);
+  Points f_view = f.topRows<3>();
+  ASSERT_NE(f_view.outerStride(), 3);
+  grid.accumulate({0, xv.topRows<3>(), xv.bottomRows<3>(), m}, f_view);
+  EXPECT_LE(relative_difference(f.topRows<3>(), force_of(grid, s, m)), kAgreement);
+}
+
+TEST(GridSprings, RejectsBadGridsAndFamilies) {
+  const Matrix3X x = grid_positions(4, 3, 1);
+  const auto message = [&](Index nx, Index ny, GridSpringFamily f) -> std::string {
+    try {
+      const GridSprings grid(nx, ny, {f}, x);
+      return "accepted";
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+  };
+  const auto has = [](const std::string& what, const std::string& part) {
+    return what.find(part) != std::string::npos;
+  };
+  EXPECT_PRED2(has, message(0, 3, {1, 0, 1}), "expected nx, ny >= 1, got 0 x 3");
+  EXPECT_PRED2(has, message(4, 4, {1, 0, 1}), "a 4 x 4 grid needs 16 particles, the system has 12");
+  EXPECT_PRED2(has, message(4, 3, {0, 0, 1}), "family 0: offset (0, 0): expected dj > 0, or dj = 0 and di > 0");
+  EXPECT_PRED2(has, message(4, 3, {-1, 0, 1}), "offset (-1, 0): expected dj > 0");
+  EXPECT_PRED2(has, message(4, 3, {1, -1, 1}), "offset (1, -1): expected dj > 0");
+  EXPECT_PRED2(has, message(4, 3, {4, 0, 1}), "offset (4, 0): expected |di| < nx = 4 and dj < ny = 3");
+  EXPECT_PRED2(has, message(4, 3, {0, 3, 1}), "offset (0, 3): expected |di| < nx = 4 and dj < ny = 3");
+  EXPECT_PRED2(has, message(4, 3, {1, 0, -1}), "stiffness: expected a finite value >= 0, got -1");
+  EXPECT_PRED2(has, message(4, 3, {1, 0, 1, NAN}), "damping: expected a finite value >= 0, got nan");
+  EXPECT_PRED2(has, message(4, 3, {1, 0, 1, 0, -2.0}), "rest length: expected a finite value >= 0, got -2");
+  EXPECT_EQ(message(4, 3, {-3, 2, 1}), "accepted");
+}
+
+}  // namespace
+}  // namespace odeval
