@@ -3,6 +3,7 @@
 #include "common.hpp"
 
 #include <odeval/core/forces/gravitation.hpp>
+#include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/springs.hpp>
 #include <odeval/studies/manifest.hpp>
 #include <odeval/studies/metrics.hpp>
@@ -35,7 +36,7 @@ bool has_force(const Problem& p) {
 Real bound(const Problem& p, const std::string& reference, bool against_closed_form) {
   if (!against_closed_form) return 1e-6;
   if (has_force<Gravitation>(p)) return reference == "cvode-adams" ? 2e-8 : reference == "cvode-bdf" ? 3e-7 : 1e-10;
-  if (has_force<SpringNetwork>(p)) return reference == "gsl-rk8pd" ? 1e-11 : 1e-9;
+  if (has_force<SpringNetwork>(p) || has_force<GridSprings>(p)) return reference == "gsl-rk8pd" ? 1e-11 : 1e-9;
   return 1e-10;
 }
 

@@ -10,6 +10,7 @@ add_library(odeval_problems
   src/obj_mesh.cpp
   src/scene_closed_form.cpp
   src/scene_forces.cpp
+  src/scene_grid_springs.cpp
   src/scene_mesh.cpp
   src/scene_particles.cpp
   src/scene_reader.cpp

@@ -9,6 +9,7 @@
 #include "mutant_integrators.hpp"
 
 #include <odeval/core/forces/gravitation.hpp>
+#include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/springs.hpp>
 #include <odeval/studies/gate_run.hpp>
 
@@ -59,10 +60,12 @@ GateEnvironment with_forces(ForceMap map) {
   return env;
 }
 
-template <class F>
+// True when the problem has a force of any of the types F.
+template <class... F>
 bool has_force(const Problem& p) {
   const auto& forces = p.system.forces();
-  return std::any_of(forces.begin(), forces.end(), [](const auto& f) { return dynamic_cast<const F*>(f.get()); });
+  return std::any_of(forces.begin(), forces.end(),
+                     [](const auto& f) { return ((dynamic_cast<const F*>(f.get()) != nullptr) || ...); });
 }
 
 GateFile default_gates_where(const std::function<bool(const Gate&)>& keep) {
@@ -76,15 +79,16 @@ GateFile gates_of_integrator(const std::string& name) {
   return default_gates_where([&](const Gate& g) { return g.integrator == name; });
 }
 
-// Every gate on a problem built with force F, integrators and references alike.
-template <class F>
+// Every gate on a problem built with a force of any of the types F,
+// integrators and references alike.
+template <class... F>
 GateFile gates_on_problems_with() {
   const GateEnvironment real = builtin_gate_environment();
   std::set<std::string> gated;
   for (const Gate& g : default_gates().gates) gated.insert(g.problem);
   std::set<std::string> with_force;
   for (const std::string& name : gated) {
-    if (has_force<F>(real.problem(name))) with_force.insert(name);
+    if (has_force<F...>(real.problem(name))) with_force.insert(name);
   }
   return default_gates_where([&](const Gate& g) { return with_force.count(g.problem) != 0; });
 }
@@ -122,11 +126,15 @@ std::vector<Mutant> mutants() {
        "spring/rk4/order"},
       // The closed form does not go through the force code: a reference that
       // solves the mutated equations well disagrees with it.
-      {"course_sign_spring", [] { return gates_on_problems_with<SpringNetwork>(); },
+      // The cloths' springs are a GridSprings: mutated as their edge list.
+      {"course_sign_spring", [] { return gates_on_problems_with<SpringNetwork, GridSprings>(); },
        [] {
          return with_forces([](const std::shared_ptr<const Force>& f) -> std::shared_ptr<const Force> {
            if (const auto* n = dynamic_cast<const SpringNetwork*>(f.get())) {
              return std::make_shared<mutants::CourseSignSpring>(n->springs());
+           }
+           if (const auto* g = dynamic_cast<const GridSprings*>(f.get())) {
+             return std::make_shared<mutants::CourseSignSpring>(g->edges());
            }
            return f;
          });

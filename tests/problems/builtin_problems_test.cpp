@@ -1,4 +1,5 @@
 // Hand-derived initial invariants and parameters of the built-in problems.
+#include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/springs.hpp>
 #include <odeval/problems/catalog.hpp>
 
@@ -6,16 +7,21 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <variant>
+#include <vector>
 
 namespace odeval {
 namespace {
 
 constexpr Real kTight = 1e-14;
 
-const SpringNetwork& springs_of(const Problem& p) {
+// The springs as an edge list, from either spring force (the cloths hold a
+// GridSprings).
+std::vector<Spring> springs_of(const Problem& p) {
   for (const auto& f : p.system.forces()) {
-    if (const auto* s = dynamic_cast<const SpringNetwork*>(f.get())) return *s;
+    if (const auto* s = dynamic_cast<const SpringNetwork*>(f.get())) return s->springs();
+    if (const auto* g = dynamic_cast<const GridSprings*>(f.get())) return g->edges();
   }
   throw std::logic_error("no springs");
 }
@@ -44,7 +50,7 @@ TEST(SpringProblem, ExactSolutionIsTheHarmonicOscillator) {
 }
 
 TEST(DampedSprings, DampingIsTwiceTheRatioForUnitMassAndStiffness) {
-  const auto damping = [](const char* name) { return springs_of(make_problem(name)).springs().front().damping; };
+  const auto damping = [](const char* name) { return springs_of(make_problem(name)).front().damping; };
   EXPECT_DOUBLE_EQ(damping("spring"), 0.0);
   EXPECT_DOUBLE_EQ(damping("spring-damped-under"), 0.2);
   EXPECT_DOUBLE_EQ(damping("spring-damped-critical"), 2.0);
@@ -78,7 +84,7 @@ TEST(Rope, IsAStraightHorizontalChainPinnedAtOneEnd) {
   EXPECT_TRUE(p.system.pinned(0));
   EXPECT_TRUE(p.initial.x().row(1).isZero(0));  // horizontal line y = 0
   EXPECT_TRUE(p.initial.v().isZero(0));         // released at rest
-  const auto& springs = springs_of(p).springs();
+  const auto& springs = springs_of(p);
   ASSERT_EQ(springs.size(), 19u);
   for (const Spring& s : springs) {
     EXPECT_EQ(s.j, s.i + 1);
@@ -100,14 +106,56 @@ TEST(Cloth, HasStructuralAndShearSpringsAndTwoPinnedCorners) {
   EXPECT_TRUE(p.system.pinned(0));
   EXPECT_TRUE(p.system.pinned(15));
   // Structural 2 n (n - 1) = 480, shear 2 (n - 1)^2 = 450.
-  EXPECT_EQ(springs_of(p).springs().size(), 930u);
-  for (const Spring& s : springs_of(p).springs()) {
+  EXPECT_EQ(springs_of(p).size(), 930u);
+  for (const Spring& s : springs_of(p)) {
     EXPECT_EQ(s.rest_length, (p.initial.x().col(s.j) - p.initial.x().col(s.i)).norm());
   }
   // Bending springs (i, i + 2) along both directions: 2 n (n - 2) = 448 more.
-  EXPECT_EQ(springs_of(make_problem("cloth", {.cloth_bending = true})).springs().size(), 930u + 448u);
-  EXPECT_EQ(springs_of(make_problem("cloth", {.cloth_size = 3})).springs().size(), 12u + 8u);
+  EXPECT_EQ(springs_of(make_problem("cloth", {.cloth_bending = true})).size(), 930u + 448u);
+  EXPECT_EQ(springs_of(make_problem("cloth", {.cloth_size = 3})).size(), 12u + 8u);
   EXPECT_NEAR(p.system.masses().sum(), 0.5, kTight);
+}
+
+// A cloth is a grid: it gets the stencil kernel without being asked, and its
+// edges are, spring for spring and in order, the edge list it used to build
+// (structural (i, i+1), (i, i+n); shear (i, i+n+1), (i+1, i+n); bending
+// (i, i+2), (i, i+2n); cell by cell).
+TEST(Cloth, IsAGridSpringForceWithTheEdgeListsSprings) {
+  for (const bool bending : {false, true}) {
+    SCOPED_TRACE(bending);
+    constexpr int n = 5;
+    const Problem p = make_problem("cloth", {.cloth_size = n, .cloth_bending = bending});
+    ASSERT_NE(dynamic_cast<const GridSprings*>(p.system.forces().front().get()), nullptr);
+    std::vector<Spring> expected;
+    const auto at = [](int i, int j) { return static_cast<Index>(j) * n + i; };
+    const auto link = [&](Index a, Index b, Real k) {
+      expected.push_back({a, b, k, (p.initial.x().col(b) - p.initial.x().col(a)).norm(), 0.02});
+    };
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        if (i + 1 < n) link(at(i, j), at(i + 1, j), 50);
+        if (j + 1 < n) link(at(i, j), at(i, j + 1), 50);
+        if (i + 1 < n && j + 1 < n) {
+          link(at(i, j), at(i + 1, j + 1), 50);
+          link(at(i + 1, j), at(i, j + 1), 50);
+        }
+        if (bending && i + 2 < n) link(at(i, j), at(i + 2, j), 10);
+        if (bending && j + 2 < n) link(at(i, j), at(i, j + 2), 10);
+      }
+    }
+    const std::vector<Spring> got = springs_of(p);
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      SCOPED_TRACE(k);
+      EXPECT_EQ(got[k].i, expected[k].i);
+      EXPECT_EQ(got[k].j, expected[k].j);
+      EXPECT_EQ(got[k].stiffness, expected[k].stiffness);
+      EXPECT_EQ(got[k].rest_length, expected[k].rest_length);  // bit for bit
+      EXPECT_EQ(got[k].damping, expected[k].damping);
+    }
+  }
+  // A 2 x 2 cloth has no room for bending springs.
+  EXPECT_EQ(springs_of(make_problem("cloth", {.cloth_size = 2, .cloth_bending = true})).size(), 6u);
 }
 
 TEST(FreeFall, StartsWithEnergyMGH) {

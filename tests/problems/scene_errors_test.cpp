@@ -187,6 +187,62 @@ TEST(SceneErrors, BadMeshesNameTheObjFileAndLine) {
                   {"/mesh/mass: expected a finite number > 0"});
 }
 
+// Six particles: a 3 x 2 grid of spacing 1.
+const std::string kSix = R"([{"mass": 1, "position": [0, 0, 0]}, {"mass": 1, "position": [1, 0, 0]},
+  {"mass": 1, "position": [2, 0, 0]}, {"mass": 1, "position": [0, 1, 0]}, {"mass": 1, "position": [1, 1, 0]},
+  {"mass": 1, "position": [2, 1, 0]}])";
+
+std::string grid(const std::string& nx, const std::string& ny, const std::string& families) {
+  return R"([{"type": "grid-springs", "nx": )" + nx + R"(, "ny": )" + ny + R"(, "families": )" + families + "}]";
+}
+
+TEST(SceneErrors, GridSpringsSizes) {
+  expect_rejected(scene(kSix, grid("0", "2", "[]")),
+                  {"/forces/0/nx: expected an integer in [1, 6] (at most the particle count), found the number 0"});
+  expect_rejected(scene(kSix, grid("3", "2.5", "[]")), {"/forces/0/ny: expected an integer in [1, 6]", "2.5"});
+  expect_rejected(
+      scene(kSix, grid("3", "3", "[]")),
+      {"/forces/0/ny: a 3 x 3 grid needs 9 particles, the scene has 6: expected nx ny <= the particle count"});
+  expect_rejected(scene(kSix, R"([{"type": "grid-springs", "nx": 3, "families": []}])"),
+                  {"/forces/0: missing required key 'ny'"});
+  expect_rejected(scene(kSix, R"([{"type": "grid-springs", "nx": 3, "ny": 2, "familes": []}])"),
+                  {"/forces/0/familes: unknown key 'familes'; did you mean 'families'?"});
+  expect_rejected(scene(kSix, grid("3", "2", "{}")), {"/forces/0/families: expected an array, found an object"});
+  expect_rejected(scene(kSix, R"([{"type": "grid-sprngs"}])"),
+                  {"/forces/0/type: unknown value 'grid-sprngs'; did you mean 'grid-springs'?"});
+}
+
+TEST(SceneErrors, GridSpringFamilies) {
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [1, 0, 0], "k": 1}])")),
+                  {"/forces/0/families/0/offset: expected an array of 2 integers [di, dj], found an array of 3"});
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [1, 0.5], "k": 1}])")),
+                  {"/forces/0/families/0/offset: expected an array of 2 integers [di, dj]"});
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [-1, 0], "k": 1}])")),
+                  {"/forces/0/families/0/offset: offset [-1, 0]: expected dj > 0, or dj = 0 and di > 0"});
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [1, 0], "k": 1}, {"offset": [0, 2], "k": 1}])")),
+                  {"/forces/0/families/1/offset: offset [0, 2]: expected |di| < nx = 3 and dj < ny = 2"});
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [1, 0]}])")),
+                  {"/forces/0/families/0: missing required key 'k'"});
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [1, 0], "k": -1}])")),
+                  {"/forces/0/families/0/k: expected a finite number >= 0, found the number -1"});
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [1, 0], "k": 1, "nu": -0.5}])")),
+                  {"/forces/0/families/0/nu: expected a finite number >= 0, found the number -0.5"});
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [1, 0], "k": 1, "rest": 1}])")),
+                  {"/forces/0/families/0/rest: unknown key 'rest'", "expected one of: offset, k, nu, rest_length"});
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [1, 0], "k": 1, "rest_length": -1}])")),
+                  {"/forces/0/families/0/rest_length: expected a finite number >= 0"});
+}
+
+TEST(SceneErrors, GridSpringsWithCoincidentEnds) {
+  std::string six = kSix;
+  six.replace(six.find("[1, 1, 0]"), 9, "[0, 1, 0]");  // particle 4 onto particle 3
+  expect_rejected(
+      scene(six, grid("3", "2", R"([{"offset": [1, 0], "k": 1}])")),
+      {"/forces/0/families/0: particles 3 and 4 coincide at (0, 1, 0)", "expected distinct initial positions"});
+  // A family that does not join them is fine.
+  EXPECT_NO_THROW((void)parse_scene(scene(six, grid("3", "2", R"([{"offset": [0, 1], "k": 1}])")), "ok.json"));
+}
+
 TEST(SceneErrors, MissingSceneFile) {
   try {
     (void)read_scene(std::string(ODEVAL_PROBLEMS_TEST_DATA) + "/no-such-scene.json");

@@ -1,5 +1,6 @@
 // Export -> parse gives back an identical problem: same bits in the state,
 // the masses and every force parameter, hence bit-identical trajectories.
+#include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/integrate.hpp>
 #include <odeval/core/integrator_catalog.hpp>
 #include <odeval/problems/catalog.hpp>
@@ -10,8 +11,10 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace odeval {
 namespace {
@@ -92,6 +95,44 @@ INSTANTIATE_TEST_SUITE_P(EveryProblem, SceneRoundTrip, testing::ValuesIn(catalog
                            }
                            return name;
                          });
+
+// A cloth is written as its grid ("grid-springs"), and read back as one: the
+// stencil kernel survives the round trip, rest lengths recomputed from the
+// positions come back bit for bit, and so does the motion. With bending
+// springs, and with a family whose rest length is given.
+TEST(SceneRoundTrip, GridSpringsStayAGrid) {
+  Problem original = make_problem("cloth", {.cloth_size = 7, .cloth_bending = true});
+  const std::string text = write_scene(original);
+  EXPECT_NE(text.find("\"type\": \"grid-springs\""), std::string::npos) << text;
+  EXPECT_NE(text.find("{\"offset\": [-1, 1], \"k\": 50.0, \"nu\": 0.02}"), std::string::npos) << text;
+  EXPECT_EQ(text.find("\"springs\""), std::string::npos) << "written as an edge list";
+  const Problem back = parse_scene(text, "cloth.json");
+  const auto* grid = dynamic_cast<const GridSprings*>(back.system.forces().front().get());
+  ASSERT_NE(grid, nullptr);
+  EXPECT_EQ(grid->families().size(), 6u);
+  const auto* before = dynamic_cast<const GridSprings*>(original.system.forces().front().get());
+  ASSERT_NE(before, nullptr);
+  const std::vector<Spring> a = before->edges(), b = grid->edges();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].rest_length, b[k].rest_length) << k;
+  EXPECT_EQ(write_scene(back), text);
+  EXPECT_TRUE(same_bits(run(original, 300).data(), run(back, 300).data()));
+
+  // One family with a rest length of its own (shortened shear springs).
+  std::vector<GridSpringFamily> families = before->families();
+  families[2].rest_length = 0.2;
+  std::vector<bool> pinned;
+  for (Index i = 0; i < original.system.size(); ++i) pinned.push_back(original.system.pinned(i));
+  ParticleSystem system(original.system.masses(), pinned);
+  system.add(std::make_shared<GridSprings>(7, 7, families, original.initial.x()));
+  system.add(original.system.forces().back());
+  original.system = system;
+  const std::string given = write_scene(original);
+  EXPECT_NE(given.find("\"rest_length\": 0.2"), std::string::npos);
+  const Problem given_back = parse_scene(given, "cloth.json");
+  EXPECT_EQ(write_scene(given_back), given);
+  EXPECT_TRUE(same_bits(run(original, 300).data(), run(given_back, 300).data()));
+}
 
 TEST(SceneWriter, WritesOneParticlePerLineWithTheSchemaVersion) {
   const std::string text = write_scene(make_problem("spring"));

@@ -1,6 +1,7 @@
 // The stiff problems of issue 9: cloth-stiff needs explicit steps below a
 // hundredth of the frame time, spring-stiff-chain spans six decades of
 // stiffness, and their ladders reach what they claim.
+#include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/springs.hpp>
 #include <odeval/core/integrate.hpp>
 #include <odeval/core/integrators/implicit_euler.hpp>
@@ -13,15 +14,19 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace odeval {
 namespace {
 
 constexpr Real kFrame = Real{1} / 60;
 
-const SpringNetwork& springs_of(const Problem& p) {
+// The springs as an edge list, from either spring force (the cloths hold a
+// GridSprings).
+std::vector<Spring> springs_of(const Problem& p) {
   for (const auto& f : p.system.forces()) {
-    if (const auto* s = dynamic_cast<const SpringNetwork*>(f.get())) return *s;
+    if (const auto* s = dynamic_cast<const SpringNetwork*>(f.get())) return s->springs();
+    if (const auto* g = dynamic_cast<const GridSprings*>(f.get())) return g->edges();
   }
   throw std::logic_error("no springs");
 }
@@ -45,8 +50,8 @@ TEST(ClothStiff, IsTheClothWithStifferSpringsAtAFixedSize) {
   EXPECT_EQ(stiff.system.pinned_count(), 2);
   EXPECT_EQ(stiff.initial, cloth.initial);
   EXPECT_EQ(stiff.system.masses(), cloth.system.masses());
-  const auto& s = springs_of(stiff).springs();
-  const auto& c = springs_of(cloth).springs();
+  const auto& s = springs_of(stiff);
+  const auto& c = springs_of(cloth);
   ASSERT_EQ(s.size(), c.size());
   ASSERT_EQ(s.size(), 506u);  // 2 x 11 x 12 structural + 2 x 121 shear
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -79,7 +84,7 @@ TEST(ClothStiff, LadderStartsAtTheFrameTimeAndEndsInsideTheExplicitStableRange) 
 
 TEST(SpringStiffChain, SpringsSpanSixDecadesOfStiffness) {
   const Problem p = make_problem("spring-stiff-chain");
-  const auto& springs = springs_of(p).springs();
+  const auto& springs = springs_of(p);
   ASSERT_EQ(springs.size(), 7u);
   const auto [lo, hi] = std::minmax_element(springs.begin(), springs.end(),
                                             [](const Spring& a, const Spring& b) { return a.stiffness < b.stiffness; });
@@ -116,7 +121,7 @@ TEST(SpringStiffChain, FrequenciesSpanThreeDecadesAndTheLadderReachesTheAsymptot
   // tridiagonal from the springs, unit masses: from ~0.95 rad/s (the free
   // end) to ~1054 (next to the anchor). The other 14 are transverse, with
   // the stretched springs' stiffness k (1 - l / r).
-  const auto& springs = springs_of(p).springs();
+  const auto& springs = springs_of(p);
   Eigen::MatrixXd k_axial = Eigen::MatrixXd::Zero(7, 7);
   for (const Spring& s : springs) {
     const Index a = s.i - 1, b = s.j - 1;  // free particles 1..7 as 0..6; -1 is the anchor

@@ -75,10 +75,12 @@ std::shared_ptr<const Force> read_drag(const Node& force) {
 
 std::shared_ptr<const Force> read_force(const Node& force, const SceneParticles& particles) {
   if (!force.value().is_object()) force.fail_expected("an object with a \"type\"");
-  const std::string type = force.at("type").choice({"uniform-gravity", "gravitation", "springs", "drag"});
+  const std::string type =
+      force.at("type").choice({"uniform-gravity", "gravitation", "springs", "grid-springs", "drag"});
   if (type == "uniform-gravity") return read_uniform_gravity(force);
   if (type == "gravitation") return read_gravitation(force, particles);
   if (type == "springs") return read_springs(force, particles);
+  if (type == "grid-springs") return read_grid_springs(force, particles);
   return read_drag(force);
 }
 
@@ -99,8 +101,9 @@ ordered_json force_json(const Force& force) {
     }
     return {{"type", "springs"}, {"springs", std::move(list)}};
   }
+  if (const auto* grid = dynamic_cast<const GridSprings*>(&force)) return grid_springs_json(*grid);
   throw std::invalid_argument("cannot write the force '" + force.describe() +
-                              "' to a scene: expected uniform gravity, gravitation, springs or drag");
+                              "' to a scene: expected uniform gravity, gravitation, springs, grid springs or drag");
 }
 
 }  // namespace odeval::detail

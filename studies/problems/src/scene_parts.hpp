@@ -3,6 +3,7 @@
 // of the format each. Scene-internal.
 
 #include <odeval/core/force.hpp>
+#include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/problems/closed_form.hpp>
 
 #include "json_node.hpp"
@@ -33,6 +34,10 @@ void read_particles(const Node& particles, SceneParticles& out);
 // /forces/k.
 [[nodiscard]] std::shared_ptr<const Force> read_force(const Node& force, const SceneParticles& particles);
 [[nodiscard]] nlohmann::ordered_json force_json(const Force& force);
+
+// /forces/k of type "grid-springs" (scene_grid_springs.cpp).
+[[nodiscard]] std::shared_ptr<const Force> read_grid_springs(const Node& force, const SceneParticles& particles);
+[[nodiscard]] nlohmann::ordered_json grid_springs_json(const GridSprings& grid);
 
 // /closed_form.
 [[nodiscard]] ClosedForm read_closed_form(const Node& form, Index particles);

@@ -1,11 +1,12 @@
-#include <odeval/core/forces/springs.hpp>
+#include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/uniform_gravity.hpp>
 
 #include "builtin.hpp"
 
-#include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace odeval::builtin {
 
@@ -38,25 +39,25 @@ Problem cloth_grid(const ClothSprings& springs_of, int n, bool bending) {
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) p.initial.x().col(at(i, j)) = Vec3(spacing * i, 0, spacing * j);
   }
-  std::vector<Spring> springs;
-  const auto link = [&](Index a, Index b, Real k) {
-    springs.push_back({a, b, k, (p.initial.x().col(b) - p.initial.x().col(a)).norm(), springs_of.damping});
+  // A regular grid, so the springs are a GridSprings (the stencil kernel,
+  // several times faster than an edge list; grid_springs.hpp). Rest lengths
+  // from the initial positions, spring by spring, as an edge list would take
+  // them: the grid's coordinates are rounded, so a family's lengths differ in
+  // the last bits.
+  const Real k = springs_of.stiffness;
+  const Real nu = springs_of.damping;
+  std::vector<GridSpringFamily> families = {
+      {1, 0, k, nu, std::nullopt},   // structural
+      {0, 1, k, nu, std::nullopt},   //
+      {1, 1, k, nu, std::nullopt},   // shear
+      {-1, 1, k, nu, std::nullopt},  //
   };
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      if (i + 1 < n) link(at(i, j), at(i + 1, j), springs_of.stiffness);  // structural
-      if (j + 1 < n) link(at(i, j), at(i, j + 1), springs_of.stiffness);
-      if (i + 1 < n && j + 1 < n) {  // shear
-        link(at(i, j), at(i + 1, j + 1), springs_of.stiffness);
-        link(at(i + 1, j), at(i, j + 1), springs_of.stiffness);
-      }
-      if (bending) {
-        if (i + 2 < n) link(at(i, j), at(i + 2, j), springs_of.bend_stiffness);
-        if (j + 2 < n) link(at(i, j), at(i, j + 2), springs_of.bend_stiffness);
-      }
-    }
+  // Offset 2 needs a grid of 3 or more: a 2 x 2 cloth has no bending springs.
+  if (bending && n > 2) {
+    families.push_back({2, 0, springs_of.bend_stiffness, nu, std::nullopt});
+    families.push_back({0, 2, springs_of.bend_stiffness, nu, std::nullopt});
   }
-  p.system.add(std::make_shared<SpringNetwork>(std::move(springs), count));
+  p.system.add(std::make_shared<GridSprings>(n, n, std::move(families), p.initial.x()));
   p.system.add(std::make_shared<UniformGravity>());
   return p;
 }
