@@ -45,7 +45,7 @@ add_custom_target(benchmark-table
 # rotting. It asserts nothing about timing.
 if(ODEVAL_BUILD_TESTS)
   add_test(NAME bench.smoke
-           COMMAND odeval_benchmarks "--benchmark_filter=/(cloth16|cloth16-undamped|rope|nbody3)$|^cvode/"
+           COMMAND odeval_benchmarks "--benchmark_filter=/(cloth16|cloth16-undamped|cloth16-grid|rope|nbody3)$|^cvode/"
                    --benchmark_min_time=0.001)
   set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 10)
 endif()

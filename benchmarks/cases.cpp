@@ -1,6 +1,7 @@
 #include "cases.hpp"
 
 #include <odeval/core/forces/gravitation.hpp>
+#include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/springs.hpp>
 #include <odeval/problems/catalog.hpp>
 
@@ -16,7 +17,10 @@ namespace odeval::bench {
 namespace {
 
 constexpr std::string_view kUndampedSuffix = "-undamped";
+constexpr std::string_view kGridSuffix = "-grid";
 // Rounding of a few springs' worth of sums; a wrong edge or sign is O(1).
+// On the grid cases this is also the stencil kernel's agreement with the
+// edge loop (another order of summation).
 constexpr double kPlainCopyTolerance = 1e-13;
 
 int trailing_number(std::string_view text, std::string_view prefix) {
@@ -30,26 +34,53 @@ int trailing_number(std::string_view text, std::string_view prefix) {
   return value;
 }
 
-// The same particles, gravity and edges with every spring's damping set to 0.
-ParticleSystem without_damping(const ParticleSystem& system) {
-  const auto& network = dynamic_cast<const SpringNetwork&>(*system.forces().at(0));
-  std::vector<Spring> springs = network.springs();
-  for (Spring& s : springs) s.damping = 0;
+// The system with its first force (the springs) replaced by `springs`.
+ParticleSystem with_springs(const ParticleSystem& system, std::shared_ptr<const Force> springs) {
   std::vector<bool> pinned(static_cast<std::size_t>(system.size()));
   for (Index i = 0; i < system.size(); ++i) pinned[static_cast<std::size_t>(i)] = system.pinned(i);
   ParticleSystem out(system.masses(), pinned);
-  out.add(std::make_shared<SpringNetwork>(std::move(springs), system.size()));
+  out.add(std::move(springs));
   for (std::size_t f = 1; f < system.forces().size(); ++f) out.add(system.forces()[f]);
   return out;
 }
 
+// The built-in cloth holds a GridSprings (the stencil kernel); the plain
+// cases take its springs as the generic edge list, the SpringNetwork of its
+// edges (the same springs in the order the cloth used to build them).
+ParticleSystem as_edge_list(const ParticleSystem& system) {
+  const auto* grid = dynamic_cast<const GridSprings*>(system.forces().at(0).get());
+  if (grid == nullptr) return system;
+  return with_springs(system, std::make_shared<SpringNetwork>(grid->edges(), system.size()));
+}
+
+// The same particles, gravity and springs with every spring's damping set to 0.
+ParticleSystem without_damping(const ParticleSystem& system, const State& initial) {
+  if (const auto* grid = dynamic_cast<const GridSprings*>(system.forces().at(0).get())) {
+    std::vector<GridSpringFamily> families = grid->families();
+    for (GridSpringFamily& f : families) f.damping = 0;
+    return with_springs(system,
+                        std::make_shared<GridSprings>(grid->nx(), grid->ny(), std::move(families), initial.x()));
+  }
+  const auto& network = dynamic_cast<const SpringNetwork&>(*system.forces().at(0));
+  std::vector<Spring> springs = network.springs();
+  for (Spring& s : springs) s.damping = 0;
+  return with_springs(system, std::make_shared<SpringNetwork>(std::move(springs), system.size()));
+}
+
 BenchCase spring_case(std::string_view name) {
   const bool undamped = name.ends_with(kUndampedSuffix);
-  const std::string_view base = undamped ? name.substr(0, name.size() - kUndampedSuffix.size()) : name;
+  std::string_view base = undamped ? name.substr(0, name.size() - kUndampedSuffix.size()) : name;
+  const bool grid = base.ends_with(kGridSuffix);
+  if (grid) base.remove_suffix(kGridSuffix.size());
   Problem problem =
       base == "rope" ? make_problem("rope") : make_problem("cloth", {.cloth_size = trailing_number(base, "cloth")});
-  BenchCase c{std::string(name), undamped ? without_damping(problem.system) : problem.system, problem.initial,
-              problem.run.drift_dt, std::nullopt};
+  if (grid && dynamic_cast<const GridSprings*>(problem.system.forces().at(0).get()) == nullptr) {
+    throw std::invalid_argument("benchmark case '" + std::string(name) + "': " + std::string(base) +
+                                " has no grid springs");
+  }
+  ParticleSystem system = grid ? problem.system : as_edge_list(problem.system);
+  if (undamped) system = without_damping(system, problem.initial);
+  BenchCase c{std::string(name), std::move(system), problem.initial, problem.run.drift_dt, std::nullopt};
   c.plain = plain_copy(c.system);
   // Compare where the springs are stretched and moving: the initial cloth is
   // at rest at its rest lengths, where every spring force is zero.

@@ -2,6 +2,11 @@
 // The systems the benchmarks step, by name:
 //   cloth16, cloth64, cloth256, rope   built-in problems (damped springs + gravity)
 //   cloth16-undamped, ...              the same cloth with every spring's damping 0
+//   cloth16-grid, cloth64-grid-undamped, ...
+//                                      the same, with the cloth's own GridSprings
+//                                      (the stencil kernel); without "-grid" a
+//                                      cloth's springs are the generic edge list,
+//                                      SpringNetwork(GridSprings::edges())
 //   nbody3, nbody100, nbody1000        Newtonian gravitation, seeded initial state
 // Spring cases carry their plain-array copy for the baselines. Cases are built
 // on first use (a 256 x 256 cloth takes a moment) and kept by the library

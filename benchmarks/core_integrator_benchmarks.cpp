@@ -27,6 +27,9 @@ constexpr std::array<std::string_view, 4> kSmallCases = {"cloth16", "rope", "nbo
 constexpr std::array<std::string_view, 3> kUndampedCases = {"cloth16-undamped", "cloth64-undamped",
                                                             "cloth256-undamped"};
 constexpr std::array<std::string_view, 3> kUndampedIntegrators = {"symplectic-euler", "symplectic-euler-x", "rk4"};
+// The explicit methods on the cloths' own GridSprings (the stencil kernel);
+// the cases above keep the generic edge-list force.
+constexpr std::array<std::string_view, 3> kGridCases = {"cloth16-grid", "cloth64-grid", "cloth256-grid"};
 
 void step_core_integrator(benchmark::State& state, const BenchCase& c, std::string_view name) {
   const auto integrator = make_integrator(name);
@@ -60,6 +63,9 @@ void register_integrator(CaseLibrary& cases, std::string_view integrator, std::s
 
 void register_core_integrator_benchmarks(CaseLibrary& cases) {
   for (const auto c : kAllCases) {
+    for (const auto i : kExplicit) register_integrator(cases, i, c);
+  }
+  for (const auto c : kGridCases) {
     for (const auto i : kExplicit) register_integrator(cases, i, c);
   }
   for (const auto c : kSmallCases) {

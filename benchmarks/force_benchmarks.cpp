@@ -17,6 +17,11 @@ namespace {
 constexpr std::array<std::string_view, 10> kCases = {
     "cloth16",          "cloth64",           "cloth256", "rope",     "cloth16-undamped",
     "cloth64-undamped", "cloth256-undamped", "nbody3",   "nbody100", "nbody1000"};
+// The cloth's own GridSprings (the stencil kernel) beside the edge-list
+// cases above: force/core/cloth64-grid against force/core/cloth64. Their
+// raw loop is that of the edge-list case.
+constexpr std::array<std::string_view, 5> kGridCases = {"cloth16-grid", "cloth64-grid", "cloth256-grid",
+                                                        "cloth64-grid-undamped", "cloth256-grid-undamped"};
 
 void evaluate_core_force(benchmark::State& state, const BenchCase& c) {
   Matrix3X a(3, c.system.size());
@@ -51,6 +56,7 @@ void register_force_benchmarks(CaseLibrary& cases) {
     register_case(cases, "force/raw", case_name,
                   case_name.ends_with("-undamped") ? evaluate_plain_force<false> : evaluate_plain_force<true>);
   }
+  for (const auto case_name : kGridCases) register_case(cases, "force/core", case_name, evaluate_core_force);
 }
 
 }  // namespace odeval::bench

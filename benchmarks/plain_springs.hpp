@@ -1,9 +1,10 @@
 #pragma once
 // A spring network under uniform gravity on plain arrays (xyz interleaved),
-// copied edge by edge out of a core system's SpringNetwork: the force a user
-// would write by hand, with the same edges in the same order, the same
-// per-spring data and the same arithmetic as SpringNetwork::accumulate, so
-// that every baseline differs from the core only in how it is driven.
+// copied edge by edge out of a core system's SpringNetwork (or a GridSprings'
+// edges): the force a user would write by hand, with the same edges in the
+// same order, the same per-spring data and the same arithmetic as
+// SpringNetwork::accumulate, so that every baseline differs from the core
+// only in how it is driven.
 
 #include <odeval/core/particle_system.hpp>
 
@@ -33,7 +34,8 @@ struct PlainSpringSystem {
 };
 
 // Throws std::invalid_argument unless the system's forces are exactly one
-// SpringNetwork followed by one UniformGravity (the built-in rope and cloth).
+// SpringNetwork or GridSprings (copied as its edges()) followed by one
+// UniformGravity (the built-in rope and cloth).
 [[nodiscard]] PlainSpringSystem plain_copy(const ParticleSystem& system);
 
 // f += the springs' forces. Damped: SpringNetwork's formula term for term;

@@ -25,6 +25,7 @@ from pathlib import Path
 CASE_ORDER = [
     "cloth16", "cloth64", "cloth256", "rope",
     "cloth16-undamped", "cloth64-undamped", "cloth256-undamped",
+    "cloth16-grid", "cloth64-grid", "cloth256-grid", "cloth64-grid-undamped", "cloth256-grid-undamped",
     "nbody3", "nbody100", "nbody1000",
 ]
 FAMILY_ORDER = ["raw", "force", "core", "odeint", "gsl", "cvode"]
@@ -96,6 +97,8 @@ def medians(report):
 
 
 def baseline_key(case):
+    # A grid case (the stencil kernel) against the raw edge loop of the same cloth.
+    case = case.replace("-grid", "")
     if case.endswith("-undamped"):
         return ("raw", "symplectic-euler-elastic", case)
     return ("raw", "symplectic-euler", case)
@@ -164,11 +167,17 @@ def print_table(report):
 
 
 def print_scaling(results):
-    """Two figures the issue's targets name: flatness in N of the spring systems, N^2 of gravitation."""
+    """Figures the issue's targets name: flatness in N of the spring systems, the grid kernel's speed-up, N^2 of gravitation."""
     for method in CORE_ORDER:
         a, b = results.get(("core", method, "cloth64")), results.get(("core", method, "cloth256"))
         if a and b:
             print(f"- core {method}: ns/particle-step cloth256 / cloth64 = {b['particle_step'] / a['particle_step']:.2f}")
+    for size in ("cloth64", "cloth256"):
+        for suffix in ("", "-undamped"):
+            edge, grid = results.get(("force", "core", size + suffix)), results.get(("force", "core", size + "-grid" + suffix))
+            if edge and grid:
+                print(f"- force evaluation on {size + suffix}: edge list / grid springs (stencil kernel) = "
+                      f"{edge['particle_eval'] / grid['particle_eval']:.2f}")
     for method in CORE_ORDER:
         a, b = results.get(("core", method, "nbody100")), results.get(("core", method, "nbody1000"))
         if a and b:
