@@ -10,8 +10,10 @@
 //
 // Why a second spring force: accumulate is a stencil kernel. It walks each
 // family row by row over contiguous particles, with no index list to load
-// and no scattered writes, and the compiler vectorises it; on the cloth it
-// is several times faster than SpringNetwork's edge loop (README,
+// and no scattered writes, and the compiler vectorises it (one division and
+// one square root per two springs with SSE2, per four with AVX2); measured
+// on the cloth, 1.6 to 1.8 times faster than SpringNetwork's edge loop at the
+// baseline x86-64 flags and 2.9 to 3.6 times with -march=native (README,
 // Performance). It sums each particle's springs in another order than the
 // edge loop, so the two agree to rounding (1e-13 of the force), not bit for
 // bit. The cold paths (energy, dissipated power, Jacobian) visit the springs
