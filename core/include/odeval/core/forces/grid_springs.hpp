@@ -12,9 +12,9 @@
 // family row by row over contiguous particles, with no index list to load
 // and no scattered writes, and the compiler vectorises it (one division and
 // one square root per two springs with SSE2, per four with AVX2); measured
-// on the cloth, 1.3 to 1.8 times faster than SpringNetwork's edge loop at the
+// on the cloth, 1.3 to 2.0 times faster than SpringNetwork's edge loop at the
 // baseline x86-64 flags (SSE2: unpacking the xyz-interleaved positions costs
-// shuffles) and about 3 times with -march=native (README, Performance).
+// shuffles) and 1.8 to 2.9 times with -march=native (README, Performance).
 // It sums each particle's springs in another order than the edge loop, so
 // the two agree to rounding (1e-13 of the force), not bit for bit. The
 // cold paths (energy, dissipated power, Jacobian) visit the springs in the
