@@ -69,8 +69,8 @@ class NewtonVelocityStep : public Integrator {
   // Leaves dv in dv() and J factored for the iterations. Throws StepFailure
   // on a singular J. `accuracy` bounds the solve's error in dv (0: to
   // rounding, where the linearised step is the method itself).
-  void predict_velocity_change(const ParticleSystem& system, const State& s, Real t, Real h,
-                               const StageCoefficients& c, Real accuracy = 0) {
+  void predict_velocity_change(const ParticleSystem& system, const State& s, Real t, Real h, const StageCoefficients& c,
+                               Real accuracy = 0) {
     matrix_.use_definite_part(options_.definite_jacobian);
     const Index n = s.size();
     stage_.resize(n);
