@@ -35,32 +35,42 @@ std::string offset_text(Index di, Index dj) {
   return text;
 }
 
-// g[3 s + c] = the force on the base of spring s, for s < m: base s at
-// xa + 3 s, far end at xb + 3 s (likewise v), rest length rest[s]. The
-// formula of SpringNetwork::accumulate with 1 / r taken once (one division
-// instead of three or four): the same figures to rounding.
+// Spring s of a strip: base at xa + 3 s, far end at xb + 3 s (likewise v),
+// rest length rest[s]. The formula of SpringNetwork::accumulate with 1 / r
+// taken once (one division instead of three or four): the same figures to
+// rounding. Returns the force on the base as scale * d.
+struct StripSpring {
+  Real d0, d1, d2, scale;
+};
+template <bool Damped>
+inline StripSpring strip_spring(const Real* xa, const Real* xb, const Real* va, const Real* vb, const Real* rest,
+                                Real k, Real nu, Index s) {
+  const Real d0 = xb[3 * s] - xa[3 * s];
+  const Real d1 = xb[3 * s + 1] - xa[3 * s + 1];
+  const Real d2 = xb[3 * s + 2] - xa[3 * s + 2];
+  // The sum in Eigen's order for norm(): the same r as the edge list, so a
+  // spring at its rest length exerts exactly 0 in both.
+  const Real r = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+  const Real inverse = 1 / r;
+  Real magnitude = k * (r - rest[s]);
+  if constexpr (Damped) {
+    const Real rate =
+        ((vb[3 * s] - va[3 * s]) * d0 + (vb[3 * s + 1] - va[3 * s + 1]) * d1 + (vb[3 * s + 2] - va[3 * s + 2]) * d2) *
+        inverse;
+    magnitude += nu * rate;
+  }
+  return {d0, d1, d2, magnitude * inverse};
+}
+
+// g[3 s + c] = the force on the base of spring s, for s < m.
 template <bool Damped>
 void spring_forces(const Real* xa, const Real* xb, const Real* va, const Real* vb, const Real* rest, Real k, Real nu,
                    Index m, Real* g) {
   for (Index s = 0; s < m; ++s) {
-    const Real d0 = xb[3 * s] - xa[3 * s];
-    const Real d1 = xb[3 * s + 1] - xa[3 * s + 1];
-    const Real d2 = xb[3 * s + 2] - xa[3 * s + 2];
-    // The sum in Eigen's order for norm(): the same r as the edge list, so a
-    // spring at its rest length exerts exactly 0 in both.
-    const Real r = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-    const Real inverse = 1 / r;
-    Real magnitude = k * (r - rest[s]);
-    if constexpr (Damped) {
-      const Real rate =
-          ((vb[3 * s] - va[3 * s]) * d0 + (vb[3 * s + 1] - va[3 * s + 1]) * d1 + (vb[3 * s + 2] - va[3 * s + 2]) * d2) *
-          inverse;
-      magnitude += nu * rate;
-    }
-    const Real scale = magnitude * inverse;
-    g[3 * s] = scale * d0;
-    g[3 * s + 1] = scale * d1;
-    g[3 * s + 2] = scale * d2;
+    const StripSpring t = strip_spring<Damped>(xa, xb, va, vb, rest, k, nu, s);
+    g[3 * s] = t.scale * t.d0;
+    g[3 * s + 1] = t.scale * t.d1;
+    g[3 * s + 2] = t.scale * t.d2;
   }
 }
 
@@ -73,25 +83,13 @@ template <bool Damped>
 void add_spring_forces(const Real* xa, const Real* xb, const Real* va, const Real* vb, const Real* rest, Real k,
                        Real nu, Index m, Real* __restrict fa, Real* __restrict fb) {
   for (Index s = 0; s < m; ++s) {
-    const Real d0 = xb[3 * s] - xa[3 * s];
-    const Real d1 = xb[3 * s + 1] - xa[3 * s + 1];
-    const Real d2 = xb[3 * s + 2] - xa[3 * s + 2];
-    const Real r = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-    const Real inverse = 1 / r;
-    Real magnitude = k * (r - rest[s]);
-    if constexpr (Damped) {
-      const Real rate =
-          ((vb[3 * s] - va[3 * s]) * d0 + (vb[3 * s + 1] - va[3 * s + 1]) * d1 + (vb[3 * s + 2] - va[3 * s + 2]) * d2) *
-          inverse;
-      magnitude += nu * rate;
-    }
-    const Real scale = magnitude * inverse;
-    fa[3 * s] += scale * d0;
-    fa[3 * s + 1] += scale * d1;
-    fa[3 * s + 2] += scale * d2;
-    fb[3 * s] -= scale * d0;
-    fb[3 * s + 1] -= scale * d1;
-    fb[3 * s + 2] -= scale * d2;
+    const StripSpring t = strip_spring<Damped>(xa, xb, va, vb, rest, k, nu, s);
+    fa[3 * s] += t.scale * t.d0;
+    fa[3 * s + 1] += t.scale * t.d1;
+    fa[3 * s + 2] += t.scale * t.d2;
+    fb[3 * s] -= t.scale * t.d0;
+    fb[3 * s + 1] -= t.scale * t.d1;
+    fb[3 * s + 2] -= t.scale * t.d2;
   }
 }
 
@@ -200,11 +198,7 @@ void GridSprings::accumulate(const ForceInput& in, Points f) const {
     // Not the contiguous 3 x N layout the kernel reads (never the case for a
     // State or a Matrix3X): the edge list's loop, spring by spring.
     for_each_spring([&](const Spring& s) {
-      const Vec3 d = in.x.col(s.j) - in.x.col(s.i);
-      const Real r = d.norm();
-      const Vec3 u = d / r;
-      const Real rate = (in.v.col(s.j) - in.v.col(s.i)).dot(u);
-      const Vec3 fi = (s.stiffness * (r - s.rest_length) + s.damping * rate) * u;
+      const Vec3 fi = detail::spring_force(s, in);
       f.col(s.i) += fi;
       f.col(s.j) -= fi;
     });

@@ -11,6 +11,16 @@
 
 namespace odeval::detail {
 
+// The force on end i (f_j is its opposite): the edge loop's formula.
+inline Vec3 spring_force(const Spring& s, const ForceInput& in) {
+  const Vec3 d = in.x.col(s.j) - in.x.col(s.i);
+  const Real r = d.norm();
+  const Vec3 u = d / r;
+  // Elongation rate (v_j - v_i) . u: positive while the spring stretches.
+  const Real rate = (in.v.col(s.j) - in.v.col(s.i)).dot(u);
+  return (s.stiffness * (r - s.rest_length) + s.damping * rate) * u;
+}
+
 // k/2 (r - l)^2.
 inline Real spring_potential(const Spring& s, const ForceInput& in) {
   const Real stretch = (in.x.col(s.j) - in.x.col(s.i)).norm() - s.rest_length;

@@ -51,12 +51,7 @@ void SpringNetwork::accumulate(const ForceInput& in, Points f) const {
     return;
   }
   for (const Spring& s : springs_) {
-    const Vec3 d = in.x.col(s.j) - in.x.col(s.i);
-    const Real r = d.norm();
-    const Vec3 u = d / r;
-    // Elongation rate (v_j - v_i) . u: positive while the spring stretches.
-    const Real rate = (in.v.col(s.j) - in.v.col(s.i)).dot(u);
-    const Vec3 fi = (s.stiffness * (r - s.rest_length) + s.damping * rate) * u;
+    const Vec3 fi = detail::spring_force(s, in);
     f.col(s.i) += fi;
     f.col(s.j) -= fi;
   }
