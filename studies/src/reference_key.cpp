@@ -23,7 +23,9 @@ std::string options_text(const ReferenceOptions& o) {
   return "rtol " + hex(o.relative_tolerance) + ", atol " + hex(o.absolute_tolerance) + ", length_scale " +
          hex(o.length_scale) + ", velocity_scale " + hex(o.velocity_scale) + ", max_steps " +
          std::to_string(o.max_steps) + ", linear_solver '" + o.linear_solver + "', max_order " +
-         std::to_string(o.max_order) + ", vector '" + o.vector + "'";
+         std::to_string(o.max_order) + ", vector '" +
+         // The default named as what it is: "" and "odeval" are one solution.
+         (o.vector.empty() ? std::string(ReferenceOptions::kDefaultVector) : o.vector) + "'";
 }
 
 }  // namespace

@@ -145,6 +145,7 @@ TEST(ReferenceKey, ChangesWithTheProblemTheTimesAndTheSettings) {
   // CVODE's N_Vector, for the first solver and for the cross-check's.
   const std::string adams = key_of(p, times, {"cvode-adams"});
   EXPECT_NE(key_of(p, times, {"cvode-adams", false, 0, 0, "sundials-serial"}), adams);
+  EXPECT_EQ(key_of(p, times, {"cvode-adams", false, 0, 0, "odeval"}), adams);  // the default, named
   EXPECT_NE(key_of(p, times, {"gsl-rk8pd", true, 0, 0, "sundials-serial"}), key_of(p, times, {"gsl-rk8pd", true}));
 }
 
@@ -164,6 +165,7 @@ TEST(ReferenceSource, ItsCvodeVectorIsThatOfEveryRequestThatNamesNone) {
   // Named in the request, the source's vector does not apply.
   const ProblemReference c = serial.get(p, times, {"cvode-adams", false, 0, 0, "odeval"});
   EXPECT_NE(c.settings.find("odeval N_Vector"), std::string::npos) << c.settings;
+  EXPECT_EQ(serial.solves(), 1);  // c is b's solution, from the cache
   for (std::size_t k = 0; k < a.states.size(); ++k) EXPECT_TRUE(a.states[k].data() == b.states[k].data()) << k;
 }
 

@@ -67,6 +67,7 @@ struct ReferenceOptions {
   // flags) or "sundials-serial" (SUNDIALS' serial vector); empty: "odeval".
   // Both give the same solution bit for bit (tests/reference).
   std::string vector;
+  static constexpr const char* kDefaultVector = "odeval";  // what "" means
 };
 
 // A reference that did not reach the requested time. `flag` is the solver's
