@@ -12,6 +12,7 @@ odeval_test(problem_tests
     outer_solar_system_data_test.cpp
     stiffness_spectrum_test.cpp
     stiff_problems_test.cpp
+    time_reversal_test.cpp
   LIBS odeval::problems nlohmann_json::nlohmann_json
   LABELS unit)
 target_compile_definitions(problem_tests PRIVATE

@@ -122,8 +122,9 @@ class NewtonVelocityStep : public Integrator {
     // that is at most 8 ulp(max |x|) / h x min(1, c). Reached when the motion
     // has been damped far below its start (a long backward Euler run): the
     // tolerance relative to the velocity alone would then ask for more than
-    // the arithmetic gives. Zero without coupling (free fall).
-    const Real floor = 8 * std::numeric_limits<Real>::epsilon() * s.x().cwiseAbs().maxCoeff() / h *
+    // the arithmetic gives. Zero without coupling (free fall). |h|: a step
+    // back in time (h < 0) has the same floor.
+    const Real floor = 8 * std::numeric_limits<Real>::epsilon() * s.x().cwiseAbs().maxCoeff() / std::abs(h) *
                        std::min(Real{1}, matrix_.coupling());
     bool have_update = false;  // update_ already holds J^-1 R at dv (from the line search)
     for (iterations_ = 1; iterations_ <= options_.max_iterations; ++iterations_) {
