@@ -38,8 +38,14 @@ int run(const RunArgs& a) {
   const Problem p = a.selection.load_problems().front();
   const double t_end = a.t_end > 0 ? a.t_end : p.run.t_end;
   require_positive("--t-end", t_end - p.t0);
-  const auto steps = static_cast<std::int64_t>(std::llround((t_end - p.t0) / a.dt));
+  const StepPlan plan = plan_steps(p.t0, t_end, a.dt);
+  const std::int64_t steps = plan.steps;
   if (steps < 1) throw UsageError("--dt: " + std::to_string(a.dt) + " is longer than the time span");
+  if (plan.miss != 0) {
+    std::cerr << "odeval run: --dt " << a.dt << " does not divide the span " << t_end - p.t0 << ": the last of "
+              << steps << " steps ends at t = " << plan.end << ", " << std::abs(plan.miss)
+              << (plan.miss > 0 ? " past " : " short of ") << "t = " << t_end << "\n";
+  }
   std::string csv = trajectory_csv_header(p.system.size());
   if (is_reference(a.integrator)) {
     std::vector<Real> times;

@@ -16,8 +16,6 @@ namespace odeval {
 namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
-// A run whose state leaves 1000 times its scale has blown up.
-constexpr Real kBlowUp = 1e3;
 
 std::string number(Real x) {
   std::ostringstream out;
@@ -47,14 +45,16 @@ ConvergencePoint run_point(const Problem& p, const IntegratorChoice& choice, Rea
   bool blown = false;
   const IntegrationOutcome out =
       integrate(p.system, *integrator, s, p.t0, dt, steps, [&](std::int64_t k, Real, const State& st) {
+        // Every step, not only at output times: a blow-up is reported at the
+        // step it happens.
+        if (excursion(p, st) > kBlowUpExcursion) {
+          blown = true;
+          return false;
+        }
         if (k == 0 || k % every != 0) return true;
         const State& r = ref.states[static_cast<std::size_t>(k / every - 1)];
         ep = std::max(ep, position_error(st, r, p.scales));
         ev = std::max(ev, velocity_error(st, r, p.scales));
-        if (excursion(p, st) > kBlowUp) {
-          blown = true;
-          return false;
-        }
         return true;
       });
   pt.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
@@ -105,6 +105,14 @@ std::vector<Real> convergence_ladder(const Problem& p, const ConvergenceSettings
   if (span < p.run.output_interval) {
     throw std::invalid_argument("--t-end: the span " + number(span) + " is shorter than " + p.name +
                                 "'s output interval " + number(p.run.output_interval));
+  }
+  // Errors are compared at the output times, so the last of them must be the
+  // end of the span: a span that is no multiple of the interval would end the
+  // comparison short of it without saying so.
+  if (plan_steps(0, span, p.run.output_interval).miss != 0) {
+    throw std::invalid_argument("--t-end: the span " + number(span) + " is not a multiple of " + p.name +
+                                "'s output interval " + number(p.run.output_interval) +
+                                " (errors are compared at the output times, the last of them at the end)");
   }
   for (Real dt : dts) {
     if (!std::isfinite(dt) || dt <= 0)

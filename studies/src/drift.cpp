@@ -20,7 +20,6 @@ namespace odeval {
 namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
-constexpr Real kBlowUp = 1e3;  // excursion beyond 1000 scales: blown up
 // An energy gain of half the energy scale means the motion is no longer the
 // problem's (explicit Euler's Kepler orbit has spiralled out towards E = 0,
 // where |E - E0| / |E0| saturates at 1 and would pass for "bounded").
@@ -156,9 +155,10 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
   c.problem = p.name;
   c.integrator = choice.name;
   c.dt = dt;
-  const Real span = span_of(p, s);
-  const auto steps = static_cast<std::int64_t>(std::llround(span / dt));
-  c.t_end = p.t0 + static_cast<Real>(steps) * dt;
+  const StepPlan plan = plan_steps(p.t0, p.t0 + span_of(p, s), dt);
+  const std::int64_t steps = plan.steps;
+  c.t_end = plan.end;
+  c.t_end_miss = plan.miss;
   c.budget = !p.conserves_energy;
   const std::vector<std::int64_t> at = sample_steps(steps, s.samples);
 
@@ -178,6 +178,12 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
   const IntegrationOutcome out =
       integrate(p.system, *integrator, state, p.t0, dt, steps, [&](std::int64_t k, Real t, const State& st) {
         if (k == 0) return true;
+        // Every step, not only at samples: a blow-up is reported at the step
+        // it happens.
+        if (excursion(p, st) > kBlowUpExcursion) {
+          blown = true;
+          return false;
+        }
         if (c.budget) {
           const Real power = p.system.dissipated_power(st, t);
           if (k % 2 == 1) {
@@ -200,7 +206,7 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
         }
         // Only a gain of energy is a blow-up: a method that damps (backward
         // Euler) loses at most E(0), and its error saturates there.
-        if (!std::isfinite(smp.energy_error) || change > kEnergyBlowUp || excursion(p, st) > kBlowUp) {
+        if (!std::isfinite(smp.energy_error) || change > kEnergyBlowUp) {
           blown = true;
           return false;
         }
@@ -279,7 +285,7 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
     parallel_for(keys.size(), control.jobs, [&](std::size_t n) {
       const auto [i, dt] = keys[n];
       const Problem& p = problems[i];
-      const auto steps = static_cast<std::int64_t>(std::llround(span_of(p, settings) / dt));
+      const std::int64_t steps = plan_steps(p.t0, p.t0 + span_of(p, settings), dt).steps;
       std::vector<Real> times;
       for (std::int64_t k : sample_steps(steps, settings.samples)) times.push_back(p.t0 + static_cast<Real>(k) * dt);
       refs.at(keys[n]) = solve_reference(control, p, times,
@@ -299,6 +305,29 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
   });
   return result;
 }
+
+namespace {
+
+// A note on the runs whose dt does not divide their span: they end at
+// t0 + n dt, off the requested end, and the note says by how much.
+std::string end_misses(const std::vector<DriftCase>& cases) {
+  std::string listed;
+  int count = 0;
+  for (const auto& c : cases) {
+    if (c.t_end_miss == 0) continue;
+    if (++count <= 5) {
+      listed += std::string(count > 1 ? "; " : "") + c.problem + " at dt = " + number(c.dt) +
+                " ends at t = " + number(c.t_end) + " (" + number(std::abs(c.t_end_miss)) +
+                (c.t_end_miss > 0 ? " past" : " short of") + " t = " + number(c.t_end - c.t_end_miss) + ")";
+    }
+  }
+  if (count == 0) return {};
+  if (count > 5) listed += "; and " + std::to_string(count - 5) + " more";
+  return "t_end is t0 + n dt, where the last step ends; dt does not divide the span of " + std::to_string(count) +
+         (count == 1 ? " run: " : " runs: ") + listed + ".";
+}
+
+}  // namespace
 
 bool DriftResult::complete() const {
   for (const auto& c : cases) {
@@ -354,6 +383,7 @@ Table DriftResult::summary_table() const {
       number(reference_tolerance) + " (scaled by L and V).");
   t.notes.push_back(
       "With damping or drag the energy budget |E(t) + W(t) - E(0)| / E_s is measured, W by Simpson's rule.");
+  if (const std::string misses = end_misses(cases); !misses.empty()) t.notes.push_back(misses);
   t.notes.push_back(
       "energy_trend: loss (every sample below E(0): the method damps), gain, mixed, or rounding (never beyond "
       "1e-11 E_s).");

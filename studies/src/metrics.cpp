@@ -1,5 +1,7 @@
 #include <odeval/studies/metrics.hpp>
 
+#include <cmath>
+
 namespace odeval {
 
 Real position_error(const State& s, const State& ref, const Scales& scales) {
@@ -19,8 +21,10 @@ Real angular_momentum_drift(const Problem& p, const State& s) {
 }
 
 Real excursion(const Problem& p, const State& s) {
-  const Real dx = (s.x() - p.initial.x()).colwise().norm().maxCoeff() / p.scales.length;
-  const Real v = s.v().colwise().norm().maxCoeff() / p.scales.velocity;
+  // The square root of the largest squared norm: the same value as the
+  // largest norm, with one square root instead of one per particle.
+  const Real dx = std::sqrt((s.x() - p.initial.x()).colwise().squaredNorm().maxCoeff()) / p.scales.length;
+  const Real v = std::sqrt(s.v().colwise().squaredNorm().maxCoeff()) / p.scales.velocity;
   return std::max(dx, v);
 }
 

@@ -37,7 +37,7 @@ Table trajectories_table(const std::vector<Problem>& problems, const std::vector
     const Problem& p = problems[n / per];
     const std::size_t which = n % per;
     const Real dt = p.run.dt_max;
-    const auto steps = static_cast<std::int64_t>(std::llround((p.run.t_end - p.t0) / dt));
+    const std::int64_t steps = plan_steps(p.t0, p.run.t_end, dt).steps;
     const std::int64_t every = std::max<std::int64_t>(1, steps / samples);
     auto& rows = blocks[n];
     if (which == 0) {

@@ -29,6 +29,29 @@ TEST(Integrate, TimeIsT0PlusKHNeverAnAccumulatedSum) {
   EXPECT_EQ(times.back(), t0 + 1000 * h);
 }
 
+TEST(Integrate, APlanLandsOnTheEndWhenHDividesTheSpanAndOtherwiseSaysByHowMuchItMisses) {
+  // (1.3 - 0.3) / 0.1 is not exactly 10 in binary; it is 10 steps all the same.
+  const StepPlan even = plan_steps(0.3, 1.3, 0.1);
+  EXPECT_EQ(even.steps, 10);
+  EXPECT_EQ(even.miss, 0);
+  EXPECT_EQ(even.end, 0.3 + 10 * 0.1);
+  EXPECT_NEAR(even.end, 1.3, 1e-15);
+  // 0.3 into 1 goes 3.33 times: 3 steps, ending at 0.9, 0.1 short.
+  const StepPlan short_of = plan_steps(0, 1, 0.3);
+  EXPECT_EQ(short_of.steps, 3);
+  EXPECT_EQ(short_of.end, 3 * 0.3);
+  EXPECT_NEAR(short_of.miss, -0.1, 1e-15);
+  // 0.4 into 1 goes 2.5 times: the nearest count rounds up, ending 0.2 past.
+  const StepPlan past = plan_steps(0, 1, 0.4);
+  EXPECT_EQ(past.steps, 3);
+  EXPECT_NEAR(past.miss, 0.2, 1e-15);
+  // The driver ends where the plan says.
+  auto osc = testing::oscillator(1, 1, 1, 0.1, 0);
+  auto integrator = make_integrator("velocity-verlet");
+  const IntegrationOutcome out = integrate(osc.system, *integrator, osc.state, 0, 0.3, short_of.steps);
+  EXPECT_EQ(out.time, short_of.end);
+}
+
 TEST(Integrate, StopsAndReportsTheTimeOfANonFiniteState) {
   // Explicit Euler on a very stiff spring at a huge step overflows quickly.
   auto osc = testing::oscillator(1e8, 1, 1, 0.5, 0);

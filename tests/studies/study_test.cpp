@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 namespace odeval {
 namespace {
@@ -138,6 +139,64 @@ TEST(Convergence, ADivergedRunIsARowThatSaysWhereAndIsLeftOutOfTheFit) {
   EXPECT_TRUE(std::holds_alternative<std::monostate>(t.rows[0][column(t, "error_position")]));
 }
 
+// The first step k at which the state leaves 1000 scales (in position from
+// its start, or in speed), found by stepping the integrator here.
+std::int64_t first_blow_up_step(const Problem& p, const std::string& integrator, Real h) {
+  auto stepper = builtin_integrator(integrator).make();
+  State s = p.initial;
+  for (std::int64_t k = 1; k < 1000; ++k) {
+    stepper->step(p.system, s, p.t0 + static_cast<Real>(k - 1) * h, h);
+    for (Index i = 0; i < s.size(); ++i) {
+      if ((s.x().col(i) - p.initial.x().col(i)).norm() > 1e3 * p.scales.length ||
+          s.v().col(i).norm() > 1e3 * p.scales.velocity) {
+        return k;
+      }
+    }
+  }
+  return -1;
+}
+
+TEST(Convergence, ABlowUpIsReportedAtTheStepItHappensNotAtTheNextOutput) {
+  Problem p = make_problem("spring");
+  const Real w = *p.max_frequency;
+  const Real h = 3 / w;  // |eigenvalue| 6.85 a step: 1000 scales within a few steps
+  p.run.output_interval = 20 * h;
+  p.run.t_end = 40 * h;
+  ConvergenceSettings s;
+  s.dts = {h, h / 2};
+  const std::int64_t k = first_blow_up_step(p, "symplectic-euler", h);
+  ASSERT_GT(k, 1);
+  ASSERT_LT(k, 20) << "the blow-up must come before the first output for this test to say anything";
+  const ConvergenceResult r = run_convergence({p}, {builtin_integrator("symplectic-euler")}, s, RunControl{1});
+  const auto& pt = r.cases.at(0).points.at(0);
+  ASSERT_TRUE(pt.diverged);
+  EXPECT_EQ(pt.diverged_at, p.t0 + static_cast<Real>(k) * h);
+  EXPECT_EQ(pt.steps, k);
+  const Table t = r.points_table();
+  std::ostringstream expected;
+  expected.precision(6);
+  expected << "diverged at t = " << pt.diverged_at;
+  EXPECT_EQ(std::get<std::string>(t.rows[0][column(t, "status")]), expected.str());
+}
+
+TEST(Drift, ABlowUpIsReportedAtTheStepItHappensNotAtTheNextSample) {
+  Problem p = make_problem("spring");
+  const Real w = *p.max_frequency;
+  DriftSettings s;
+  s.dts = {3 / w};
+  s.t_end = p.t0 + 200 * s.dts[0];
+  s.samples = 4;  // one every 50 steps
+  s.position_error = false;
+  const std::int64_t k = first_blow_up_step(p, "symplectic-euler", s.dts[0]);
+  ASSERT_GT(k, 1);
+  ASSERT_LT(k, 40);
+  const DriftResult r = run_drift({p}, {builtin_integrator("symplectic-euler")}, s, RunControl{1});
+  const auto& c = r.cases.at(0);
+  ASSERT_TRUE(c.diverged);
+  EXPECT_EQ(c.diverged_at, p.t0 + static_cast<Real>(k) * s.dts[0]);
+  EXPECT_TRUE(c.samples.empty()) << "no sample comes before the blow-up, so none may be in the series";
+}
+
 TEST(Convergence, AFailedReferenceIsARowNamingTheSolversFlag) {
   ConvergenceSettings s;
   s.reference = "cvode-adams";
@@ -198,6 +257,26 @@ TEST(Drift, ExplicitEulerOnTheSpringIsSecularWhileHW2TIsSmall) {
   EXPECT_EQ(r.cases[0].fit.kind, DriftClass::secular);
   EXPECT_GE(r.cases[0].fit.exponent, 0.9);
   EXPECT_LE(r.cases[0].fit.exponent, 1.3);
+}
+
+TEST(Drift, ARunWhoseStepDoesNotDivideItsSpanSaysWhereItEnds) {
+  const Problem p = make_problem("spring");
+  DriftSettings s;
+  s.t_end = p.t0 + 1;
+  s.dts = {0.3, 0.25};  // 0.3 goes into 1 three times and a third; 0.25 four times
+  s.position_error = false;
+  const DriftResult r = run_drift({p}, {builtin_integrator("velocity-verlet")}, s, RunControl{1});
+  ASSERT_EQ(r.cases.size(), 2u);
+  EXPECT_EQ(r.cases[0].t_end, p.t0 + 3 * 0.3);
+  EXPECT_NEAR(r.cases[0].t_end_miss, -0.1, 1e-12);
+  EXPECT_EQ(r.cases[1].t_end_miss, 0);
+  const Table t = r.summary_table();
+  EXPECT_EQ(std::get<Real>(t.rows[0][column(t, "t_end")]), r.cases[0].t_end);
+  std::string notes;
+  for (const auto& n : t.notes) notes += n + "\n";
+  EXPECT_NE(notes.find("dt does not divide the span of 1 run: spring at dt = 0.3 ends at t = 0.9 (0.1 short of t = 1)"),
+            std::string::npos)
+      << notes;
 }
 
 TEST(Drift, AnEnergyErrorOfHalfTheScaleIsADivergenceNotABound) {

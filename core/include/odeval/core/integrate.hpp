@@ -11,10 +11,31 @@
 
 #include <odeval/core/integrator.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 
 namespace odeval {
+
+// How n fixed steps of size h cover [t0, t_end]: n = (t_end - t0) / h when
+// h divides the span (to 1e-9 of a step: a decimal span over a decimal step
+// is rarely an exact integer in binary), otherwise the nearest whole number
+// of steps, which ends off t_end by `miss` (|miss| <= h / 2). `end` is
+// t0 + n h, the time the driver reports after the last step.
+struct StepPlan {
+  std::int64_t steps = 0;
+  Real end = 0;
+  Real miss = 0;  // end - t_end; 0 when h divides the span
+};
+
+[[nodiscard]] inline StepPlan plan_steps(Real t0, Real t_end, Real h) {
+  const Real ratio = (t_end - t0) / h;
+  StepPlan plan;
+  plan.steps = std::llround(ratio);
+  plan.end = t0 + static_cast<Real>(plan.steps) * h;
+  if (std::abs(ratio - static_cast<Real>(plan.steps)) > 1e-9) plan.miss = plan.end - t_end;
+  return plan;
+}
 
 struct IntegrationOutcome {
   std::int64_t steps = 0;  // steps taken

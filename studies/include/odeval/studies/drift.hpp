@@ -69,7 +69,8 @@ struct DriftCase {
   std::string problem;
   std::string integrator;
   Real dt = 0;
-  Real t_end = 0;
+  Real t_end = 0;       // t0 + n dt, where the last step ends
+  Real t_end_miss = 0;  // t_end minus the requested end (0 when dt divides the span)
   bool budget = false;  // dissipative: the energy budget is measured
   std::vector<DriftSample> samples;
   Real max_energy_error = 0;

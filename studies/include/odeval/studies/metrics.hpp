@@ -18,7 +18,14 @@ namespace odeval {
 
 // The largest excursion of the state from its initial value, in scales:
 // max(max_i |x_i - x_i(0)| / L, max_i |v_i| / V). Stability and divergence
-// are judged on it.
+// are judged on it. Cheap (one pass, one square root per coordinate set),
+// so the studies check it after every step.
 [[nodiscard]] Real excursion(const Problem& p, const State& s);
+
+// An excursion beyond this many scales is a blow-up: the run is stopped and
+// reported as diverged at that step's time. A linear instability passes it
+// within a few steps of leaving the problem's scale; a bounded motion of the
+// problem never reaches it.
+inline constexpr Real kBlowUpExcursion = 1e3;
 
 }  // namespace odeval
