@@ -84,3 +84,36 @@ add_test(NAME cli.reference_cache.study
          COMMAND ${_twice} ${_out}/reference_cache_study convergence_fits,drift_series,trajectories --
                  $<TARGET_FILE:odeval> study -p spring -p kepler-eccentric -i velocity-verlet --no-report)
 set_tests_properties(cli.reference_cache.convergence cli.reference_cache.study PROPERTIES LABELS cli TIMEOUT 120)
+
+# Reproducibility: the same tables, byte for byte (wall times aside), from two
+# runs, from --jobs 1 and --jobs 2, and from two shards merged. Any Python 3
+# will do (standard library only).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(_reproducible ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproducible_tables.py)
+set(_small_problems -p spring -p kepler-eccentric -p cloth --size 4)
+add_test(NAME cli.reproducible.convergence COMMAND ${_reproducible} ${_out}/reproducible_convergence
+         $<TARGET_FILE:odeval> convergence ${_small_problems} --no-cache)
+add_test(NAME cli.reproducible.drift COMMAND ${_reproducible} ${_out}/reproducible_drift
+         $<TARGET_FILE:odeval> drift ${_small_problems} --no-cache)
+add_test(NAME cli.reproducible.stability COMMAND ${_reproducible} ${_out}/reproducible_stability
+         $<TARGET_FILE:odeval> stability ${_small_problems})
+set_tests_properties(cli.reproducible.convergence cli.reproducible.drift cli.reproducible.stability PROPERTIES
+                     LABELS cli TIMEOUT 300 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+
+# A reference that fails (two bodies falling into each other: no solver passes
+# their collision) is a row naming the solver's flag; the other problems' rows
+# are measured and the command exits 3 (incomplete).
+set(_incomplete ${CMAKE_CURRENT_SOURCE_DIR}/incomplete_study.sh)
+set(_collision ${CMAKE_CURRENT_SOURCE_DIR}/data/head-on-collision.json)
+add_test(NAME cli.reference_failure.gsl
+         COMMAND ${_incomplete} ${_out}/reference_failure_gsl convergence "gsl-rk8pd failed with GSL_[A-Z]+ at t = 0.785" --
+                 $<TARGET_FILE:odeval> convergence --scene ${_collision} -p spring -i velocity-verlet --no-cache -q)
+add_test(NAME cli.reference_failure.cvode
+         COMMAND ${_incomplete} ${_out}/reference_failure_cvode convergence "cvode-adams failed with CV_[A-Z_]+ at t = 0.785" --
+                 $<TARGET_FILE:odeval> convergence --scene ${_collision} -p spring -i velocity-verlet --reference cvode-adams
+                 --no-cache -q)
+add_test(NAME cli.reference_failure.study
+         COMMAND ${_incomplete} ${_out}/reference_failure_study drift "reference failed: gsl-rk8pd failed with GSL_" --
+                 $<TARGET_FILE:odeval> study --scene ${_collision} -p spring -i velocity-verlet --no-report --no-cache -q)
+set_tests_properties(cli.reference_failure.gsl cli.reference_failure.cvode cli.reference_failure.study
+                     PROPERTIES LABELS cli TIMEOUT 120)
