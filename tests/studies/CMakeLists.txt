@@ -28,6 +28,7 @@ odeval_cli_failure(missing_scene 2 "no-such-scene.json" run --scene ${_out}/no-s
 odeval_cli_failure(gate_bad_file 2 "bad-gates.json: /gates/0/metric: unknown metric 'ordr'.*did you mean 'order'" gate --gates ${CMAKE_CURRENT_SOURCE_DIR}/bad-gates.json --junit ${_out}/gate_bad_file/gates.xml)
 odeval_cli_failure(unwritable_cache_dir 2 "--cache-dir /proc/odeval-cache: cannot create it" convergence -p spring --cache-dir /proc/odeval-cache --out ${_out}/unwritable_cache_dir)
 odeval_cli_failure(bad_cvode_vector 2 "--cvode-vector: serial not in" convergence -p kepler-eccentric --cvode-vector serial --out ${_out}/bad_cvode_vector)
+odeval_cli_failure(span_not_a_multiple 2 "--t-end: the span 5 is not a multiple of spring's output interval" convergence -p spring --t-end 5 --out ${_out}/span_not_a_multiple)
 odeval_cli_failure(gate_missing_file 2 "--gates: File does not exist" gate --gates ${_out}/no-such-gates.json --junit ${_out}/gate_missing_file/gates.xml)
 
 # Every command answers --help.
@@ -117,3 +118,9 @@ add_test(NAME cli.reference_failure.study
                  $<TARGET_FILE:odeval> study --scene ${_collision} -p spring -i velocity-verlet --no-report --no-cache -q)
 set_tests_properties(cli.reference_failure.gsl cli.reference_failure.cvode cli.reference_failure.study
                      PROPERTIES LABELS cli TIMEOUT 120)
+
+# A dt that does not divide the span: the run says where its last step ends.
+add_test(NAME cli.run_misses_its_end
+         COMMAND $<TARGET_FILE:odeval> run -p spring -i velocity-verlet --dt 0.3 --t-end 1 --out ${_out}/run_misses_its_end.csv)
+set_tests_properties(cli.run_misses_its_end PROPERTIES LABELS cli
+                     PASS_REGULAR_EXPRESSION "--dt 0.3 does not divide the span 1: the last of 3 steps ends at t = 0.9, 0.1 short of t = 1")
