@@ -338,6 +338,9 @@ std::string CvodeIntegration::describe() const {
 int CvodeIntegration::rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
   auto& self = *static_cast<CvodeIntegration*>(user);
   return self.guarded([&] {
+    // A stop request ends the solve here, through the callback's failure
+    // path: CVODE returns CV_RHSFUNC_FAIL and fail() rethrows this.
+    if (self.settings_.options.stop.stop_requested()) throw Interrupted();
     const Index n = self.n_;
     const Real* in = N_VGetArrayPointer(y);
     Real* out = N_VGetArrayPointer(ydot);

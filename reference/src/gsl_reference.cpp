@@ -236,6 +236,9 @@ std::string GslIntegration::describe() const {
 int GslIntegration::function(double t, const double y[], double dydt[], void* params) {
   auto& self = *static_cast<GslIntegration*>(params);
   return self.guarded([&] {
+    // A stop request ends the solve here: the driver returns GSL_EBADFUNC
+    // at once and solve() rethrows this.
+    if (self.settings_.options.stop.stop_requested()) throw Interrupted();
     ++self.rhs_evaluations_;
     const Index n = self.n_;
     const ConstPointsMap x(y, 3, n);

@@ -9,11 +9,13 @@
 // reference library's .cpp files.
 
 #include <odeval/core/particle_system.hpp>
+#include <odeval/reference/interrupted.hpp>
 
 #include <functional>
 #include <memory>
 #include <span>
 #include <stdexcept>
+#include <stop_token>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,6 +70,11 @@ struct ReferenceOptions {
   // Both give the same solution bit for bit (tests/reference).
   std::string vector;
   static constexpr const char* kDefaultVector = "odeval";  // what "" means
+  // Asks a solve in progress to stop: the numerical references check it at
+  // every right-hand-side evaluation (CVODE can spend seconds between two
+  // output times) and throw Interrupted. How to run, not what is solved: no
+  // part of a cache key.
+  std::stop_token stop;
 };
 
 // A reference that did not reach the requested time. `flag` is the solver's
@@ -90,7 +97,8 @@ class Reference {
   virtual ~Reference() = default;
   [[nodiscard]] virtual std::string name() const = 0;
   // Throws ReferenceFailure when the solver fails, std::invalid_argument on
-  // times that are not increasing or start before t0.
+  // times that are not increasing or start before t0, Interrupted when the
+  // options' stop token is triggered.
   [[nodiscard]] virtual ReferenceSolution solve(const ParticleSystem& system, const State& initial, Real t0,
                                                 std::span<const Real> times) const = 0;
 };
