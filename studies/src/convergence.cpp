@@ -1,5 +1,5 @@
-#include <odeval/core/integrate.hpp>
 #include <odeval/studies/convergence.hpp>
+#include <odeval/studies/interrupt.hpp>
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
@@ -35,7 +35,8 @@ std::int64_t steps_in(Real interval, Real dt) {
   return (n >= 1 && std::abs(ratio - n) <= 1e-9 * n) ? static_cast<std::int64_t>(n) : 0;
 }
 
-ConvergencePoint run_point(const Problem& p, const IntegratorChoice& choice, Real dt, const ProblemReference& ref) {
+ConvergencePoint run_point(const Problem& p, const IntegratorChoice& choice, Real dt, const ProblemReference& ref,
+                           const std::stop_token& stop) {
   ConvergencePoint pt;
   pt.dt = dt;
   const std::int64_t every = steps_in(p.run.output_interval, dt);
@@ -45,8 +46,8 @@ ConvergencePoint run_point(const Problem& p, const IntegratorChoice& choice, Rea
   const auto start = std::chrono::steady_clock::now();
   Real ep = 0, ev = 0;
   bool blown = false;
-  const IntegrationOutcome out =
-      integrate(p.system, *integrator, s, p.t0, dt, steps, [&](std::int64_t k, Real, const State& st) {
+  const IntegrationOutcome out = integrate_interruptibly(
+      stop, p.system, *integrator, s, p.t0, dt, steps, [&](std::int64_t k, Real, const State& st) {
         if (k == 0 || k % every != 0) return true;
         const State& r = ref.states[static_cast<std::size_t>(k / every - 1)];
         ep = std::max(ep, position_error(st, r, p.scales));
@@ -130,7 +131,7 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
 
   // One reference per problem, shared by every integrator and dt.
   result.references.resize(problems.size());
-  parallel_for(problems.size(), control.jobs, [&](std::size_t i) {
+  parallel_for(problems.size(), control.jobs, control.stop, [&](std::size_t i) {
     const Problem& p = problems[i];
     result.references[i] = solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
                                            ReferenceRequest{settings.reference, true, settings.reference_max_steps, 0});
@@ -148,7 +149,7 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   result.cases.resize(jobs.size());
   result.total_cases = static_cast<std::int64_t>(problems.size() * integrators.size());
   Progress progress("convergence", jobs.size(), control.progress);
-  parallel_for(jobs.size(), control.jobs, [&](std::size_t n) {
+  parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
     const Problem& p = problems[jobs[n].problem];
     const IntegratorChoice& choice = integrators[jobs[n].integrator];
     const ProblemReference& ref = result.references[jobs[n].problem];
@@ -164,7 +165,7 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
     if (!ref.ok()) {
       c.reference_failure = ref.failure;
     } else {
-      for (Real dt : ladders[jobs[n].problem]) c.points.push_back(run_point(p, choice, dt, ref));
+      for (Real dt : ladders[jobs[n].problem]) c.points.push_back(run_point(p, choice, dt, ref, control.stop));
       OrderFitRule rule = settings.fit;
       // The fit never reaches below what the reference can resolve.
       if (std::isfinite(ref.resolution)) rule.floor = std::max(rule.floor, 100 * ref.resolution);

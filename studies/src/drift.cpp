@@ -1,6 +1,6 @@
-#include <odeval/core/integrate.hpp>
 #include <odeval/studies/drift.hpp>
 #include <odeval/studies/fit.hpp>
+#include <odeval/studies/interrupt.hpp>
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
@@ -151,7 +151,7 @@ const char* energy_trend(const std::vector<DriftSample>& samples) {
 namespace {
 
 DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, const DriftSettings& s,
-                   const ProblemReference* ref) {
+                   const ProblemReference* ref, const std::stop_token& stop) {
   DriftCase c;
   c.problem = p.name;
   c.integrator = choice.name;
@@ -175,8 +175,8 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
   c.max_angular_momentum_drift = p.conserves_angular_momentum ? 0 : kNaN;
   bool blown = false;
   const auto start = std::chrono::steady_clock::now();
-  const IntegrationOutcome out =
-      integrate(p.system, *integrator, state, p.t0, dt, steps, [&](std::int64_t k, Real t, const State& st) {
+  const IntegrationOutcome out = integrate_interruptibly(
+      stop, p.system, *integrator, state, p.t0, dt, steps, [&](std::int64_t k, Real t, const State& st) {
         if (k == 0) return true;
         if (c.budget) {
           const Real power = p.system.dissipated_power(st, t);
@@ -276,7 +276,7 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
     }
     std::vector<std::pair<std::size_t, Real>> keys;
     for (const auto& [key, value] : refs) keys.push_back(key);
-    parallel_for(keys.size(), control.jobs, [&](std::size_t n) {
+    parallel_for(keys.size(), control.jobs, control.stop, [&](std::size_t n) {
       const auto [i, dt] = keys[n];
       const Problem& p = problems[i];
       const auto steps = static_cast<std::int64_t>(std::llround(span_of(p, settings) / dt));
@@ -290,10 +290,10 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
   result.reference_tolerance = settings.reference_tolerance;
   result.cases.resize(jobs.size());
   Progress progress("drift", jobs.size(), control.progress);
-  parallel_for(jobs.size(), control.jobs, [&](std::size_t n) {
+  parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
     const Job& job = jobs[n];
     const ProblemReference* ref = measured(job.problem) ? &refs.at({job.problem, job.dt}) : nullptr;
-    result.cases[n] = run_case(problems[job.problem], integrators[job.integrator], job.dt, settings, ref);
+    result.cases[n] = run_case(problems[job.problem], integrators[job.integrator], job.dt, settings, ref, control.stop);
     result.cases[n].case_index = job.index;
     progress.advance();
   });

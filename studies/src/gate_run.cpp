@@ -83,6 +83,7 @@ class Plan {
     // Each run is one task on one thread; they share the reference source.
     RunControl single;
     single.references = control.references;
+    single.stop = control.stop;
     std::vector<std::function<void()>> tasks;
     // Each run fills its result and the wall time it took.
     const auto timed = [&tasks](auto* run, auto&& compute) {
@@ -124,7 +125,7 @@ class Plan {
     }
     // Longest first would balance better, but the order of the file is a
     // good enough proxy and keeps the schedule easy to reason about.
-    parallel_for(tasks.size(), control.jobs, [&](std::size_t i) { tasks[i](); });
+    parallel_for(tasks.size(), control.jobs, control.stop, [&](std::size_t i) { tasks[i](); });
   }
 
   [[nodiscard]] GateResult evaluate(const Gate& g) const;

@@ -67,13 +67,17 @@ ProblemReference solve_problem_reference(const Problem& p, const std::vector<Rea
 }
 
 ProblemReference solve_problem_reference(const Problem& p, const std::vector<Real>& times,
-                                         const ReferenceRequest& request) {
+                                         const ReferenceRequest& request, std::stop_token stop) {
   ProblemReference out;
   out.name = request.name.empty() ? default_reference(p) : request.name;
   out.times = times;
   out.agreement = std::numeric_limits<Real>::quiet_NaN();
+  const auto with_stop = [&stop](ReferenceOptions o) {
+    o.stop = stop;
+    return o;
+  };
   // Unknown names throw: a usage error.
-  const auto reference = make_named(p, out.name, reference_options(p, request));
+  const auto reference = make_named(p, out.name, with_stop(reference_options(p, request)));
   const auto start = std::chrono::steady_clock::now();
   try {
     ReferenceSolution sol = reference->solve(p.system, p.initial, p.t0, times);
@@ -90,8 +94,8 @@ ProblemReference solve_problem_reference(const Problem& p, const std::vector<Rea
   if (!request.cross_check) return out;
   out.second_name = second_reference(out.name);
   try {
-    const ReferenceSolution second =
-        make_named(p, out.second_name, cross_check_options(p, request))->solve(p.system, p.initial, p.t0, times);
+    const ReferenceSolution second = make_named(p, out.second_name, with_stop(cross_check_options(p, request)))
+                                         ->solve(p.system, p.initial, p.t0, times);
     Real worst = 0;
     for (std::size_t k = 0; k < times.size(); ++k) {
       worst = std::max(worst, position_error(second.states[k], out.states[k], p.scales));

@@ -18,27 +18,29 @@ ReferenceSource::ReferenceSource(std::optional<ReferenceCache> cache, BuildIdent
 }
 
 ProblemReference ReferenceSource::solve_or_load(const Problem& p, const std::vector<Real>& times,
-                                                const ReferenceRequest& request, const std::string& key_text) {
+                                                const ReferenceRequest& request, const std::string& key_text,
+                                                const std::stop_token& stop) {
   if (cache_) {
     if (auto cached = cache_->load(key_text, warnings_)) {
       ++cache_hits_;
       return std::move(*cached);
     }
   }
-  ProblemReference ref = solve_problem_reference(p, times, request);
+  ProblemReference ref = solve_problem_reference(p, times, request, stop);
   ++solves_;
   if (cache_) cache_->store(key_text, ref, warnings_);
   return ref;
 }
 
-ProblemReference ReferenceSource::get(const Problem& p, const std::vector<Real>& times, const ReferenceRequest& asked) {
+ProblemReference ReferenceSource::get(const Problem& p, const std::vector<Real>& times, const ReferenceRequest& asked,
+                                      std::stop_token stop) {
   ReferenceRequest request = asked;
   if (request.vector.empty()) request.vector = cvode_vector_;
   const std::optional<std::string> key_text = reference_key_text(p, times, request, build_);
   if (!key_text) {
     // Not describable completely (a force no scene can express): never
     // cached, never shared.
-    ProblemReference ref = solve_problem_reference(p, times, request);
+    ProblemReference ref = solve_problem_reference(p, times, request, stop);
     ++solves_;
     return ref;
   }
@@ -58,7 +60,13 @@ ProblemReference ReferenceSource::get(const Problem& p, const std::vector<Real>&
   if (mine) {
     // Whoever asked first computes; the others wait for its result.
     try {
-      promise.set_value(solve_or_load(p, times, request, *key_text));
+      promise.set_value(solve_or_load(p, times, request, *key_text, stop));
+    } catch (const Interrupted&) {
+      // Those waiting are interrupted too; the entry goes, so that a later
+      // request (with a fresh stop token) solves it again.
+      promise.set_exception(std::current_exception());
+      std::lock_guard lock(mutex_);
+      solved_.erase(hash);
     } catch (...) {
       promise.set_exception(std::current_exception());
     }
@@ -68,8 +76,8 @@ ProblemReference ReferenceSource::get(const Problem& p, const std::vector<Real>&
 
 ProblemReference solve_reference(const RunControl& control, const Problem& p, const std::vector<Real>& times,
                                  const ReferenceRequest& request) {
-  if (control.references) return control.references->get(p, times, request);
-  return solve_problem_reference(p, times, request);
+  if (control.references) return control.references->get(p, times, request, control.stop);
+  return solve_problem_reference(p, times, request, control.stop);
 }
 
 }  // namespace odeval

@@ -1,5 +1,5 @@
-#include <odeval/core/integrate.hpp>
 #include <odeval/problems/stiffness_spectrum.hpp>
+#include <odeval/studies/interrupt.hpp>
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
@@ -55,15 +55,17 @@ std::optional<Real> oscillator_stability_limit(const std::string& integrator) {
   return std::nullopt;
 }
 
-bool stable_at(const Problem& p, const IntegratorChoice& choice, Real dt, Real span, Real factor) {
+bool stable_at(const Problem& p, const IntegratorChoice& choice, Real dt, Real span, Real factor,
+               const std::stop_token& stop) {
   auto integrator = choice.make();
   State s = p.initial;
   const auto steps = static_cast<std::int64_t>(std::ceil(span / dt));
   bool ok = true;
-  const auto out = integrate(p.system, *integrator, s, p.t0, dt, steps, [&](std::int64_t, Real, const State& st) {
-    if (excursion(p, st) > factor) ok = false;
-    return ok;
-  });
+  const auto out = integrate_interruptibly(stop, p.system, *integrator, s, p.t0, dt, steps,
+                                           [&](std::int64_t, Real, const State& st) {
+                                             if (excursion(p, st) > factor) ok = false;
+                                             return ok;
+                                           });
   return ok && !out.diverged;
 }
 
@@ -110,7 +112,7 @@ void set_theory(StabilityCase& c, const Problem& p, const std::string& integrato
 }
 
 StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const StabilitySettings& s,
-                       std::optional<Real> computed_w) {
+                       std::optional<Real> computed_w, const std::stop_token& stop) {
   StabilityCase c;
   c.problem = p.name;
   c.integrator = choice.name;
@@ -118,7 +120,7 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
   const Real T = p.scales.time;
   auto stable = [&](Real dt) {
     ++c.runs;
-    return stable_at(p, choice, dt, c.span, s.factor);
+    return stable_at(p, choice, dt, c.span, s.factor, stop);
   };
   const bool stiff = p.stiffness == Stiffness::stiff;
   if (stiff && is_implicit(choice.name) && !s.bisect_implicit_on_stiff) {
@@ -172,15 +174,16 @@ StabilityResult run_stability(const std::vector<Problem>& problems, const std::v
   }
   std::vector<std::optional<Real>> frequencies(problems.size());
   for (std::size_t i = 0; i < problems.size(); ++i) {
+    throw_if_interrupted(control.stop);
     const bool needed = std::any_of(jobs.begin(), jobs.end(), [i](const auto& job) { return job.first == i; });
     if (needed) frequencies[i] = computed_frequency(problems[i]);
   }
   StabilityResult result;
   result.cases.resize(jobs.size());
   Progress progress("stability", jobs.size(), control.progress);
-  parallel_for(jobs.size(), control.jobs, [&](std::size_t n) {
-    result.cases[n] =
-        run_case(problems[jobs[n].first], integrators[jobs[n].second], settings, frequencies[jobs[n].first]);
+  parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
+    result.cases[n] = run_case(problems[jobs[n].first], integrators[jobs[n].second], settings,
+                               frequencies[jobs[n].first], control.stop);
     result.cases[n].case_index = static_cast<std::int64_t>(jobs[n].first * integrators.size() + jobs[n].second);
     progress.advance();
   });

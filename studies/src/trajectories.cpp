@@ -1,4 +1,4 @@
-#include <odeval/core/integrate.hpp>
+#include <odeval/studies/interrupt.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/problem_reference.hpp>
 #include <odeval/studies/reference_source.hpp>
@@ -33,7 +33,7 @@ Table trajectories_table(const std::vector<Problem>& problems, const std::vector
   // Runs: per problem, the reference then each integrator.
   const std::size_t per = integrators.size() + 1;
   std::vector<std::vector<std::vector<Cell>>> blocks(problems.size() * per);
-  parallel_for(blocks.size(), control.jobs, [&](std::size_t n) {
+  parallel_for(blocks.size(), control.jobs, control.stop, [&](std::size_t n) {
     const Problem& p = problems[n / per];
     const std::size_t which = n % per;
     const Real dt = p.run.dt_max;
@@ -55,14 +55,15 @@ Table trajectories_table(const std::vector<Problem>& problems, const std::vector
     const IntegratorChoice& choice = integrators[which - 1];
     auto integrator = choice.make();
     State s = p.initial;
-    integrate(p.system, *integrator, s, p.t0, dt, steps, [&](std::int64_t k, Real time, const State& st) {
-      if (k > 0 && k % every == 0) {
-        std::vector<Cell> row = {p.name, choice.name, dt, time};
-        append_state(row, st, widest);
-        rows.push_back(std::move(row));
-      }
-      return true;
-    });
+    integrate_interruptibly(control.stop, p.system, *integrator, s, p.t0, dt, steps,
+                            [&](std::int64_t k, Real time, const State& st) {
+                              if (k > 0 && k % every == 0) {
+                                std::vector<Cell> row = {p.name, choice.name, dt, time};
+                                append_state(row, st, widest);
+                                rows.push_back(std::move(row));
+                              }
+                              return true;
+                            });
   });
   for (auto& b : blocks) {
     for (auto& r : b) t.rows.push_back(std::move(r));

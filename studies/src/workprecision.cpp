@@ -60,7 +60,7 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   std::vector<std::vector<Cell>> rows(jobs.size());
   std::vector<bool> failed(jobs.size(), false);
   Progress progress("workprecision", jobs.size(), control.progress);
-  parallel_for(jobs.size(), control.jobs, [&](std::size_t n) {
+  parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
     const Job& job = jobs[n];
     const Problem& p = problems[job.problem];
     const ProblemReference& truth = convergence.references[job.problem];

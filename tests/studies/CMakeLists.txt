@@ -1,6 +1,6 @@
 odeval_test(studies_tests
   SOURCES fit_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp stiff_stability_test.cpp
-          reference_cache_test.cpp
+          reference_cache_test.cpp interrupt_test.cpp
   LIBS odeval::studies
   LABELS unit)
 

@@ -6,6 +6,7 @@
 #include <odeval/problems/problem.hpp>
 #include <odeval/reference/reference.hpp>
 
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -66,10 +67,11 @@ struct ReferenceRequest {
 // at `times`; with `cross_check`, also the second reference and the agreement.
 // A failing solver is recorded in `failure`, never thrown.
 // `max_steps` (0: the solver's default) caps the numerical solvers' steps per output.
+// A triggered `stop` ends the solves with Interrupted (thrown, never recorded).
 [[nodiscard]] ProblemReference solve_problem_reference(const Problem& p, const std::vector<Real>& times,
                                                        const std::string& name, bool cross_check, long max_steps = 0);
 [[nodiscard]] ProblemReference solve_problem_reference(const Problem& p, const std::vector<Real>& times,
-                                                       const ReferenceRequest& request);
+                                                       const ReferenceRequest& request, std::stop_token stop = {});
 
 // How far apart two solutions of one problem at the same times are: the
 // maximum over the times of the scaled position and velocity errors of `a`

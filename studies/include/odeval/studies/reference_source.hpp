@@ -31,8 +31,11 @@ class ReferenceSource {
   ReferenceSource& operator=(const ReferenceSource&) = delete;
 
   // The reference of `request` on `p` at `times`; thread-safe. Throws what
-  // solve_problem_reference throws (an unknown reference name).
-  [[nodiscard]] ProblemReference get(const Problem& p, const std::vector<Real>& times, const ReferenceRequest& request);
+  // solve_problem_reference throws (an unknown reference name; Interrupted
+  // when `stop` is triggered: nothing is cached, and a later request solves
+  // again).
+  [[nodiscard]] ProblemReference get(const Problem& p, const std::vector<Real>& times, const ReferenceRequest& request,
+                                     std::stop_token stop = {});
 
   [[nodiscard]] long solves() const { return solves_; }          // references computed by this run
   [[nodiscard]] long cache_hits() const { return cache_hits_; }  // references loaded from the cache
@@ -41,7 +44,7 @@ class ReferenceSource {
 
  private:
   ProblemReference solve_or_load(const Problem& p, const std::vector<Real>& times, const ReferenceRequest& request,
-                                 const std::string& key_text);
+                                 const std::string& key_text, const std::stop_token& stop);
 
   std::optional<ReferenceCache> cache_;
   BuildIdentity build_;

@@ -26,6 +26,7 @@
 #include <odeval/studies/table.hpp>
 
 #include <optional>
+#include <stop_token>
 #include <vector>
 
 namespace odeval {
@@ -67,7 +68,9 @@ struct StabilityResult {
   [[nodiscard]] Table table() const;
 };
 
-[[nodiscard]] bool stable_at(const Problem& p, const IntegratorChoice& integrator, Real dt, Real span, Real factor);
+// A triggered `stop` ends the run with Interrupted.
+[[nodiscard]] bool stable_at(const Problem& p, const IntegratorChoice& integrator, Real dt, Real span, Real factor,
+                             const std::stop_token& stop = {});
 
 [[nodiscard]] StabilityResult run_stability(const std::vector<Problem>& problems,
                                             const std::vector<IntegratorChoice>& integrators,

@@ -7,6 +7,7 @@
 #include <odeval/problems/problem.hpp>
 
 #include <memory>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct RunControl {
   // Where the studies get their references (solved once per key, cached on
   // disk); empty: each study solves its own, uncounted and uncached.
   std::shared_ptr<ReferenceSource> references = nullptr;
+  // A triggered stop ends the run within a step, a reference RHS evaluation
+  // or a case: the runner throws Interrupted and returns no partial result.
+  std::stop_token stop{};
 };
 
 [[nodiscard]] inline bool in_shard(const RunControl& rc, std::size_t case_index) {
