@@ -2,6 +2,7 @@
 add_executable(odeval
   main.cpp
   common.cpp
+  signals.cpp
   cmd_list.cpp
   cmd_export.cpp
   cmd_run.cpp

@@ -51,6 +51,7 @@ void add_convergence(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("convergence", "Global error against dt, and the observed order of each integrator");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
+  args->control.stop = inv.stop;
   args->cache.add_options(*cmd);
   cmd->add_option("--reference,-r", args->reference,
                   "Reference: closed-form, cvode-adams, cvode-bdf, gsl-rk8pd, ... (default: per problem)");

@@ -57,11 +57,11 @@ int run(const Args& a, const std::string& command_line) {
     const std::vector<Real> times = output_times(p.t0, p.t0 + span, span / 197);
     const bool exact = static_cast<bool>(p.exact);
     const std::string truth_name = exact ? "closed-form" : "gsl-rk8pd";
-    const ProblemReference truth = references->get(p, times, ReferenceRequest{truth_name});
+    const ProblemReference truth = references->get(p, times, ReferenceRequest{truth_name}, a.control.stop);
     std::vector<std::string> candidates = {"cvode-adams", "cvode-bdf"};
     if (exact) candidates.push_back("gsl-rk8pd");
     for (const auto& name : candidates) {
-      const ProblemReference r = references->get(p, times, ReferenceRequest{name});
+      const ProblemReference r = references->get(p, times, ReferenceRequest{name}, a.control.stop);
       const Real b = bound(p, name, exact);
       if (!truth.ok() || !r.ok()) {
         all_pass = false;
@@ -91,6 +91,7 @@ void add_crosscheck(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("crosscheck", "Check CVODE and GSL against the closed forms (or each other)");
   args->selection.add_options(*cmd, false);
   args->control.add_options(*cmd);
+  args->control.stop = inv.stop;
   args->cache.add_options(*cmd);
   cmd->add_option("--periods", args->periods, "Span in periods (time scales)")->capture_default_str();
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });

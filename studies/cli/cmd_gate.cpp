@@ -47,7 +47,7 @@ void print(const Table& t, const std::string& format) {
   }
 }
 
-int run(const Args& a) {
+int run(const Args& a, const std::stop_token& stop) {
   GateFile file = selected(a.gates.empty() ? default_gates() : read_gates(a.gates), a.only);
   const GateEnvironment env = builtin_gate_environment();
   check_gates(file, env);  // a bad file fails before any output is prepared
@@ -65,6 +65,7 @@ int run(const Args& a) {
   }
   RunControl rc;
   rc.jobs = a.jobs == 0 ? default_jobs() : a.jobs;
+  rc.stop = stop;
   rc.references = a.cache.open();  // a bad --cache-dir fails before any output
   if (!a.junit.empty()) {
     const std::filesystem::path parent = std::filesystem::path(a.junit).parent_path();
@@ -103,7 +104,10 @@ void add_gate(CLI::App& app, Invocation& inv) {
   cmd->add_option("--format", args->format, "Print the table as csv, md (default) or json")
       ->check(CLI::IsMember({"csv", "md", "json"}));
   args->cache.add_options(*cmd);
-  cmd->callback([&inv, args] { inv.action = [args] { return run(*args); }; });
+  cmd->callback([&inv, args] {
+    inv.interrupted_outcome = "no verdicts written";
+    inv.action = [&inv, args] { return run(*args, inv.stop); };
+  });
 }
 
 }  // namespace odeval::cli

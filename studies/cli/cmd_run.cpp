@@ -1,8 +1,8 @@
 // odeval run: one trajectory as CSV, from an integrator or a reference.
 #include "common.hpp"
 
-#include <odeval/core/integrate.hpp>
 #include <odeval/problems/trajectory_csv.hpp>
+#include <odeval/studies/interrupt.hpp>
 #include <odeval/studies/problem_reference.hpp>
 
 #include <cmath>
@@ -29,7 +29,7 @@ bool is_reference(const std::string& name) {
   return false;
 }
 
-int run(const RunArgs& a) {
+int run(const RunArgs& a, const std::stop_token& stop) {
   if (a.selection.problems.size() + a.selection.scenes.size() != 1) {
     throw UsageError("run: expected exactly one --problem or --scene");
   }
@@ -44,7 +44,7 @@ int run(const RunArgs& a) {
   if (is_reference(a.integrator)) {
     std::vector<Real> times;
     for (std::int64_t k = a.every; k <= steps; k += a.every) times.push_back(p.t0 + static_cast<Real>(k) * a.dt);
-    const ProblemReference ref = solve_problem_reference(p, times, a.integrator, false);
+    const ProblemReference ref = solve_problem_reference(p, times, ReferenceRequest{a.integrator}, stop);
     if (!ref.ok()) throw std::runtime_error(ref.failure);
     append_trajectory_csv_row(csv, p.t0, p.initial, p.system.energy(p.initial, p.t0));
     for (std::size_t k = 0; k < times.size(); ++k) {
@@ -62,13 +62,13 @@ int run(const RunArgs& a) {
     }
     auto integrator = choice.make();
     State s = p.initial;
-    const auto outcome =
-        integrate(p.system, *integrator, s, p.t0, a.dt, steps, [&](std::int64_t k, Real t, const State& st) {
-          if (k % a.every == 0) {
-            append_trajectory_csv_row(csv, t, st, p.system.energy(st, t));
-          }
-          return true;
-        });
+    const auto outcome = integrate_interruptibly(stop, p.system, *integrator, s, p.t0, a.dt, steps,
+                                                 [&](std::int64_t k, Real t, const State& st) {
+                                                   if (k % a.every == 0) {
+                                                     append_trajectory_csv_row(csv, t, st, p.system.energy(st, t));
+                                                   }
+                                                   return true;
+                                                 });
     if (!outcome.failure.empty()) {
       std::cerr << "odeval run: " << outcome.failure << "; the trajectory stops at t = " << outcome.time << "\n";
     } else if (outcome.diverged) {
@@ -97,7 +97,10 @@ void add_run(CLI::App& app, Invocation& inv) {
   cmd->add_option("--t-end", args->t_end, "End time (default: the problem's span)");
   cmd->add_option("--out,-o", args->out, "CSV file (default: stdout)");
   cmd->add_option("--every", args->every, "Write every K-th step")->capture_default_str();
-  cmd->callback([&inv, args] { inv.action = [args] { return run(*args); }; });
+  cmd->callback([&inv, args] {
+    inv.interrupted_outcome = "no trajectory written";
+    inv.action = [&inv, args] { return run(*args, inv.stop); };
+  });
 }
 
 }  // namespace odeval::cli

@@ -102,9 +102,13 @@ int run(const Args& a, const std::string& command_line) {
   }
   std::cerr.unsetf(std::ios::floatfield);
   std::cerr << std::setprecision(6) << "); tables in " << a.control.out << "/\n";
-  if (!a.no_report && build_report(a.control.out)) {
-    std::cerr << "odeval study: report in " << a.control.out << "/report/index.html\n";
+  bool report_built = false;
+  try {
+    report_built = !a.no_report && build_report(a.control.out, a.control.stop);
+  } catch (const Interrupted&) {
+    throw Interrupted("the tables in " + a.control.out + "/ are complete; the report was not finished");
   }
+  if (report_built) std::cerr << "odeval study: report in " << a.control.out << "/report/index.html\n";
   return conv.complete() && drift.complete() && wp.complete ? 0 : kExitIncomplete;
 }
 
@@ -115,6 +119,7 @@ void add_study(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("study", "The default study: convergence, drift, stability, work-precision, report");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
+  args->control.stop = inv.stop;
   args->cache.add_options(*cmd);
   cmd->add_flag("--no-report", args->no_report, "Write the tables only");
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });

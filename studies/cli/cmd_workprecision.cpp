@@ -38,6 +38,7 @@ void add_workprecision(CLI::App& app, Invocation& inv) {
                                  "Error against force evaluations and wall time, integrators and references together");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
+  args->control.stop = inv.stop;
   args->cache.add_options(*cmd);
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
 }

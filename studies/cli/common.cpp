@@ -1,6 +1,7 @@
 #include "common.hpp"
 
 #include <odeval/problems/scene.hpp>
+#include <odeval/studies/interrupt.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
 
@@ -64,6 +65,7 @@ void Control::add_options(CLI::App& app) {
 RunControl Control::run_control() const {
   RunControl rc;
   rc.jobs = jobs == 0 ? default_jobs() : jobs;
+  rc.stop = stop;
   rc.progress = !quiet && Progress::stderr_is_terminal();
   if (!shard.empty()) {
     unsigned k = 0, n = 0;
@@ -147,6 +149,7 @@ StudyInputs load_study_inputs(const Selection& selection, const Control& control
 
 void publish(const Control& control, const std::vector<const Table*>& tables, const Table& shown,
              const nlohmann::json& manifest_in) {
+  throw_if_interrupted(control.stop);
   nlohmann::json manifest = manifest_in;
   if (!manifest.contains("wall_seconds")) {
     manifest["wall_seconds"] =

@@ -12,14 +12,15 @@
 #include <chrono>
 #include <functional>
 #include <stdexcept>
-
+#include <stop_token>
 #include <string>
 #include <vector>
 
 namespace odeval::cli {
 
 // Exit codes: 0 success; 1 a run-time failure; 2 bad usage or input;
-// 3 the study finished but is incomplete (a reference failed somewhere).
+// 3 the study finished but is incomplete (a reference failed somewhere);
+// 128 + N stopped by signal N (130 SIGINT, 143 SIGTERM; main.cpp).
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitUsage = 2;
 inline constexpr int kExitIncomplete = 3;
@@ -48,6 +49,7 @@ struct Control {
   std::string format;  // print one table to stdout: csv, md, json
   // When the command started (the subcommands are registered as main starts).
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  std::stop_token stop;  // Invocation::stop, set where the subcommand is registered
   void add_options(CLI::App& app);
   [[nodiscard]] RunControl run_control() const;  // throws UsageError on a bad --shard
 };
@@ -88,6 +90,11 @@ struct StudyInputs {
 struct Invocation {
   std::string command_line;
   std::function<int()> action;
+  // Triggered by SIGINT or SIGTERM (signals.hpp): the action then ends with
+  // odeval::Interrupted, and main says `interrupted_outcome`, what an
+  // interrupted run of this command leaves behind.
+  std::stop_token stop;
+  std::string interrupted_outcome = "no tables written";
 };
 
 // One registration function per subcommand (cmd_*.cpp).
@@ -105,12 +112,16 @@ void add_merge(CLI::App& app, Invocation& inv);
 void add_gate(CLI::App& app, Invocation& inv);
 
 // Runs the report script on a results folder; returns false (after saying
-// why on stderr) when no suitable Python was found at configure time.
-bool build_report(const std::string& dir);
+// why on stderr) when no suitable Python was found at configure time. A
+// triggered `stop` ends the script (and its workers) and throws Interrupted.
+bool build_report(const std::string& dir, const std::stop_token& stop);
 
 // Writes the tables to the output folder and prints `shown` to stdout in the
 // requested format (Markdown by default). The manifest gains the wall time
-// since the command started, unless it has one.
+// since the command started, unless it has one. Throws Interrupted, writing
+// nothing, when a stop was requested: an interrupted run publishes no table
+// (a stop requested while the tables are written lets them all be written:
+// the folder never holds a mixture of two runs' tables).
 void publish(const Control& control, const std::vector<const Table*>& tables, const Table& shown,
              const nlohmann::json& manifest);
 

@@ -1,14 +1,41 @@
 // odeval: how wrong is my integrator, and at what dt?
 #include "common.hpp"
+#include "signals.hpp"
 
 #include <odeval/problems/scene.hpp>
 #include <odeval/reference/reference.hpp>
 #include <odeval/studies/gates.hpp>
 
+#include <chrono>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
+
+namespace {
+
+// What main says and returns when a signal stopped the command (exit status
+// 128 + N, as a shell reports a program killed by signal N).
+int interrupted(const odeval::cli::SignalWatcher& signals, const std::string& command,
+                std::chrono::steady_clock::time_point started, const std::string& outcome) {
+  using std::chrono::duration;
+  const auto now = std::chrono::steady_clock::now();
+  const int s = signals.received() != 0 ? signals.received() : SIGINT;  // Interrupted without a signal: a bug
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(1) << "odeval " << command << ": interrupted (" << odeval::cli::signal_name(s)
+       << ") after " << duration<double>(signals.received_at() - started).count() << " s (stopped "
+       << std::setprecision(2) << duration<double>(now - signals.received_at()).count() << " s later); " << outcome
+       << "\n";
+  std::cerr << text.str();
+  return 128 + s;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace odeval::cli;
+  const auto started = std::chrono::steady_clock::now();
+  // First: the signal mask it sets is inherited by every thread started later.
+  const SignalWatcher signals;
   CLI::App app{
       "odeval: validation suite for particle-dynamics integrators.\n"
       "Runs fixed-step integrators beside CVODE, GSL and closed forms on springs, falling bodies and "
@@ -16,6 +43,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "odeval 0.1.0");
   Invocation inv;
+  inv.stop = signals.token();
   for (int i = 0; i < argc; ++i) inv.command_line += (i ? " " : "") + std::string(argv[i]);
   add_list(app, inv);
   add_export(app, inv);
@@ -41,8 +69,13 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kExitUsage;
   }
+  const std::string command = app.get_subcommands().front()->get_name();
+  int status = kExitFailure;
   try {
-    return inv.action();
+    status = inv.action();
+  } catch (const odeval::Interrupted& e) {
+    // Thrown only on a stop request; the thrower may say what was kept.
+    return interrupted(signals, command, started, e.outcome().empty() ? inv.interrupted_outcome : e.outcome());
   } catch (const UsageError& e) {
     std::cerr << "odeval: " << e.what() << "\n";
     return kExitUsage;
@@ -59,4 +92,11 @@ int main(int argc, char** argv) {
     std::cerr << "odeval: error: " << e.what() << "\n";
     return kExitFailure;
   }
+  // A signal that came as the command finished: its outputs were written
+  // whole (publish() writes every table or none), but the caller asked it to
+  // stop and is told so.
+  if (signals.received() != 0) {
+    return interrupted(signals, command, started, "the command had finished: its outputs are complete");
+  }
+  return status;
 }

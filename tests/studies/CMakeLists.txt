@@ -84,3 +84,17 @@ add_test(NAME cli.reference_cache.study
          COMMAND ${_twice} ${_out}/reference_cache_study convergence_fits,drift_series,trajectories --
                  $<TARGET_FILE:odeval> study -p spring -p kepler-eccentric -i velocity-verlet --no-report)
 set_tests_properties(cli.reference_cache.convergence cli.reference_cache.study PROPERTIES LABELS cli TIMEOUT 120)
+
+# Ctrl-C and SIGTERM during a study and during the report: stopped within a
+# second, exit status 130 or 143, the message on stderr, no temporary file, no
+# table of the unfinished run, an earlier run's tables untouched.
+set(_interrupt ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_cli.py)
+set(_interrupt_scenarios fresh earlier sigterm)
+if(ODEVAL_PYTHON)
+  list(APPEND _interrupt_scenarios report)
+endif()
+foreach(scenario ${_interrupt_scenarios})
+  add_test(NAME cli.interrupt.${scenario}
+           COMMAND ${_interrupt} $<TARGET_FILE:odeval> ${_out}/interrupt_${scenario} ${scenario})
+  set_tests_properties(cli.interrupt.${scenario} PROPERTIES LABELS cli TIMEOUT 60)
+endforeach()
