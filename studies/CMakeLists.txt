@@ -36,7 +36,8 @@ add_library(odeval_studies
   src/merge.cpp
   src/manifest.cpp
   src/gate_file.cpp
-  src/gate_run.cpp)
+  src/gate_run.cpp
+  src/memory_estimate.cpp)
 add_library(odeval::studies ALIAS odeval_studies)
 add_dependencies(odeval_studies odeval_git_revision)
 target_include_directories(odeval_studies

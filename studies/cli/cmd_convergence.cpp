@@ -5,6 +5,7 @@
 #include <odeval/studies/manifest.hpp>
 
 #include <iostream>
+#include <sstream>
 
 namespace odeval::cli {
 
@@ -33,6 +34,10 @@ int run(const Args& a, const std::string& command_line) {
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
   for (const auto& p : problems) (void)convergence_ladder(p, s);  // bad arguments fail before any output
+  std::ostringstream t_end;
+  if (a.t_end != 0) t_end << "--t-end " << a.t_end;
+  refuse_if_too_large("convergence", convergence_memory(problems, integrators, s, rc.jobs),
+                      size_inputs(a.selection, problems, t_end.str()));
   in.control.references = a.cache.open();
   prepare_output_dir(a.control.out);
   const ConvergenceResult r = run_convergence(problems, integrators, s, rc);

@@ -33,6 +33,7 @@ int run(const Args& a, const std::string& command_line) {
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
+  refuse_if_too_large("drift", drift_memory(problems, integrators, s, rc.jobs), size_inputs(a.selection, problems));
   in.control.references = a.cache.open();
   prepare_output_dir(a.control.out);
   const DriftResult r = run_drift(problems, integrators, s, rc);

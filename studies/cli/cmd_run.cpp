@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 namespace odeval::cli {
 
@@ -40,8 +41,27 @@ int run(const RunArgs& a, const std::stop_token& stop) {
   require_positive("--t-end", t_end - p.t0);
   const auto steps = static_cast<std::int64_t>(std::llround((t_end - p.t0) / a.dt));
   if (steps < 1) throw UsageError("--dt: " + std::to_string(a.dt) + " is longer than the time span");
+  const bool reference = is_reference(a.integrator);
+  {
+    // Every written row is kept as CSV text until the end (and a reference
+    // keeps its states at every output time as well).
+    const double rows = static_cast<double>(steps / a.every) + 1;
+    MemoryEstimate memory = reference ? reference_memory(p, a.integrator, static_cast<std::size_t>(rows), false)
+                                      : integration_memory(p, a.integrator);
+    const double row_bytes = 2 * (2 + 6 * static_cast<double>(p.system.size())) * 25;  // text, string growth
+    std::ostringstream rows_text;
+    rows_text.precision(3);
+    rows_text << rows;
+    memory.add("trajectory CSV, " + rows_text.str() + " rows", rows * row_bytes);
+    std::ostringstream input;
+    input.precision(6);
+    input << "--dt " << a.dt << " (" << static_cast<double>(steps) << " steps";
+    if (a.every > 1) input << ", every " << a.every << "th written";
+    input << ")";
+    refuse_if_too_large("run", memory, size_inputs(a.selection, {p}, input.str()));
+  }
   std::string csv = trajectory_csv_header(p.system.size());
-  if (is_reference(a.integrator)) {
+  if (reference) {
     std::vector<Real> times;
     for (std::int64_t k = a.every; k <= steps; k += a.every) times.push_back(p.t0 + static_cast<Real>(k) * a.dt);
     const ProblemReference ref = solve_problem_reference(p, times, ReferenceRequest{a.integrator}, stop);

@@ -27,6 +27,8 @@ int run(const Args& a, const std::string& command_line) {
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
+  refuse_if_too_large("stability", stability_memory(problems, integrators, rc.jobs),
+                      size_inputs(a.selection, problems));
   prepare_output_dir(a.control.out);
   const StabilityResult r = run_stability(problems, integrators, s, rc);
   const Table t = r.table();

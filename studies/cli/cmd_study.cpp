@@ -40,6 +40,13 @@ int run(const Args& a, const std::string& command_line) {
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
+  // The phases' peaks added up (the convergence references are kept to the
+  // end, the others freed between phases: an upper estimate).
+  MemoryEstimate memory = convergence_memory(problems, integrators, {}, rc.jobs);
+  memory.add(drift_memory(problems, integrators, {}, rc.jobs));
+  memory.add(stability_memory(problems, integrators, rc.jobs));
+  memory.add(trajectories_memory(subset(problems, {"cloth"}), integrators, 3));
+  refuse_if_too_large("study", memory, size_inputs(a.selection, problems));
   in.control.references = a.cache.open();
   prepare_output_dir(a.control.out);
   nlohmann::json manifest = make_manifest(problems, integrators, command_line);

@@ -19,6 +19,8 @@ int run(const Args& a, const std::string& command_line) {
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
+  refuse_if_too_large("workprecision", convergence_memory(problems, integrators, {}, rc.jobs),
+                      size_inputs(a.selection, problems));
   in.control.references = a.cache.open();
   prepare_output_dir(a.control.out);
   const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);

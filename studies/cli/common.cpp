@@ -165,6 +165,26 @@ void publish(const Control& control, const std::vector<const Table*>& tables, co
   }
 }
 
+void refuse_if_too_large(const std::string& command, const MemoryEstimate& estimate, const std::string& input) {
+  const std::string why = memory_refusal(estimate, input, available_memory_bytes());
+  if (!why.empty()) throw UsageError(command + ": " + why);
+}
+
+std::string size_inputs(const Selection& selection, const std::vector<Problem>& problems, const std::string& more) {
+  std::string out;
+  const auto append = [&out](const std::string& part) { out += (out.empty() ? "" : ", ") + part; };
+  if (selection.cloth_size != ProblemOptions{}.cloth_size) {
+    for (const auto& p : problems) {
+      if (p.name == "cloth") {
+        append("--size " + std::to_string(selection.cloth_size) + " (cloth: " + std::to_string(p.system.size()) +
+               " particles)");
+      }
+    }
+  }
+  if (!more.empty()) append(more);
+  return out.empty() ? "the selected problems" : out;
+}
+
 void require_positive(const std::string& option, double value) {
   if (!std::isfinite(value) || value <= 0) {
     throw UsageError(option + ": expected a finite value > 0, got " + std::to_string(value));

@@ -3,6 +3,7 @@
 // output folders and the table printed to stdout.
 
 #include <odeval/problems/catalog.hpp>
+#include <odeval/studies/memory_estimate.hpp>
 #include <odeval/studies/output.hpp>
 #include <odeval/studies/reference_source.hpp>
 #include <odeval/studies/study_inputs.hpp>
@@ -124,6 +125,15 @@ bool build_report(const std::string& dir, const std::stop_token& stop);
 // the folder never holds a mixture of two runs' tables).
 void publish(const Control& control, const std::vector<const Table*>& tables, const Table& shown,
              const nlohmann::json& manifest);
+
+// Throws UsageError (exit status 2, nothing written yet) when `estimate`
+// needs more memory than the machine has: "COMMAND: INPUT needs about ...".
+void refuse_if_too_large(const std::string& command, const MemoryEstimate& estimate, const std::string& input);
+
+// What sets a study's size, to name in a refusal: "--size 1000 (cloth:
+// 1000000 particles)", "--t-end 1e+09", or "the selected problems".
+[[nodiscard]] std::string size_inputs(const Selection& selection, const std::vector<Problem>& problems,
+                                      const std::string& more = {});
 
 // Throws UsageError naming the option when a value is not finite and > 0.
 void require_positive(const std::string& option, double value);

@@ -1,6 +1,6 @@
 odeval_test(studies_tests
   SOURCES fit_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp stiff_stability_test.cpp
-          reference_cache_test.cpp interrupt_test.cpp
+          reference_cache_test.cpp interrupt_test.cpp memory_estimate_test.cpp
   LIBS odeval::studies
   LABELS unit)
 
@@ -28,6 +28,12 @@ odeval_cli_failure(missing_scene 2 "no-such-scene.json" run --scene ${_out}/no-s
 odeval_cli_failure(gate_bad_file 2 "bad-gates.json: /gates/0/metric: unknown metric 'ordr'.*did you mean 'order'" gate --gates ${CMAKE_CURRENT_SOURCE_DIR}/bad-gates.json --junit ${_out}/gate_bad_file/gates.xml)
 odeval_cli_failure(unwritable_cache_dir 2 "--cache-dir /proc/odeval-cache: cannot create it" convergence -p spring --cache-dir /proc/odeval-cache --out ${_out}/unwritable_cache_dir)
 odeval_cli_failure(bad_cvode_vector 2 "--cvode-vector: serial not in" convergence -p kepler-eccentric --cvode-vector serial --out ${_out}/bad_cvode_vector)
+# Runs too large for the machine's memory: refused up front with the estimate.
+odeval_cli_failure(memory_run_steps 2 "run: --dt 1e-15 [(].* steps[)] needs about [0-9.]+ EB [(]trajectory CSV, .* rows: .*[)], more than this machine's [0-9.]+ [GTM]B of memory" run -p spring -i rk4 --dt 1e-15 --out ${_out}/memory_run_steps/t.csv)
+odeval_cli_failure(memory_study_size 2 "study: --size 1000 [(]cloth: 1000000 particles[)] needs about [0-9.]+ [GT]B [(].*trajectories table.*[)], more than this machine's 16.0 GB of memory" study --size 1000 --no-report --no-cache --out ${_out}/memory_study_size)
+# ... on a machine of 16 GB, whatever this one has (the estimate is about 70 GB).
+set_tests_properties(cli.memory_study_size PROPERTIES ENVIRONMENT ODEVAL_MEMORY_BYTES=16e9)
+odeval_cli_failure(memory_convergence_span 2 "convergence: --t-end 1e[+]12 needs about [0-9.]+ [TPE]B [(]spring: closed-form reference, .* states of 2 particles" convergence -p spring --t-end 1e12 --no-cache --out ${_out}/memory_convergence_span)
 odeval_cli_failure(gate_missing_file 2 "--gates: File does not exist" gate --gates ${_out}/no-such-gates.json --junit ${_out}/gate_missing_file/gates.xml)
 
 # Every command answers --help.
