@@ -33,6 +33,7 @@ int run(const Args& a, const std::string& command_line) {
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
+  refuse_if_too_large("drift", drift_memory(problems, integrators, s, rc.jobs), size_inputs(a.selection, problems));
   in.control.references = a.cache.open();
   prepare_output_dir(a.control.out);
   const DriftResult r = run_drift(problems, integrators, s, rc);
@@ -50,6 +51,7 @@ void add_drift(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("drift", "Energy error over long runs: bounded, secular, exponential or diverged");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
+  args->control.stop = inv.stop;
   args->cache.add_options(*cmd);
   cmd->add_option("--dt", args->dts, "Step sizes (default: the problem's drift dt)");
   auto* periods = cmd->add_option("--periods", args->periods, "Span in periods (time scales)");

@@ -1,12 +1,13 @@
 // odeval run: one trajectory as CSV, from an integrator or a reference.
 #include "common.hpp"
 
-#include <odeval/core/integrate.hpp>
 #include <odeval/problems/trajectory_csv.hpp>
+#include <odeval/studies/interrupt.hpp>
 #include <odeval/studies/problem_reference.hpp>
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 namespace odeval::cli {
 
@@ -29,7 +30,7 @@ bool is_reference(const std::string& name) {
   return false;
 }
 
-int run(const RunArgs& a) {
+int run(const RunArgs& a, const std::stop_token& stop) {
   if (a.selection.problems.size() + a.selection.scenes.size() != 1) {
     throw UsageError("run: expected exactly one --problem or --scene");
   }
@@ -41,16 +42,35 @@ int run(const RunArgs& a) {
   const StepPlan plan = plan_steps(p.t0, t_end, a.dt);
   const std::int64_t steps = plan.steps;
   if (steps < 1) throw UsageError("--dt: " + std::to_string(a.dt) + " is longer than the time span");
+  const bool reference = is_reference(a.integrator);
+  {
+    // Every written row is kept as CSV text until the end (and a reference
+    // keeps its states at every output time as well).
+    const double rows = static_cast<double>(steps / a.every) + 1;
+    MemoryEstimate memory = reference ? reference_memory(p, a.integrator, static_cast<std::size_t>(rows), false)
+                                      : integration_memory(p, a.integrator);
+    const double row_bytes = 2 * (2 + 6 * static_cast<double>(p.system.size())) * 25;  // text, string growth
+    std::ostringstream rows_text;
+    rows_text.precision(3);
+    rows_text << rows;
+    memory.add("trajectory CSV, " + rows_text.str() + " rows", rows * row_bytes);
+    std::ostringstream input;
+    input.precision(6);
+    input << "--dt " << a.dt << " (" << static_cast<double>(steps) << " steps";
+    if (a.every > 1) input << ", every " << a.every << "th written";
+    input << ")";
+    refuse_if_too_large("run", memory, size_inputs(a.selection, {p}, input.str()));
+  }
   if (plan.miss != 0) {
     std::cerr << "odeval run: --dt " << a.dt << " does not divide the span " << t_end - p.t0 << ": the last of "
               << steps << " steps ends at t = " << plan.end << ", " << std::abs(plan.miss)
               << (plan.miss > 0 ? " past " : " short of ") << "t = " << t_end << "\n";
   }
   std::string csv = trajectory_csv_header(p.system.size());
-  if (is_reference(a.integrator)) {
+  if (reference) {
     std::vector<Real> times;
     for (std::int64_t k = a.every; k <= steps; k += a.every) times.push_back(p.t0 + static_cast<Real>(k) * a.dt);
-    const ProblemReference ref = solve_problem_reference(p, times, a.integrator, false);
+    const ProblemReference ref = solve_problem_reference(p, times, ReferenceRequest{a.integrator}, stop);
     if (!ref.ok()) throw std::runtime_error(ref.failure);
     append_trajectory_csv_row(csv, p.t0, p.initial, p.system.energy(p.initial, p.t0));
     for (std::size_t k = 0; k < times.size(); ++k) {
@@ -68,13 +88,13 @@ int run(const RunArgs& a) {
     }
     auto integrator = choice.make();
     State s = p.initial;
-    const auto outcome =
-        integrate(p.system, *integrator, s, p.t0, a.dt, steps, [&](std::int64_t k, Real t, const State& st) {
-          if (k % a.every == 0) {
-            append_trajectory_csv_row(csv, t, st, p.system.energy(st, t));
-          }
-          return true;
-        });
+    const auto outcome = integrate_interruptibly(stop, p.system, *integrator, s, p.t0, a.dt, steps,
+                                                 [&](std::int64_t k, Real t, const State& st) {
+                                                   if (k % a.every == 0) {
+                                                     append_trajectory_csv_row(csv, t, st, p.system.energy(st, t));
+                                                   }
+                                                   return true;
+                                                 });
     if (!outcome.failure.empty()) {
       std::cerr << "odeval run: " << outcome.failure << "; the trajectory stops at t = " << outcome.time << "\n";
     } else if (outcome.diverged) {
@@ -103,7 +123,10 @@ void add_run(CLI::App& app, Invocation& inv) {
   cmd->add_option("--t-end", args->t_end, "End time (default: the problem's span)");
   cmd->add_option("--out,-o", args->out, "CSV file (default: stdout)");
   cmd->add_option("--every", args->every, "Write every K-th step")->capture_default_str();
-  cmd->callback([&inv, args] { inv.action = [args] { return run(*args); }; });
+  cmd->callback([&inv, args] {
+    inv.interrupted_outcome = "no trajectory written";
+    inv.action = [&inv, args] { return run(*args, inv.stop); };
+  });
 }
 
 }  // namespace odeval::cli

@@ -27,6 +27,8 @@ int run(const Args& a, const std::string& command_line) {
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
+  refuse_if_too_large("stability", stability_memory(problems, integrators, rc.jobs),
+                      size_inputs(a.selection, problems));
   prepare_output_dir(a.control.out);
   const StabilityResult r = run_stability(problems, integrators, s, rc);
   const Table t = r.table();
@@ -41,6 +43,7 @@ void add_stability(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("stability", "Largest stable dt by bisection, beside the theoretical limit");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
+  args->control.stop = inv.stop;
   cmd->add_option("--periods", args->periods, "Span in periods (default: the problem's drift span)");
   cmd->add_flag("--implicit-frame-time-only", args->implicit_frame_time_only,
                 "On stiff problems, run implicit methods at the frame time 1/60 s only (no bisection)");

@@ -40,6 +40,13 @@ int run(const Args& a, const std::string& command_line) {
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
+  // The phases' peaks added up (the convergence references are kept to the
+  // end, the others freed between phases: an upper estimate).
+  MemoryEstimate memory = convergence_memory(problems, integrators, {}, rc.jobs);
+  memory.add(drift_memory(problems, integrators, {}, rc.jobs));
+  memory.add(stability_memory(problems, integrators, rc.jobs));
+  memory.add(trajectories_memory(subset(problems, {"cloth"}), integrators, 3));
+  refuse_if_too_large("study", memory, size_inputs(a.selection, problems));
   in.control.references = a.cache.open();
   prepare_output_dir(a.control.out);
   nlohmann::json manifest = make_manifest(problems, integrators, command_line);
@@ -102,9 +109,13 @@ int run(const Args& a, const std::string& command_line) {
   }
   std::cerr.unsetf(std::ios::floatfield);
   std::cerr << std::setprecision(6) << "); tables in " << a.control.out << "/\n";
-  if (!a.no_report && build_report(a.control.out)) {
-    std::cerr << "odeval study: report in " << a.control.out << "/report/index.html\n";
+  bool report_built = false;
+  try {
+    report_built = !a.no_report && build_report(a.control.out, a.control.stop);
+  } catch (const Interrupted&) {
+    throw Interrupted("the tables in " + a.control.out + "/ are complete; the report was not finished");
   }
+  if (report_built) std::cerr << "odeval study: report in " << a.control.out << "/report/index.html\n";
   return conv.complete() && drift.complete() && wp.complete ? 0 : kExitIncomplete;
 }
 
@@ -115,6 +126,7 @@ void add_study(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("study", "The default study: convergence, drift, stability, work-precision, report");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
+  args->control.stop = inv.stop;
   args->cache.add_options(*cmd);
   cmd->add_flag("--no-report", args->no_report, "Write the tables only");
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });

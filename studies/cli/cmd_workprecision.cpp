@@ -19,6 +19,8 @@ int run(const Args& a, const std::string& command_line) {
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
+  refuse_if_too_large("workprecision", convergence_memory(problems, integrators, {}, rc.jobs),
+                      size_inputs(a.selection, problems));
   in.control.references = a.cache.open();
   prepare_output_dir(a.control.out);
   const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);
@@ -38,6 +40,7 @@ void add_workprecision(CLI::App& app, Invocation& inv) {
                                  "Error against force evaluations and wall time, integrators and references together");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
+  args->control.stop = inv.stop;
   args->cache.add_options(*cmd);
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
 }

@@ -1,6 +1,7 @@
 #include "common.hpp"
 
 #include <odeval/problems/scene.hpp>
+#include <odeval/studies/interrupt.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
 
@@ -64,6 +65,7 @@ void Control::add_options(CLI::App& app) {
 RunControl Control::run_control() const {
   RunControl rc;
   rc.jobs = jobs == 0 ? default_jobs() : jobs;
+  rc.stop = stop;
   rc.progress = !quiet && Progress::stderr_is_terminal();
   if (!shard.empty()) {
     unsigned k = 0, n = 0;
@@ -147,6 +149,7 @@ StudyInputs load_study_inputs(const Selection& selection, const Control& control
 
 void publish(const Control& control, const std::vector<const Table*>& tables, const Table& shown,
              const nlohmann::json& manifest_in) {
+  throw_if_interrupted(control.stop);
   nlohmann::json manifest = manifest_in;
   if (!manifest.contains("wall_seconds")) {
     manifest["wall_seconds"] =
@@ -160,6 +163,26 @@ void publish(const Control& control, const std::vector<const Table*>& tables, co
   } else {
     std::cout << to_markdown(shown) << "\n";
   }
+}
+
+void refuse_if_too_large(const std::string& command, const MemoryEstimate& estimate, const std::string& input) {
+  const std::string why = memory_refusal(estimate, input, available_memory_bytes());
+  if (!why.empty()) throw UsageError(command + ": " + why);
+}
+
+std::string size_inputs(const Selection& selection, const std::vector<Problem>& problems, const std::string& more) {
+  std::string out;
+  const auto append = [&out](const std::string& part) { out += (out.empty() ? "" : ", ") + part; };
+  if (selection.cloth_size != ProblemOptions{}.cloth_size) {
+    for (const auto& p : problems) {
+      if (p.name == "cloth") {
+        append("--size " + std::to_string(selection.cloth_size) + " (cloth: " + std::to_string(p.system.size()) +
+               " particles)");
+      }
+    }
+  }
+  if (!more.empty()) append(more);
+  return out.empty() ? "the selected problems" : out;
 }
 
 void require_positive(const std::string& option, double value) {

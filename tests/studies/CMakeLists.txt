@@ -1,6 +1,6 @@
 odeval_test(studies_tests
   SOURCES fit_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp stiff_stability_test.cpp
-          reference_cache_test.cpp
+          reference_cache_test.cpp interrupt_test.cpp memory_estimate_test.cpp
   LIBS odeval::studies
   LABELS unit)
 
@@ -29,6 +29,13 @@ odeval_cli_failure(gate_bad_file 2 "bad-gates.json: /gates/0/metric: unknown met
 odeval_cli_failure(unwritable_cache_dir 2 "--cache-dir /proc/odeval-cache: cannot create it" convergence -p spring --cache-dir /proc/odeval-cache --out ${_out}/unwritable_cache_dir)
 odeval_cli_failure(bad_cvode_vector 2 "--cvode-vector: serial not in" convergence -p kepler-eccentric --cvode-vector serial --out ${_out}/bad_cvode_vector)
 odeval_cli_failure(span_not_a_multiple 2 "--t-end: the span 5 is not a multiple of spring's output interval" convergence -p spring --t-end 5 --out ${_out}/span_not_a_multiple)
+# Runs too large for the machine's memory: refused up front with the estimate.
+odeval_cli_failure(memory_run_steps 2 "run: --dt 1e-15 [(].* steps[)] needs about [0-9.]+ EB [(]trajectory CSV, .* rows: .*[)], more than this machine's [0-9.]+ [GTM]B of memory" run -p spring -i rk4 --dt 1e-15 --out ${_out}/memory_run_steps/t.csv)
+odeval_cli_failure(memory_study_size 2 "study: --size 1000 [(]cloth: 1000000 particles[)] needs about [0-9.]+ [GT]B [(].*trajectories table.*[)], more than this machine's 16.0 GB of memory" study --size 1000 --no-report --no-cache --out ${_out}/memory_study_size)
+# ... on a machine of 16 GB, whatever this one has (the estimate is about 70 GB).
+set_tests_properties(cli.memory_study_size PROPERTIES ENVIRONMENT ODEVAL_MEMORY_BYTES=16e9)
+# (2^40 output intervals of the spring: a span convergence accepts.)
+odeval_cli_failure(memory_convergence_span 2 "convergence: --t-end 9.46456e[+]11 needs about [0-9.]+ [TPE]B [(]spring: closed-form reference, .* states of 2 particles" convergence -p spring --t-end 946455636745.9926 --no-cache --out ${_out}/memory_convergence_span)
 odeval_cli_failure(gate_missing_file 2 "--gates: File does not exist" gate --gates ${_out}/no-such-gates.json --junit ${_out}/gate_missing_file/gates.xml)
 
 # Every command answers --help.
@@ -124,3 +131,17 @@ add_test(NAME cli.run_misses_its_end
          COMMAND $<TARGET_FILE:odeval> run -p spring -i velocity-verlet --dt 0.3 --t-end 1 --out ${_out}/run_misses_its_end.csv)
 set_tests_properties(cli.run_misses_its_end PROPERTIES LABELS cli
                      PASS_REGULAR_EXPRESSION "--dt 0.3 does not divide the span 1: the last of 3 steps ends at t = 0.9, 0.1 short of t = 1")
+
+# Ctrl-C and SIGTERM during a study and during the report: stopped within a
+# second, exit status 130 or 143, the message on stderr, no temporary file, no
+# table of the unfinished run, an earlier run's tables untouched.
+set(_interrupt ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_cli.py)
+set(_interrupt_scenarios fresh earlier sigterm)
+if(ODEVAL_PYTHON)
+  list(APPEND _interrupt_scenarios report)
+endif()
+foreach(scenario ${_interrupt_scenarios})
+  add_test(NAME cli.interrupt.${scenario}
+           COMMAND ${_interrupt} $<TARGET_FILE:odeval> ${_out}/interrupt_${scenario} ${scenario})
+  set_tests_properties(cli.interrupt.${scenario} PROPERTIES LABELS cli TIMEOUT 60)
+endforeach()
