@@ -9,7 +9,8 @@ add_library(odeval_core
   src/linear_drag.cpp
   src/integrator_catalog.cpp
   src/step_matrix.cpp
-  src/block_sparse_matrix.cpp)
+  src/block_sparse_matrix.cpp
+  src/jacobian_product.cpp)
 add_library(odeval::core ALIAS odeval_core)
 target_include_directories(odeval_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -27,6 +27,7 @@ odeval_test(core_tests
     core/implicit_test.cpp
     core/pairwise_test.cpp
     core/block_sparse_matrix_test.cpp
+    core/jacobian_product_test.cpp
   LIBS odeval::core
   LABELS unit)
 

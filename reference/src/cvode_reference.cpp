@@ -21,6 +21,8 @@
 
 #include <odeval/reference/reference.hpp>
 
+#include <odeval/core/jacobian_product.hpp>
+
 #include "common.hpp"
 #include "defaults.hpp"
 #include "factories.hpp"
@@ -422,29 +424,9 @@ int CvodeIntegration::jacobian_times(N_Vector v, N_Vector Jv, realtype t, N_Vect
     Real* out = N_VGetArrayPointer(Jv);
     // Top half: d(x')/dv = I.
     std::copy(in + 3 * n, in + 6 * n, out);
-    // Bottom half: M^-1 (dF/dx v_x + dF/dv v_v), block by block as the forces
-    // emit them: nothing of size N^2 or even nnz is stored.
-    class ProductSink final : public JacobianSink {
-     public:
-      ProductSink(const VectorX& w, const Real* in, Real* out, Index n)
-          : w_(w), vx_(in, 3, n), vv_(in + 3 * n, 3, n), out_(out + 3 * n, 3, n) {
-        out_.setZero();
-      }
-      void add_position_block(Index row, Index col, const Mat3& dfdx) override {
-        if (w_[row] != 0) out_.col(row) += w_[row] * (dfdx * vx_.col(col));
-      }
-      void add_velocity_block(Index row, Index col, const Mat3& dfdv) override {
-        if (w_[row] != 0) out_.col(row) += w_[row] * (dfdv * vv_.col(col));
-      }
-
-     private:
-      const VectorX& w_;
-      ConstPointsMap vx_;
-      ConstPointsMap vv_;
-      PointsMap out_;
-    };
-    ProductSink sink(self.system_.inverse_masses(), in, out, n);
-    self.system_.add_jacobian(t, self.scratch_, sink);
+    // Bottom half: M^-1 (dF/dx v_x + dF/dv v_v), matrix-free.
+    acceleration_jacobian_product(self.system_, t, self.scratch_, ConstPointsMap(in, 3, n),
+                                  ConstPointsMap(in + 3 * n, 3, n), PointsMap(out + 3 * n, 3, n));
   });
 }
 
