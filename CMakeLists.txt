@@ -16,6 +16,7 @@ option(ODEVAL_NATIVE "Compile every odeval target with -march=native, for benchm
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(OdevalTargetOptions)
+include(OdevalPluginModule)
 include(OdevalReportPython)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -36,7 +36,9 @@ add_library(odeval_studies
   src/merge.cpp
   src/manifest.cpp
   src/gate_file.cpp
-  src/gate_run.cpp)
+  src/gate_run.cpp
+  src/plugin_library.cpp
+  src/plugin_integrator.cpp)
 add_library(odeval::studies ALIAS odeval_studies)
 add_dependencies(odeval_studies odeval_git_revision)
 target_include_directories(odeval_studies
@@ -48,6 +50,8 @@ target_include_directories(odeval_studies
 find_package(Threads REQUIRED)
 target_link_libraries(odeval_studies PUBLIC odeval::problems odeval::reference nlohmann_json::nlohmann_json
                                             Threads::Threads)
+# dlopen, for plugin integrators.
+target_link_libraries(odeval_studies PRIVATE ${CMAKE_DL_LIBS})
 odeval_target_options(odeval_studies)
 # Part of the reference cache's key: a Debug and a Release build may round
 # differently, so they never share an entry.

@@ -1,8 +1,16 @@
 odeval_test(studies_tests
   SOURCES fit_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp stiff_stability_test.cpp
-          reference_cache_test.cpp
+          reference_cache_test.cpp plugin_integrator_test.cpp
   LIBS odeval::studies
   LABELS unit)
+
+# The test plugins, and where plugin_integrator_test finds them.
+add_subdirectory(plugins)
+foreach(plugin leapfrog jacobian_probe failing_step nan_step no_symbol abi_version_99 no_step)
+  string(TOUPPER ${plugin} _upper)
+  target_compile_definitions(studies_tests PRIVATE ODEVAL_TEST_PLUGIN_${_upper}="$<TARGET_FILE:test_plugin_${plugin}>")
+  add_dependencies(studies_tests test_plugin_${plugin})
+endforeach()
 
 # The tests solve their references (--no-cache) and leave the user's cache alone,
 # except cli.reference_cache.*, which use a cache folder of their own.
