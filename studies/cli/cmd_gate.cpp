@@ -14,6 +14,7 @@ namespace {
 struct Args {
   std::string gates;  // empty: the built-in default gates
   std::string junit;
+  std::vector<std::string> plugins;
   std::vector<std::string> only;
   bool list = false;
   unsigned jobs = 0;
@@ -49,7 +50,8 @@ void print(const Table& t, const std::string& format) {
 
 int run(const Args& a) {
   GateFile file = selected(a.gates.empty() ? default_gates() : read_gates(a.gates), a.only);
-  const GateEnvironment env = builtin_gate_environment();
+  GateEnvironment env = builtin_gate_environment();
+  for (auto& p : load_plugins(a.plugins)) env.integrators.push_back(std::move(p));
   check_gates(file, env);  // a bad file fails before any output is prepared
   if (a.list) {
     Table t;
@@ -96,6 +98,7 @@ void add_gate(CLI::App& app, Invocation& inv) {
       "agreement and stable steps. Exit status 0 when every gate passes, 1 when any fails, 2 on a bad gates file.");
   cmd->add_option("--gates", args->gates, "Gates file (JSON, see studies/GATES.md; default: the built-in gates)")
       ->check(CLI::ExistingFile);
+  add_plugin_option(*cmd, args->plugins);
   cmd->add_option("--junit", args->junit, "Also write the verdicts as JUnit XML to this file");
   cmd->add_option("--only", args->only, "Run only the gates whose name contains this text (repeatable)");
   cmd->add_flag("--list", args->list, "List the gates (with the theory behind each bound) without running them");

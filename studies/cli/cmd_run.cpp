@@ -15,6 +15,7 @@ namespace {
 struct RunArgs {
   Selection selection;
   std::string integrator;
+  std::vector<std::string> plugin;  // at most one
   double dt = 0;
   double t_end = 0;
   std::string out;
@@ -33,6 +34,9 @@ int run(const RunArgs& a) {
   if (a.selection.problems.size() + a.selection.scenes.size() != 1) {
     throw UsageError("run: expected exactly one --problem or --scene");
   }
+  if (a.integrator.empty() == a.plugin.empty() || a.plugin.size() > 1) {
+    throw UsageError("run: expected exactly one --integrator or --plugin");
+  }
   require_positive("--dt", a.dt);
   if (a.every < 1) throw UsageError("--every: expected an integer >= 1, got " + std::to_string(a.every));
   const Problem p = a.selection.load_problems().front();
@@ -47,7 +51,7 @@ int run(const RunArgs& a) {
               << (plan.miss > 0 ? " past " : " short of ") << "t = " << t_end << "\n";
   }
   std::string csv = trajectory_csv_header(p.system.size());
-  if (is_reference(a.integrator)) {
+  if (!a.integrator.empty() && is_reference(a.integrator)) {
     std::vector<Real> times;
     for (std::int64_t k = a.every; k <= steps; k += a.every) times.push_back(p.t0 + static_cast<Real>(k) * a.dt);
     const ProblemReference ref = solve_problem_reference(p, times, a.integrator, false);
@@ -60,11 +64,15 @@ int run(const RunArgs& a) {
               << ref.statistics.rhs_evaluations << " RHS evaluations\n";
   } else {
     IntegratorChoice choice;
-    try {
-      choice = builtin_integrator(a.integrator);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError("--integrator: " + std::string(e.what()) + ", or a reference: closed-form, " +
-                       reference_names());
+    if (!a.plugin.empty()) {
+      choice = load_plugins(a.plugin).front();
+    } else {
+      try {
+        choice = builtin_integrator(a.integrator);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError("--integrator: " + std::string(e.what()) + ", or a reference: closed-form, " +
+                         reference_names());
+      }
     }
     auto integrator = choice.make();
     State s = p.initial;
@@ -78,7 +86,7 @@ int run(const RunArgs& a) {
     if (!outcome.failure.empty()) {
       std::cerr << "odeval run: " << outcome.failure << "; the trajectory stops at t = " << outcome.time << "\n";
     } else if (outcome.diverged) {
-      std::cerr << "odeval run: " << a.integrator << " diverged at t = " << outcome.time
+      std::cerr << "odeval run: " << choice.name << " diverged at t = " << outcome.time
                 << " (non-finite state); the trajectory stops there\n";
     }
   }
@@ -97,8 +105,8 @@ void add_run(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("run", "Integrate one problem or scene and write its trajectory as CSV");
   args->selection.add_options(*cmd, false);
   cmd->add_option("--integrator,-i", args->integrator,
-                  "Integrator, or a reference (closed-form, cvode-adams, gsl-rk8pd, ...)")
-      ->required();
+                  "Integrator, or a reference (closed-form, cvode-adams, gsl-rk8pd, ...)");
+  add_plugin_option(*cmd, args->plugin);
   cmd->add_option("--dt", args->dt, "Step size (references: the output spacing)")->required();
   cmd->add_option("--t-end", args->t_end, "End time (default: the problem's span)");
   cmd->add_option("--out,-o", args->out, "CSV file (default: stdout)");

@@ -2,6 +2,7 @@
 
 #include <odeval/problems/scene.hpp>
 #include <odeval/studies/parallel.hpp>
+#include <odeval/studies/plugin_integrator.hpp>
 #include <odeval/studies/progress.hpp>
 
 #include <cmath>
@@ -16,7 +17,9 @@ void Selection::add_options(CLI::App& app, bool with_integrators) {
   app.add_option("--problem,-p", problems, "Built-in problem (repeatable); see `odeval list`");
   app.add_option("--scene", scenes, "Scene file (JSON) to study (repeatable)");
   if (with_integrators) {
-    app.add_option("--integrator,-i", integrators, "Integrator (repeatable; default: all built-in)");
+    app.add_option("--integrator,-i", integrators,
+                   "Integrator (repeatable; default: all built-in, or only the plugins when --plugin is given)");
+    add_plugin_option(app, plugins);
   }
   app.add_option("--size", cloth_size, "Cloth grid size n (n x n particles)")->capture_default_str();
 }
@@ -42,12 +45,39 @@ std::vector<Problem> Selection::load_problems(const std::vector<std::string>& de
 }
 
 std::vector<IntegratorChoice> Selection::load_integrators() const {
-  if (integrators.empty()) return all_builtin_integrators();
+  if (integrators.empty() && plugins.empty()) return all_builtin_integrators();
   std::vector<IntegratorChoice> out;
   try {
     for (const auto& n : integrators) out.push_back(builtin_integrator(n));
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--integrator: ") + e.what());
+  }
+  for (auto& p : load_plugins(plugins)) out.push_back(std::move(p));
+  return out;
+}
+
+void add_plugin_option(CLI::App& app, std::vector<std::string>& files) {
+  app.add_option("--plugin", files,
+                 "Integrator plugin: a shared library exporting odeval_plugin (core/include/odeval/plugin.h; "
+                 "repeatable); it is named by the name it reports");
+}
+
+std::vector<IntegratorChoice> load_plugins(const std::vector<std::string>& files) {
+  std::vector<IntegratorChoice> out;
+  std::vector<std::string> loaded_from;
+  for (const auto& file : files) {
+    try {
+      out.push_back(load_plugin_integrator(file));
+    } catch (const PluginError& e) {
+      throw UsageError(std::string("--plugin: ") + e.what());
+    }
+    for (std::size_t k = 0; k + 1 < out.size(); ++k) {
+      if (out[k].name == out.back().name) {
+        throw UsageError("--plugin: " + file + " and " + loaded_from[k] + " both name their integrator '" +
+                         out.back().name + "'");
+      }
+    }
+    loaded_from.push_back(file);
   }
   return out;
 }

@@ -32,13 +32,23 @@ struct UsageError : std::runtime_error {
 struct Selection {
   std::vector<std::string> problems;     // --problem (empty: the command's default)
   std::vector<std::string> scenes;       // --scene
-  std::vector<std::string> integrators;  // --integrator (empty: all built-in)
+  std::vector<std::string> integrators;  // --integrator (empty: all built-in, unless plugins are given)
+  std::vector<std::string> plugins;      // --plugin: shared libraries (core/include/odeval/plugin.h)
   int cloth_size = 16;
   void add_options(CLI::App& app, bool with_integrators = true);
   // Throws UsageError with the valid names on unknown ones.
   [[nodiscard]] std::vector<Problem> load_problems(const std::vector<std::string>& defaults = {}) const;
+  // The built-in integrators named, then the plugins; only the plugins when
+  // no --integrator is given with them.
   [[nodiscard]] std::vector<IntegratorChoice> load_integrators() const;
 };
+
+// Adds the repeatable --plugin option to `app`, filling `files`.
+void add_plugin_option(CLI::App& app, std::vector<std::string>& files);
+// Loads each plugin file; throws UsageError naming the file and what is wrong
+// with it (cannot be loaded, no odeval_plugin, another ABI version, a missing
+// field, a name taken by a built-in or by another plugin).
+[[nodiscard]] std::vector<IntegratorChoice> load_plugins(const std::vector<std::string>& files);
 
 struct Control {
   unsigned jobs = 0;  // 0: all cores

@@ -132,3 +132,26 @@ add_test(NAME cli.run_misses_its_end
          COMMAND $<TARGET_FILE:odeval> run -p spring -i velocity-verlet --dt 0.3 --t-end 1 --out ${_out}/run_misses_its_end.csv)
 set_tests_properties(cli.run_misses_its_end PROPERTIES LABELS cli
                      PASS_REGULAR_EXPRESSION "--dt 0.3 does not divide the span 1: the last of 3 steps ends at t = 0.9, 0.1 short of t = 1")
+
+# Plugins (core/include/odeval/plugin.h). A library odeval cannot use is bad
+# input: exit code 2, a message naming the file, nothing written.
+odeval_cli_failure(plugin_missing_file 2 "no-such-plugin.so: cannot open shared object file"
+                   convergence -p spring --plugin ${_out}/no-such-plugin.so --out ${_out}/plugin_missing_file)
+odeval_cli_failure(plugin_no_symbol 2 "--plugin: .*no_symbol.so: no symbol odeval_plugin: not an odeval plugin"
+                   drift -p spring --plugin $<TARGET_FILE:test_plugin_no_symbol> --out ${_out}/plugin_no_symbol)
+odeval_cli_failure(plugin_abi_version 2 "abi_version_99.so: plugin ABI version 99, this odeval supports 1"
+                   gate --plugin $<TARGET_FILE:test_plugin_abi_version_99> --junit ${_out}/plugin_abi_version/gates.xml)
+odeval_cli_failure(plugin_no_step 2 "no_step.so: plugin 'stepless' has no step function"
+                   stability -p spring --plugin $<TARGET_FILE:test_plugin_no_step> --out ${_out}/plugin_no_step)
+odeval_cli_failure(plugin_twice 2 "both name their integrator 'leapfrog'"
+                   convergence -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog>
+                   --plugin $<TARGET_FILE:test_plugin_euler_as_leapfrog> --out ${_out}/plugin_twice)
+
+# A plugin's failures in a study are rows, not crashes: a failed step names
+# its status and message, a NaN state is a divergence.
+add_test(NAME cli.plugin_failures_are_rows
+         COMMAND $<TARGET_FILE:odeval> drift -p spring --plugin $<TARGET_FILE:test_plugin_failing_step>
+                 --plugin $<TARGET_FILE:test_plugin_nan_step> --format csv -q --no-cache
+                 --out ${_out}/plugin_failures_are_rows)
+set_tests_properties(cli.plugin_failures_are_rows PROPERTIES LABELS cli TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "status 7: the solver gave up,[^\n]*\nspring,nan-step,[^\n]*,diverged at t = 1.1,")
