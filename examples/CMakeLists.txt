@@ -1,2 +1,3 @@
 # Example programs that use odeval as a library, the way a user's project would.
 add_subdirectory(own_integrator)
+add_subdirectory(plugins)

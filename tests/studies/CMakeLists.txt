@@ -147,6 +147,23 @@ odeval_cli_failure(plugin_twice 2 "both name their integrator 'leapfrog'"
                    convergence -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog>
                    --plugin $<TARGET_FILE:test_plugin_euler_as_leapfrog> --out ${_out}/plugin_twice)
 
+# Deliberately wrong schemes under the example plugins' names fail the
+# examples' gates (exit 1), each on the gate its error breaks: explicit Euler
+# claiming to be leapfrog has no bounded energy error, and the game loop that
+# moves with the old velocity is explicit Euler again.
+set(_gate_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_gate_failure.sh)
+set(_plugin_gates ${PROJECT_SOURCE_DIR}/examples/plugins)
+add_test(NAME gates.plugin.euler_fails_leapfrog_gates
+         COMMAND ${_gate_failure} spring/leapfrog/drift_class --
+                 $<TARGET_FILE:odeval> gate --no-cache --plugin $<TARGET_FILE:test_plugin_euler_as_leapfrog>
+                 --gates ${_plugin_gates}/leapfrog.gates.json)
+add_test(NAME gates.plugin.old_velocity_fails_game_loop_gates
+         COMMAND ${_gate_failure} spring/game-loop/drift_class --
+                 $<TARGET_FILE:odeval> gate --no-cache --plugin $<TARGET_FILE:test_plugin_game_loop_old_velocity>
+                 --gates ${_plugin_gates}/game_loop.gates.json)
+set_tests_properties(gates.plugin.euler_fails_leapfrog_gates gates.plugin.old_velocity_fails_game_loop_gates
+                     PROPERTIES LABELS gates TIMEOUT 300)
+
 # A plugin's failures in a study are rows, not crashes: a failed step names
 # its status and message, a NaN state is a divergence.
 add_test(NAME cli.plugin_failures_are_rows

@@ -1,0 +1,14 @@
+# Integrators as plugins (README: "Your integrator as a plugin"): shared
+# libraries that an unmodified odeval binary loads with --plugin. They need
+# nothing of odeval but its C header, core/include/odeval/plugin.h.
+odeval_plugin_module(leapfrog leapfrog.c)
+odeval_plugin_module(game_loop game_loop.cpp)
+
+# Each passes the gates of its scheme's theory.
+add_test(NAME example.plugin.leapfrog
+         COMMAND odeval gate --no-cache --plugin $<TARGET_FILE:leapfrog>
+                 --gates ${CMAKE_CURRENT_SOURCE_DIR}/leapfrog.gates.json)
+add_test(NAME example.plugin.game_loop
+         COMMAND odeval gate --no-cache --plugin $<TARGET_FILE:game_loop>
+                 --gates ${CMAKE_CURRENT_SOURCE_DIR}/game_loop.gates.json)
+set_tests_properties(example.plugin.leapfrog example.plugin.game_loop PROPERTIES LABELS gates TIMEOUT 300)
