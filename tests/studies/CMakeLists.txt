@@ -164,6 +164,17 @@ add_test(NAME gates.plugin.old_velocity_fails_game_loop_gates
 set_tests_properties(gates.plugin.euler_fails_leapfrog_gates gates.plugin.old_velocity_fails_game_loop_gates
                      PROPERTIES LABELS gates TIMEOUT 300)
 
+# run takes one integrator: a built-in or a plugin. The leapfrog plugin's
+# trajectory is velocity Verlet's, digit for digit (as the unit test shows).
+odeval_cli_failure(run_integrator_and_plugin 2 "run: expected exactly one --integrator or --plugin"
+                   run -p spring -i rk4 --plugin $<TARGET_FILE:test_plugin_leapfrog> --dt 0.1
+                   --out ${_out}/run_integrator_and_plugin/t.csv)
+add_test(NAME cli.run_plugin
+         COMMAND $<TARGET_FILE:odeval> run -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog> --dt 0.1 --t-end 1
+                 --every 10)
+set_tests_properties(cli.run_plugin PROPERTIES LABELS cli
+                     PASS_REGULAR_EXPRESSION "\n1,0,0,0,0,0,0,10.499085530642397,0,0,-0.03621255335705126,0,0,")
+
 # A plugin's failures in a study are rows, not crashes: a failed step names
 # its status and message, a NaN state is a divergence.
 add_test(NAME cli.plugin_failures_are_rows
