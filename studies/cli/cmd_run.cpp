@@ -16,6 +16,7 @@ namespace {
 struct RunArgs {
   Selection selection;
   std::string integrator;
+  std::vector<std::string> plugin;  // at most one
   double dt = 0;
   double t_end = 0;
   std::string out;
@@ -34,6 +35,9 @@ int run(const RunArgs& a, const std::stop_token& stop) {
   if (a.selection.problems.size() + a.selection.scenes.size() != 1) {
     throw UsageError("run: expected exactly one --problem or --scene");
   }
+  if (a.integrator.empty() == a.plugin.empty() || a.plugin.size() > 1) {
+    throw UsageError("run: expected exactly one --integrator or --plugin");
+  }
   require_positive("--dt", a.dt);
   if (a.every < 1) throw UsageError("--every: expected an integer >= 1, got " + std::to_string(a.every));
   const Problem p = a.selection.load_problems().front();
@@ -42,7 +46,7 @@ int run(const RunArgs& a, const std::stop_token& stop) {
   const StepPlan plan = plan_steps(p.t0, t_end, a.dt);
   const std::int64_t steps = plan.steps;
   if (steps < 1) throw UsageError("--dt: " + std::to_string(a.dt) + " is longer than the time span");
-  const bool reference = is_reference(a.integrator);
+  const bool reference = !a.integrator.empty() && is_reference(a.integrator);
   {
     // Every written row is kept as CSV text until the end (and a reference
     // keeps its states at every output time as well).
@@ -80,11 +84,15 @@ int run(const RunArgs& a, const std::stop_token& stop) {
               << ref.statistics.rhs_evaluations << " RHS evaluations\n";
   } else {
     IntegratorChoice choice;
-    try {
-      choice = builtin_integrator(a.integrator);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError("--integrator: " + std::string(e.what()) + ", or a reference: closed-form, " +
-                       reference_names());
+    if (!a.plugin.empty()) {
+      choice = load_plugins(a.plugin).front();
+    } else {
+      try {
+        choice = builtin_integrator(a.integrator);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError("--integrator: " + std::string(e.what()) + ", or a reference: closed-form, " +
+                         reference_names());
+      }
     }
     auto integrator = choice.make();
     State s = p.initial;
@@ -98,7 +106,7 @@ int run(const RunArgs& a, const std::stop_token& stop) {
     if (!outcome.failure.empty()) {
       std::cerr << "odeval run: " << outcome.failure << "; the trajectory stops at t = " << outcome.time << "\n";
     } else if (outcome.diverged) {
-      std::cerr << "odeval run: " << a.integrator << " diverged at t = " << outcome.time
+      std::cerr << "odeval run: " << choice.name << " diverged at t = " << outcome.time
                 << " (non-finite state); the trajectory stops there\n";
     }
   }
@@ -117,8 +125,8 @@ void add_run(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("run", "Integrate one problem or scene and write its trajectory as CSV");
   args->selection.add_options(*cmd, false);
   cmd->add_option("--integrator,-i", args->integrator,
-                  "Integrator, or a reference (closed-form, cvode-adams, gsl-rk8pd, ...)")
-      ->required();
+                  "Integrator, or a reference (closed-form, cvode-adams, gsl-rk8pd, ...)");
+  add_plugin_option(*cmd, args->plugin);
   cmd->add_option("--dt", args->dt, "Step size (references: the output spacing)")->required();
   cmd->add_option("--t-end", args->t_end, "End time (default: the problem's span)");
   cmd->add_option("--out,-o", args->out, "CSV file (default: stdout)");

@@ -1,8 +1,16 @@
 odeval_test(studies_tests
   SOURCES fit_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp stiff_stability_test.cpp
-          reference_cache_test.cpp interrupt_test.cpp memory_estimate_test.cpp
+          reference_cache_test.cpp interrupt_test.cpp memory_estimate_test.cpp plugin_integrator_test.cpp
   LIBS odeval::studies
   LABELS unit)
+
+# The test plugins, and where plugin_integrator_test finds them.
+add_subdirectory(plugins)
+foreach(plugin leapfrog jacobian_probe failing_step nan_step no_symbol abi_version_99 no_step)
+  string(TOUPPER ${plugin} _upper)
+  target_compile_definitions(studies_tests PRIVATE ODEVAL_TEST_PLUGIN_${_upper}="$<TARGET_FILE:test_plugin_${plugin}>")
+  add_dependencies(studies_tests test_plugin_${plugin})
+endforeach()
 
 # The tests solve their references (--no-cache) and leave the user's cache alone,
 # except cli.reference_cache.*, which use a cache folder of their own.
@@ -145,3 +153,54 @@ foreach(scenario ${_interrupt_scenarios})
            COMMAND ${_interrupt} $<TARGET_FILE:odeval> ${_out}/interrupt_${scenario} ${scenario})
   set_tests_properties(cli.interrupt.${scenario} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+
+# Plugins (core/include/odeval/plugin.h). A library odeval cannot use is bad
+# input: exit code 2, a message naming the file, nothing written.
+odeval_cli_failure(plugin_missing_file 2 "no-such-plugin.so: cannot open shared object file"
+                   convergence -p spring --plugin ${_out}/no-such-plugin.so --out ${_out}/plugin_missing_file)
+odeval_cli_failure(plugin_no_symbol 2 "--plugin: .*no_symbol.so: no symbol odeval_plugin: not an odeval plugin"
+                   drift -p spring --plugin $<TARGET_FILE:test_plugin_no_symbol> --out ${_out}/plugin_no_symbol)
+odeval_cli_failure(plugin_abi_version 2 "abi_version_99.so: plugin ABI version 99, this odeval supports 1"
+                   gate --plugin $<TARGET_FILE:test_plugin_abi_version_99> --junit ${_out}/plugin_abi_version/gates.xml)
+odeval_cli_failure(plugin_no_step 2 "no_step.so: plugin 'stepless' has no step function"
+                   stability -p spring --plugin $<TARGET_FILE:test_plugin_no_step> --out ${_out}/plugin_no_step)
+odeval_cli_failure(plugin_twice 2 "both name their integrator 'leapfrog'"
+                   convergence -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog>
+                   --plugin $<TARGET_FILE:test_plugin_euler_as_leapfrog> --out ${_out}/plugin_twice)
+
+# Deliberately wrong schemes under the example plugins' names fail the
+# examples' gates (exit 1), each on the gate its error breaks: explicit Euler
+# claiming to be leapfrog has no bounded energy error, and the game loop that
+# moves with the old velocity is explicit Euler again.
+set(_gate_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_gate_failure.sh)
+set(_plugin_gates ${PROJECT_SOURCE_DIR}/examples/plugins)
+add_test(NAME gates.plugin.euler_fails_leapfrog_gates
+         COMMAND ${_gate_failure} spring/leapfrog/drift_class --
+                 $<TARGET_FILE:odeval> gate --no-cache --plugin $<TARGET_FILE:test_plugin_euler_as_leapfrog>
+                 --gates ${_plugin_gates}/leapfrog.gates.json)
+add_test(NAME gates.plugin.old_velocity_fails_game_loop_gates
+         COMMAND ${_gate_failure} spring/game-loop/drift_class --
+                 $<TARGET_FILE:odeval> gate --no-cache --plugin $<TARGET_FILE:test_plugin_game_loop_old_velocity>
+                 --gates ${_plugin_gates}/game_loop.gates.json)
+set_tests_properties(gates.plugin.euler_fails_leapfrog_gates gates.plugin.old_velocity_fails_game_loop_gates
+                     PROPERTIES LABELS gates TIMEOUT 300)
+
+# run takes one integrator: a built-in or a plugin. The leapfrog plugin's
+# trajectory is velocity Verlet's, digit for digit (as the unit test shows).
+odeval_cli_failure(run_integrator_and_plugin 2 "run: expected exactly one --integrator or --plugin"
+                   run -p spring -i rk4 --plugin $<TARGET_FILE:test_plugin_leapfrog> --dt 0.1
+                   --out ${_out}/run_integrator_and_plugin/t.csv)
+add_test(NAME cli.run_plugin
+         COMMAND $<TARGET_FILE:odeval> run -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog> --dt 0.1 --t-end 1
+                 --every 10)
+set_tests_properties(cli.run_plugin PROPERTIES LABELS cli
+                     PASS_REGULAR_EXPRESSION "\n1,0,0,0,0,0,0,10.499085530642397,0,0,-0.03621255335705126,0,0,")
+
+# A plugin's failures in a study are rows, not crashes: a failed step names
+# its status and message, a NaN state is a divergence.
+add_test(NAME cli.plugin_failures_are_rows
+         COMMAND $<TARGET_FILE:odeval> drift -p spring --plugin $<TARGET_FILE:test_plugin_failing_step>
+                 --plugin $<TARGET_FILE:test_plugin_nan_step> --format csv -q --no-cache
+                 --out ${_out}/plugin_failures_are_rows)
+set_tests_properties(cli.plugin_failures_are_rows PROPERTIES LABELS cli TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "status 7: the solver gave up,[^\n]*\nspring,nan-step,[^\n]*,diverged at t = 1.1,")
