@@ -470,8 +470,13 @@ void CvodeIntegration::fail(const std::string& flag, const std::string& call) {
   }
   Real reached = t0_;
   if (memory_) CVodeGetCurrentTime(memory_.get(), &reached);
-  throw ReferenceFailure(method_name(settings_.method), flag, reached,
-                         last_message_.empty() ? call : call + ": " + last_message_);
+  // CVODE's message names the function that failed; when that is the call
+  // itself ("CVode: CVode: At t = ..."), it is said once.
+  std::string detail = call;
+  if (!last_message_.empty()) {
+    detail = last_message_.rfind(call + ": ", 0) == 0 ? last_message_ : call + ": " + last_message_;
+  }
+  throw ReferenceFailure(method_name(settings_.method), flag, reached, detail);
 }
 
 // --- the Reference ---
