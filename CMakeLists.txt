@@ -15,6 +15,7 @@ option(ODEVAL_BUILD_EXAMPLES "Build the examples (examples/)" ON)
 option(ODEVAL_NATIVE "Compile every odeval target with -march=native, for benchmarking (Eigen's alignment must agree across them)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(OdevalTargetOptions)
 include(OdevalPluginModule)
 include(OdevalReportPython)
@@ -44,6 +45,10 @@ endif()
 add_subdirectory(core)       # physics and fixed-step integrators: Eigen only
 add_subdirectory(reference)  # CVODE, GSL and closed forms: depends on core
 add_subdirectory(studies)    # problems, studies and the odeval command
+
+# `cmake --install`: the odeval command, odeval::core and its headers, the
+# plugin header and a find_package(odeval) config.
+include(OdevalInstall)
 
 if(ODEVAL_BUILD_TESTS)
   enable_testing()

@@ -13,6 +13,9 @@ add_library(odeval_core
   src/jacobian_product.cpp)
 add_library(odeval::core ALIAS odeval_core)
 target_include_directories(odeval_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Installed and exported as odeval::core (cmake/OdevalInstall.cmake).
+set_target_properties(odeval_core PROPERTIES EXPORT_NAME core)
 target_link_libraries(odeval_core PUBLIC Eigen3::Eigen)
 odeval_target_options(odeval_core)
