@@ -1,13 +1,10 @@
 #include <odeval/problems/closed_form.hpp>
 
-#include <type_traits>
+#include <variant>
 
 namespace odeval {
 
 namespace {
-
-template <class>
-inline constexpr bool kAlwaysFalse = false;
 
 // Writes the closed form's particles into `s` (a copy of the initial state).
 void place(const OscillatorMapping& m, const VectorX& /*mass*/, Real tau, State& s) {
@@ -34,23 +31,16 @@ void place(const KeplerMapping& m, const VectorX& mass, Real tau, State& s) {
   s.v().col(m.second) = m.centre_velocity + (m1 / total) * w;
 }
 
+// One overload per alternative: a closed form added to the variant without
+// a kind does not compile.
+std::string_view kind_of(const OscillatorMapping&) { return "oscillator"; }
+std::string_view kind_of(const ProjectileMapping&) { return "projectile"; }
+std::string_view kind_of(const KeplerMapping&) { return "kepler"; }
+
 }  // namespace
 
 std::string_view closed_form_kind(const ClosedForm& form) {
-  return std::visit(
-      [](const auto& m) -> std::string_view {
-        using T = std::decay_t<decltype(m)>;
-        if constexpr (std::is_same_v<T, OscillatorMapping>) {
-          return "oscillator";
-        } else if constexpr (std::is_same_v<T, ProjectileMapping>) {
-          return "projectile";
-        } else if constexpr (std::is_same_v<T, KeplerMapping>) {
-          return "kepler";
-        } else {
-          static_assert(kAlwaysFalse<T>, "every closed form needs a kind");
-        }
-      },
-      form);
+  return std::visit([](const auto& m) { return kind_of(m); }, form);
 }
 
 ExactSolution make_exact_solution(const ClosedForm& form, const ParticleSystem& system, const State& initial, Real t0) {
