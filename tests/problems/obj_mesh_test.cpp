@@ -121,6 +121,18 @@ TEST(MeshScene, MassByAreaAndTheHighestRule) {
   EXPECT_EQ(p.system.pinned_count(), 1);
 }
 
+// Serves `obj` as whatever mesh file a scene names.
+MeshReader mesh_text(const std::string& obj) {
+  return [obj](const std::filesystem::path& file) { return parse_obj(obj, file.string()); };
+}
+
+TEST(MeshScene, MeshesCanComeFromMemory) {
+  const Problem p = parse_scene(R"({"schema_version": 1, "mesh": {"file": "any.obj", "mass": 3, "k": 1}})", "mesh.json",
+                                {}, mesh_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_EQ(p.system.size(), 3);
+  EXPECT_EQ(p.system.masses()[2], 1);
+}
+
 TEST(MeshScene, ShippedClothPatchScenePinsItsTopCorners) {
   const Problem p = read_scene(kMeshes + "/cloth-patch.json");
   EXPECT_EQ(p.name, "cloth-patch");

@@ -59,13 +59,13 @@ std::vector<Index> pinned_vertices(const Node& rule, const ObjMesh& obj) {
 }  // namespace
 
 std::shared_ptr<const Force> read_mesh(const Node& mesh, const std::filesystem::path& base_directory,
-                                       SceneParticles& out) {
+                                       const MeshReader& mesh_reader, SceneParticles& out) {
   mesh.expect_object({"file", "mass", "mass_distribution", "pinned", "k", "nu"});
   const Node file_node = mesh.at("file");
   const std::filesystem::path file = base_directory / file_node.string();
   ObjMesh obj;
   try {
-    obj = read_obj(file);
+    obj = mesh_reader(file);
   } catch (const SceneError& e) {
     throw SceneError(std::string(e.what()) + " (the mesh of " + std::string(mesh.source()) + " " + file_node.where() +
                      ")");

@@ -5,6 +5,7 @@
 #include <odeval/core/force.hpp>
 #include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/problems/closed_form.hpp>
+#include <odeval/problems/scene.hpp>
 
 #include "json_node.hpp"
 
@@ -27,9 +28,10 @@ struct SceneParticles {
 void read_particles(const Node& particles, SceneParticles& out);
 
 // /mesh: appends the OBJ file's vertices as particles and returns the spring
-// network of its edges. Relative paths are taken from `base_directory`.
+// network of its edges. Relative paths are taken from `base_directory`; the
+// mesh itself comes from `mesh_reader`.
 [[nodiscard]] std::shared_ptr<const Force> read_mesh(const Node& mesh, const std::filesystem::path& base_directory,
-                                                     SceneParticles& out);
+                                                     const MeshReader& mesh_reader, SceneParticles& out);
 
 // /forces/k.
 [[nodiscard]] std::shared_ptr<const Force> read_force(const Node& force, const SceneParticles& particles);

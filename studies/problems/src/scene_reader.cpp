@@ -100,7 +100,8 @@ void check_closed_form(const Node& node, const Problem& p) {
 
 }  // namespace
 
-Problem parse_scene(std::string_view text, std::string_view source_name, const std::filesystem::path& base_directory) {
+Problem parse_scene(std::string_view text, std::string_view source_name, const std::filesystem::path& base_directory,
+                    const MeshReader& mesh_reader) {
   const json doc = parse_json(text, source_name);
   const Node root(doc, source_name);
   root.expect_object({"schema_version", "name", "description", "t0", "particles", "mesh", "forces", "run", "scales",
@@ -116,7 +117,9 @@ Problem parse_scene(std::string_view text, std::string_view source_name, const s
   }
   if (const auto list = root.find("particles")) read_particles(*list, particles);
   std::shared_ptr<const Force> mesh_springs;
-  if (const auto mesh = root.find("mesh")) mesh_springs = detail::read_mesh(*mesh, base_directory, particles);
+  if (const auto mesh = root.find("mesh")) {
+    mesh_springs = detail::read_mesh(*mesh, base_directory, mesh_reader, particles);
+  }
   const Node where_particles = root.find("particles") ? root.at("particles") : root.at("mesh");
   if (particles.size() == 0) where_particles.fail("expected at least one particle, found none");
   if (std::find(particles.pinned.begin(), particles.pinned.end(), false) == particles.pinned.end()) {

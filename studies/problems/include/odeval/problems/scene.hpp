@@ -5,9 +5,11 @@
 // identical Problem: numbers are written in their shortest round-trip form,
 // so states, masses and force parameters come back bit for bit.
 
+#include <odeval/problems/obj_mesh.hpp>
 #include <odeval/problems/problem.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -28,11 +30,17 @@ inline constexpr int kSceneSchemaVersion = 1;
 // scene file's directory. Throws SceneError.
 [[nodiscard]] Problem read_scene(const std::filesystem::path& file);
 
+// Reads the mesh a scene names, given its path (a relative one already
+// joined to the base directory); throws SceneError. By default read_obj; a
+// test or a fuzzer may serve meshes from memory instead.
+using MeshReader = std::function<ObjMesh(const std::filesystem::path& file)>;
+
 // Parses scene text; `source_name` names it in messages and, when
 // `base_directory` is empty, a relative mesh path is taken from the current
 // directory. Throws SceneError.
 [[nodiscard]] Problem parse_scene(std::string_view text, std::string_view source_name,
-                                  const std::filesystem::path& base_directory = {});
+                                  const std::filesystem::path& base_directory = {},
+                                  const MeshReader& mesh_reader = read_obj);
 
 // The scene text of a problem (for `odeval export`), ending in a newline.
 // Throws std::invalid_argument when the problem holds a force that a scene
