@@ -12,11 +12,13 @@ option(ODEVAL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ODEVAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ODEVAL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ODEVAL_BUILD_EXAMPLES "Build the examples (examples/)" ON)
+option(ODEVAL_BUILD_FUZZERS "Build the libFuzzer targets (fuzz/, clang only), every library with ASan and UBSan" OFF)
 option(ODEVAL_NATIVE "Compile every odeval target with -march=native, for benchmarking (Eigen's alignment must agree across them)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(OdevalTargetOptions)
 include(OdevalReportPython)
+include(OdevalFuzzing)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)
@@ -57,4 +59,8 @@ endif()
 # After enable_testing(), for the benchmarks' smoke test.
 if(ODEVAL_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+
+if(ODEVAL_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

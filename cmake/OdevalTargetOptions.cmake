@@ -25,9 +25,15 @@ function(odeval_target_options target)
   if(ODEVAL_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
-  if(ODEVAL_SANITIZE)
+  if(ODEVAL_SANITIZE OR ODEVAL_BUILD_FUZZERS)
     target_compile_options(${target} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer
                                             -fno-sanitize-recover=undefined)
     target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+  endif()
+  # The fuzzers (fuzz/) steer by the coverage of the code they reach, which is
+  # all in the libraries: instrument every odeval target for libFuzzer; the
+  # fuzz targets themselves link its runtime (-fsanitize=fuzzer).
+  if(ODEVAL_BUILD_FUZZERS)
+    target_compile_options(${target} PUBLIC -fsanitize=fuzzer-no-link)
   endif()
 endfunction()
