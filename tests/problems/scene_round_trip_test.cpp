@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <memory>
@@ -165,6 +166,21 @@ TEST(SceneReader, DefaultsFollowTheForcesWhenTheSceneIsSilent) {
                                       "drag.json");
   EXPECT_FALSE(dragged.conserves_energy);
   EXPECT_FALSE(dragged.conserves_momentum);
+}
+
+// Found by fuzz/scene_reader_fuzz.cpp: the default dt_max (0.1) did not
+// divide the default output interval (1), so a scene without run settings
+// was written back as one that the reader rejects, and one that gave some of
+// them was rejected for a dt_max it did not give.
+TEST(SceneReader, DefaultRunSettingsReadBack) {
+  const std::string particles = R"("particles": [{"mass": 1, "position": [0, 0, 0]}])";
+  const Problem silent = parse_scene(R"({"schema_version": 1, )" + particles + "}", "silent.json");
+  EXPECT_EQ(std::fmod(silent.run.output_interval, silent.run.dt_max), 0);
+  const std::string text = write_scene(silent);
+  EXPECT_EQ(write_scene(parse_scene(text, "silent.json")), text);
+  const Problem some = parse_scene(R"({"schema_version": 1, "run": {"t_end": 2}, )" + particles + "}", "some.json");
+  EXPECT_EQ(some.run.t_end, 2);
+  EXPECT_EQ(some.run.dt_max, silent.run.dt_max);
 }
 
 TEST(SceneReader, TheDocumentedExampleIsAValidScene) {

@@ -26,7 +26,7 @@ struct Scales {
 struct RunSettings {
   Real t_end = 1;            // span of a convergence run, from t0
   Real output_interval = 1;  // outputs at t0 + k * interval; every ladder dt divides it
-  Real dt_max = 0.1;         // coarsest dt of the convergence ladder
+  Real dt_max = 0.125;       // coarsest dt of the ladder: output_interval / 8 divides it exactly (0.1 does not)
   int levels = 8;            // ladder dt_max / 2^k, k = 0..levels-1
   Real drift_t_end = 100;    // span of an energy-drift run
   Real drift_dt = 0.01;      // dt of the energy-drift run
