@@ -174,6 +174,19 @@ TEST(SceneErrors, ClosedFormMustStartAtTheInitialState) {
                   {"/closed_form/kind: unknown value 'spring'", "expected one of: \"oscillator\""});
 }
 
+// Seen reading the reader for fuzz/scene_reader_fuzz.cpp, and reproduced by
+// it: a closed form whose own checks fail (here an orbit that is not bound)
+// threw std::invalid_argument out of the reader.
+TEST(SceneErrors, ClosedFormThatCannotBeEvaluated) {
+  const std::string two = R"([{"mass": 0.5, "position": [-0.5, 0, 0], "velocity": [0, -5, 0]},
+                              {"mass": 0.5, "position": [0.5, 0, 0], "velocity": [0, 5, 0]}])";
+  expect_rejected(scene(two, R"([{"type": "gravitation", "G": 1}])")
+                      .insert(1, R"("closed_form": {"kind": "kepler", "bodies": [0, 1], "mu": 1, "q0": [1, 0, 0],
+                                                    "v0": [0, 10, 0]}, )"),
+                  {"bad.json: /closed_form: the closed form cannot be evaluated: KeplerOrbit: the orbit is not "
+                   "elliptic (energy >= 0)"});
+}
+
 TEST(SceneErrors, BadMeshesNameTheObjFileAndLine) {
   expect_rejected(R"({"schema_version": 1, "mesh": {"file": "bad_index.obj", "mass": 1, "k": 1}})",
                   {"bad_index.obj:7: face vertex index: expected an integer in [1, 4]", "found '9'",

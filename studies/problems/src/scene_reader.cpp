@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace odeval {
 
@@ -84,7 +85,14 @@ void read_conservation(const Node& node, Problem& p) {
 // A closed form that does not start where the scene does is a mistake in
 // the scene: catch it here rather than as a huge error in a study.
 void check_closed_form(const Node& node, const Problem& p) {
-  const State at_t0 = p.exact(p.t0);
+  State at_t0;
+  try {
+    at_t0 = p.exact(p.t0);
+  } catch (const std::invalid_argument& e) {
+    // The closed forms check their own parameters (a Kepler orbit must be
+    // bound, an oscillator's mass positive, ...).
+    node.fail(std::string("the closed form cannot be evaluated: ") + e.what());
+  }
   for (Index i = 0; i < p.initial.size(); ++i) {
     const Vec3 x = p.initial.x().col(i);
     const Vec3 v = p.initial.v().col(i);
