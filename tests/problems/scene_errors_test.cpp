@@ -246,6 +246,18 @@ TEST(SceneErrors, GridSpringFamilies) {
                   {"/forces/0/families/0/rest_length: expected a finite number >= 0"});
 }
 
+// Seen reading the reader for fuzz/scene_reader_fuzz.cpp, and reproduced by
+// it (UBSan): an offset of -2^63 passed the range check (|di| overflowed)
+// and its negation was undefined behaviour; one above 2^63 - 1 was read as
+// a wrapped-around negative offset.
+TEST(SceneErrors, GridSpringOffsetsBeyondALongLong) {
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [-9223372036854775808, 1], "k": 1}])")),
+                  {"/forces/0/families/0/offset: offset [-9223372036854775808, 1]: expected |di| < nx = 3"});
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [18446744073709551615, 1], "k": 1}])")),
+                  {"/forces/0/families/0/offset/0: expected an integer below 2^63, found the number "
+                   "18446744073709551615"});
+}
+
 TEST(SceneErrors, GridSpringsWithCoincidentEnds) {
   std::string six = kSix;
   six.replace(six.find("[1, 1, 0]"), 9, "[0, 1, 0]");  // particle 4 onto particle 3

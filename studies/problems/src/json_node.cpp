@@ -6,6 +6,7 @@
 #include "number_text.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -163,6 +164,11 @@ Vec3 Node::vec3() const {
 
 long long Node::integer() const {
   if (!value_->is_number_integer()) fail_expected("an integer");
+  // nlohmann keeps an integer above 2^63 - 1 as unsigned; as a long long it
+  // would wrap around to a negative number.
+  if (value_->is_number_unsigned() && value_->get<unsigned long long>() > std::numeric_limits<long long>::max()) {
+    fail_expected("an integer below 2^63");
+  }
   return value_->get<long long>();
 }
 

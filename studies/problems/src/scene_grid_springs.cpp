@@ -8,7 +8,6 @@
 #include "scene_parts.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -34,8 +33,8 @@ GridSpringFamily read_family(const Node& node, Index nx, Index ny) {
   if (!o.is_array() || o.size() != 2 || !o[0].is_number_integer() || !o[1].is_number_integer()) {
     offset.fail_expected("an array of 2 integers [di, dj]");
   }
-  const Index di = o[0].get<Index>();
-  const Index dj = o[1].get<Index>();
+  const Index di = offset[0].integer();
+  const Index dj = offset[1].integer();
   // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + a
   // temporary string.
   std::string text = "[";
@@ -46,7 +45,8 @@ GridSpringFamily read_family(const Node& node, Index nx, Index ny) {
   if (!(dj > 0 || (dj == 0 && di > 0))) {
     offset.fail("offset " + text + ": expected dj > 0, or dj = 0 and di > 0 (each pair of particles once)");
   }
-  if (std::llabs(di) >= nx || dj >= ny) {
+  // Not |di| >= nx: |di| overflows for di = -2^63.
+  if (di <= -nx || di >= nx || dj >= ny) {
     offset.fail("offset " + text + ": expected |di| < nx = " + std::to_string(nx) +
                 " and dj < ny = " + std::to_string(ny) + " (a family without a spring)");
   }
