@@ -133,6 +133,33 @@ TEST(MeshScene, MeshesCanComeFromMemory) {
   EXPECT_EQ(p.system.masses()[2], 1);
 }
 
+// Seen reading the reader for fuzz/scene_reader_fuzz.cpp, and reproduced by
+// it: a valid total mass can still give a vertex a mass of 0 (underflow) or
+// NaN (areas that overflow), which threw std::invalid_argument out of the
+// reader.
+TEST(MeshScene, VertexMassesMustBeFinite) {
+  const auto rejected = [](const std::string& scene, const std::string& obj, std::initializer_list<std::string> parts) {
+    try {
+      (void)parse_scene(scene, "bad.json", {}, mesh_text(obj));
+      ADD_FAILURE() << "accepted:\n" << scene;
+    } catch (const SceneError& e) {
+      const std::string what = e.what();
+      for (const auto& part : parts) {
+        EXPECT_NE(what.find(part), std::string::npos) << "'" << part << "' not in: " << what;
+      }
+    }
+  };
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  rejected(
+      R"({"schema_version": 1, "mesh": {"file": "m.obj", "mass": 5e-324, "k": 1}})", triangle,
+      {"bad.json: /mesh/mass: the total mass 5e-324 shared by 3 vertices (\"uniform\") gives vertex 1 a mass of 0: "
+       "expected a finite mass > 0 for every vertex"});
+  const std::string huge = "v 0 0 0\nv 1e200 0 0\nv 0 1e200 0\nf 1 2 3\n";
+  rejected(R"({"schema_version": 1, "mesh": {"file": "m.obj", "mass": 1, "mass_distribution": "area", "k": 1}})", huge,
+           {"/mesh/mass: the total mass 1 shared by 3 vertices (\"area\") gives vertex 1 a mass of ",
+            "nan: expected a finite mass > 0"});  // "nan" or "-nan"
+}
+
 TEST(MeshScene, ShippedClothPatchScenePinsItsTopCorners) {
   const Problem p = read_scene(kMeshes + "/cloth-patch.json");
   EXPECT_EQ(p.name, "cloth-patch");

@@ -2,14 +2,30 @@
 #include <odeval/problems/obj_mesh.hpp>
 #include <odeval/problems/scene.hpp>
 
+#include "number_text.hpp"
 #include "scene_parts.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace odeval::detail {
 
 namespace {
+
+// Every particle needs a finite mass > 0, which a share of a valid total can
+// miss: it underflows to 0 (a tiny total over many vertices), or an area
+// overflows (huge coordinates) and the share is NaN.
+VectorX checked_masses(const Node& mesh, const VectorX& mass, const std::string& rule) {
+  for (Index i = 0; i < mass.size(); ++i) {
+    if (std::isfinite(mass[i]) && mass[i] > 0) continue;
+    mesh.at("mass").fail("the total mass " + number_text(mesh.at("mass").positive()) + " shared by " +
+                         std::to_string(mass.size()) + " vertices (\"" + rule + "\") gives vertex " +
+                         std::to_string(i + 1) + " a mass of " + number_text(mass[i]) +
+                         ": expected a finite mass > 0 for every vertex");
+  }
+  return mass;
+}
 
 // The mesh's vertex masses: the total spread equally, or in proportion to
 // each vertex's share of the surface.
@@ -18,7 +34,7 @@ VectorX vertex_masses(const Node& mesh, const ObjMesh& obj) {
   const Index n = obj.vertices.cols();
   const std::string rule = mesh.find("mass_distribution") ? mesh.at("mass_distribution").choice({"uniform", "area"})
                                                           : std::string("uniform");
-  if (rule == "uniform") return VectorX::Constant(n, total / static_cast<Real>(n));
+  if (rule == "uniform") return checked_masses(mesh, VectorX::Constant(n, total / static_cast<Real>(n)), rule);
   const VectorX area = vertex_areas(obj);
   const Real surface = area.sum();
   for (Index i = 0; i < n; ++i) {
@@ -29,7 +45,7 @@ VectorX vertex_masses(const Node& mesh, const ObjMesh& obj) {
                 "\"uniform\", or a mesh whose every vertex lies on a face of non-zero area");
     }
   }
-  return total * area / surface;
+  return checked_masses(mesh, total * area / surface, rule);
 }
 
 // The vertex indices (0-based) to pin: a list of 0-based indices, or
