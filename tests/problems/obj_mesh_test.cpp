@@ -136,8 +136,8 @@ TEST(MeshScene, MeshesCanComeFromMemory) {
 // Seen reading the reader for fuzz/scene_reader_fuzz.cpp, and reproduced by
 // it: a valid total mass can still give a vertex a mass of 0 (underflow) or
 // NaN (areas that overflow), which threw std::invalid_argument out of the
-// reader.
-TEST(MeshScene, VertexMassesMustBeFinite) {
+// reader; so did edges whose length overflows.
+TEST(MeshScene, VertexMassesAndEdgesMustBeFinite) {
   const auto rejected = [](const std::string& scene, const std::string& obj, std::initializer_list<std::string> parts) {
     try {
       (void)parse_scene(scene, "bad.json", {}, mesh_text(obj));
@@ -158,6 +158,8 @@ TEST(MeshScene, VertexMassesMustBeFinite) {
   rejected(R"({"schema_version": 1, "mesh": {"file": "m.obj", "mass": 1, "mass_distribution": "area", "k": 1}})", huge,
            {"/mesh/mass: the total mass 1 shared by 3 vertices (\"area\") gives vertex 1 a mass of ",
             "nan: expected a finite mass > 0"});  // "nan" or "-nan"
+  rejected(R"({"schema_version": 1, "mesh": {"file": "m.obj", "mass": 1, "k": 1}})", huge,
+           {"/mesh/file: mesh vertices 1 and 2, at (0, 0, 0) and (1e+200, 0, 0), are too far apart for a spring"});
 }
 
 TEST(MeshScene, ShippedClothPatchScenePinsItsTopCorners) {

@@ -258,6 +258,21 @@ TEST(SceneErrors, GridSpringOffsetsBeyondALongLong) {
                    "18446744073709551615"});
 }
 
+// Seen reading the reader for fuzz/scene_reader_fuzz.cpp, and reproduced by
+// it: ends whose distance overflows gave an infinite default rest length
+// (std::invalid_argument from the spring network; a grid kept it silently)
+// and a non-finite force.
+TEST(SceneErrors, SpringEndsTooFarApart) {
+  const std::string far = R"([{"mass": 1, "position": [0, 0, 0]}, {"mass": 1, "position": [1e200, 0, 0]}])";
+  expect_rejected(scene(far, springs(R"({"i": 0, "j": 1, "k": 1})")),
+                  {"/forces/0/springs/0: particles 0 and 1, at (0, 0, 0) and (1e+200, 0, 0), are too far apart for a "
+                   "spring: their distance overflows a double; expected ends less than 1e154 apart"});
+  expect_rejected(scene(far, springs(R"({"i": 0, "j": 1, "k": 1, "rest_length": 1})")),
+                  {"/forces/0/springs/0: particles 0 and 1", "too far apart"});
+  expect_rejected(scene(far, grid("2", "1", R"([{"offset": [1, 0], "k": 1}])")),
+                  {"/forces/0/families/0: particles 0 and 1, at (0, 0, 0) and (1e+200, 0, 0), are too far apart"});
+}
+
 TEST(SceneErrors, GridSpringsWithCoincidentEnds) {
   std::string six = kSix;
   six.replace(six.find("[1, 1, 0]"), 9, "[0, 1, 0]");  // particle 4 onto particle 3
@@ -266,6 +281,11 @@ TEST(SceneErrors, GridSpringsWithCoincidentEnds) {
       {"/forces/0/families/0: particles 3 and 4 coincide at (0, 1, 0)", "expected distinct initial positions"});
   // A family that does not join them is fine.
   EXPECT_NO_THROW((void)parse_scene(scene(six, grid("3", "2", R"([{"offset": [0, 1], "k": 1}])")), "ok.json"));
+  // Distinct, but so close that their distance rounds to 0, as "springs" rejects them.
+  six = kSix;
+  six.replace(six.find("[1, 1, 0]"), 9, "[1e-200, 1, 0]");
+  expect_rejected(scene(six, grid("3", "2", R"([{"offset": [1, 0], "k": 1}])")),
+                  {"/forces/0/families/0: particles 3 and 4 coincide at (0, 1, 0)"});
 }
 
 TEST(SceneErrors, MissingSceneFile) {

@@ -5,6 +5,7 @@
 
 #include "scene_parts.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace odeval::detail {
@@ -27,8 +28,8 @@ std::shared_ptr<const Force> read_springs(const Node& force, const SceneParticle
     if (i == j) s.at("j").fail("both ends are particle " + std::to_string(i) + ": expected two distinct particles");
     const Real stiffness = s.at("k").non_negative();
     const Real damping = s.find("nu") ? s.at("nu").non_negative() : Real{0};
-    const Vec3 d = particles.position[static_cast<std::size_t>(j)] - particles.position[static_cast<std::size_t>(i)];
-    const Real length = d.norm();
+    const Real length = spring_length(s, particles.position[static_cast<std::size_t>(i)],
+                                      particles.position[static_cast<std::size_t>(j)], i, j);
     const auto rest_node = s.find("rest_length");
     const Real rest = rest_node ? rest_node->non_negative() : length;
     // The force's direction d / |d| is undefined where the ends coincide.
@@ -72,6 +73,17 @@ std::shared_ptr<const Force> read_drag(const Node& force) {
 }
 
 }  // namespace
+
+Real spring_length(const Node& node, const Vec3& a, const Vec3& b, Index i, Index j, std::string_view what) {
+  const Real length = (b - a).norm();
+  if (!std::isfinite(length)) {
+    node.fail(std::string(what) + " " + std::to_string(i) + " and " + std::to_string(j) + ", at " + point_text(a) +
+              " and " + point_text(b) +
+              ", are too far apart for a spring: their distance overflows a double; expected ends less than 1e154 "
+              "apart");
+  }
+  return length;
+}
 
 std::shared_ptr<const Force> read_force(const Node& force, const SceneParticles& particles) {
   if (!force.value().is_object()) force.fail_expected("an object with a \"type\"");

@@ -56,14 +56,18 @@ GridSpringFamily read_family(const Node& node, Index nx, Index ny) {
   return family;
 }
 
-// As for "springs": a spring's direction is undefined where its ends coincide.
-void check_distinct_ends(const Node& node, const GridSpringFamily& f, Index nx, Index ny,
-                         const SceneParticles& particles) {
+// As for "springs": a spring's direction is undefined where its ends
+// coincide (or are so close that their distance rounds to 0), and its force
+// is not finite where their distance overflows.
+void check_spring_lengths(const Node& node, const GridSpringFamily& f, Index nx, Index ny,
+                          const SceneParticles& particles) {
   for (Index j = 0; j + f.dj < ny; ++j) {
     for (Index i = std::max<Index>(0, -f.di); i < nx - std::max<Index>(0, f.di); ++i) {
       const auto a = static_cast<std::size_t>(j * nx + i);
       const auto b = static_cast<std::size_t>((j + f.dj) * nx + i + f.di);
-      if (particles.position[a] != particles.position[b]) continue;
+      const Real length = spring_length(node, particles.position[a], particles.position[b], static_cast<Index>(a),
+                                        static_cast<Index>(b));
+      if (length != 0) continue;
       node.fail("particles " + std::to_string(a) + " and " + std::to_string(b) + " coincide at " +
                 point_text(particles.position[a]) +
                 ": the spring's direction is undefined; expected distinct initial positions");
@@ -88,7 +92,7 @@ std::shared_ptr<const Force> read_grid_springs(const Node& force, const ScenePar
   std::vector<GridSpringFamily> families;
   for (std::size_t k = 0; k < list.size(); ++k) {
     families.push_back(read_family(list[k], nx, ny));
-    check_distinct_ends(list[k], families.back(), nx, ny, particles);
+    check_spring_lengths(list[k], families.back(), nx, ny, particles);
   }
   Matrix3X positions(3, particles.size());
   for (Index p = 0; p < particles.size(); ++p) positions.col(p) = particles.position[static_cast<std::size_t>(p)];

@@ -101,7 +101,8 @@ std::shared_ptr<const Force> read_mesh(const Node& mesh, const std::filesystem::
   const Real nu = mesh.find("nu") ? mesh.at("nu").non_negative() : Real{0};
   std::vector<Spring> springs;
   for (const auto& [a, b] : mesh_edges(obj)) {
-    const Real length = (obj.vertices.col(b) - obj.vertices.col(a)).norm();
+    const Real length =
+        spring_length(file_node, obj.vertices.col(a), obj.vertices.col(b), a + 1, b + 1, "mesh vertices");
     if (length == 0) {
       file_node.fail("mesh vertices " + std::to_string(a + 1) + " and " + std::to_string(b + 1) +
                      " share an edge but coincide at " + point_text(obj.vertices.col(a)) +

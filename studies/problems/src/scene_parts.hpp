@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 namespace odeval::detail {
@@ -44,6 +45,14 @@ void read_particles(const Node& particles, SceneParticles& out);
 // /closed_form.
 [[nodiscard]] ClosedForm read_closed_form(const Node& form, Index particles);
 [[nodiscard]] nlohmann::ordered_json closed_form_json(const ClosedForm& form);
+
+// The initial distance of a spring's ends `a` and `b` (in messages: "<what>
+// <i> and <j>"), from which its direction and default rest length come.
+// Fails at `node` where the distance overflows: Eigen's norm squares it, so
+// ends about 1e154 apart give infinity, and the spring's force would not be
+// finite.
+[[nodiscard]] Real spring_length(const Node& node, const Vec3& a, const Vec3& b, Index i, Index j,
+                                 std::string_view what = "particles");
 
 // "(x, y, z)" for messages.
 [[nodiscard]] std::string point_text(const Vec3& p);
