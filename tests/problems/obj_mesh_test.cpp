@@ -75,6 +75,29 @@ TEST(ObjMesh, RejectsBadIndices) {
   expect_obj_rejected("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 1\n", {"m.obj:4: face: vertex 1 appears twice"});
 }
 
+// Seen reading the reader for fuzz/obj_mesh_fuzz.cpp: repeated vertices were
+// found by comparing each with every one before it, so one face of 50 000
+// vertices (800 KB) took 20 s under ASan. A large face, and one whose
+// repeated vertex is far from its twin.
+TEST(ObjMesh, RepeatedVerticesInALargeFace) {
+  constexpr int kVertices = 20000;
+  std::string obj;
+  std::string face = "f";
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "v " + a
+  // temporary string.
+  for (int i = 0; i < kVertices; ++i) {
+    obj += "v ";
+    obj += std::to_string(i);
+    obj += " ";
+    obj += std::to_string(i % 7);
+    obj += " 0\n";
+    face += ' ';
+    face += std::to_string(i + 1);
+  }
+  EXPECT_EQ(parse_obj(obj + face + "\n", "m.obj").faces.front().size(), std::size_t{kVertices});
+  expect_obj_rejected(obj + face + " 17\n", {"m.obj:20001: face: vertex 17 appears twice"});
+}
+
 TEST(ObjMesh, RejectsNonNumericCoordinates) {
   expect_obj_rejected("v 0 0 0\nv 1 abc 0\n", {"m.obj:2: vertex y coordinate: expected a number, found 'abc'"});
   expect_obj_rejected("v 0 0 nan\n", {"m.obj:1: vertex z coordinate: expected a finite number, found 'nan'"});

@@ -1,6 +1,7 @@
 #include <odeval/problems/obj_mesh.hpp>
 #include <odeval/problems/scene.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -103,12 +104,15 @@ class ObjParser {
              std::to_string(count) + ", -1] (vertices defined so far: " + std::to_string(count) + "), found '" +
              std::string(t[k]) + "'");
       }
-      for (Index previous : f) {
-        if (previous == resolved) {
-          fail("face: vertex " + std::to_string(resolved + 1) + " appears twice: expected distinct vertices");
-        }
-      }
       f.push_back(static_cast<Index>(resolved));
+    }
+    // Sorted, a repeated vertex lies beside its twin: n log n for a face of n
+    // vertices, where comparing each with those before it took n^2 / 2 (one
+    // face of 50 000 vertices, 800 KB of OBJ: 20 s under ASan).
+    std::vector<Index> sorted = f;
+    std::sort(sorted.begin(), sorted.end());
+    if (const auto twin = std::adjacent_find(sorted.begin(), sorted.end()); twin != sorted.end()) {
+      fail("face: vertex " + std::to_string(*twin + 1) + " appears twice: expected distinct vertices");
     }
     mesh_.faces.push_back(std::move(f));
   }
