@@ -75,6 +75,29 @@ TEST(ObjMesh, RejectsBadIndices) {
   expect_obj_rejected("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 1\n", {"m.obj:4: face: vertex 1 appears twice"});
 }
 
+// Seen reading the reader for fuzz/obj_mesh_fuzz.cpp: repeated vertices were
+// found by comparing each with every one before it, so one face of 50 000
+// vertices (800 KB) took 20 s under ASan. A large face, and one whose
+// repeated vertex is far from its twin.
+TEST(ObjMesh, RepeatedVerticesInALargeFace) {
+  constexpr int kVertices = 20000;
+  std::string obj;
+  std::string face = "f";
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "v " + a
+  // temporary string.
+  for (int i = 0; i < kVertices; ++i) {
+    obj += "v ";
+    obj += std::to_string(i);
+    obj += " ";
+    obj += std::to_string(i % 7);
+    obj += " 0\n";
+    face += ' ';
+    face += std::to_string(i + 1);
+  }
+  EXPECT_EQ(parse_obj(obj + face + "\n", "m.obj").faces.front().size(), std::size_t{kVertices});
+  expect_obj_rejected(obj + face + " 17\n", {"m.obj:20001: face: vertex 17 appears twice"});
+}
+
 TEST(ObjMesh, RejectsNonNumericCoordinates) {
   expect_obj_rejected("v 0 0 0\nv 1 abc 0\n", {"m.obj:2: vertex y coordinate: expected a number, found 'abc'"});
   expect_obj_rejected("v 0 0 nan\n", {"m.obj:1: vertex z coordinate: expected a finite number, found 'nan'"});
@@ -119,6 +142,47 @@ TEST(MeshScene, MassByAreaAndTheHighestRule) {
   // Vertices 2 and 3 are both at y = 1: the tie goes to the lower index.
   EXPECT_TRUE(p.system.pinned(2));
   EXPECT_EQ(p.system.pinned_count(), 1);
+}
+
+// Serves `obj` as whatever mesh file a scene names.
+MeshReader mesh_text(const std::string& obj) {
+  return [obj](const std::filesystem::path& file) { return parse_obj(obj, file.string()); };
+}
+
+TEST(MeshScene, MeshesCanComeFromMemory) {
+  const Problem p = parse_scene(R"({"schema_version": 1, "mesh": {"file": "any.obj", "mass": 3, "k": 1}})", "mesh.json",
+                                {}, mesh_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_EQ(p.system.size(), 3);
+  EXPECT_EQ(p.system.masses()[2], 1);
+}
+
+// Seen reading the reader for fuzz/scene_reader_fuzz.cpp, and reproduced by
+// it: a valid total mass can still give a vertex a mass of 0 (underflow) or
+// NaN (areas that overflow), which threw std::invalid_argument out of the
+// reader; so did edges whose length overflows.
+TEST(MeshScene, VertexMassesAndEdgesMustBeFinite) {
+  const auto rejected = [](const std::string& scene, const std::string& obj, std::initializer_list<std::string> parts) {
+    try {
+      (void)parse_scene(scene, "bad.json", {}, mesh_text(obj));
+      ADD_FAILURE() << "accepted:\n" << scene;
+    } catch (const SceneError& e) {
+      const std::string what = e.what();
+      for (const auto& part : parts) {
+        EXPECT_NE(what.find(part), std::string::npos) << "'" << part << "' not in: " << what;
+      }
+    }
+  };
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  rejected(
+      R"({"schema_version": 1, "mesh": {"file": "m.obj", "mass": 5e-324, "k": 1}})", triangle,
+      {"bad.json: /mesh/mass: the total mass 5e-324 shared by 3 vertices (\"uniform\") gives vertex 1 a mass of 0: "
+       "expected a finite mass > 0 for every vertex"});
+  const std::string huge = "v 0 0 0\nv 1e200 0 0\nv 0 1e200 0\nf 1 2 3\n";
+  rejected(R"({"schema_version": 1, "mesh": {"file": "m.obj", "mass": 1, "mass_distribution": "area", "k": 1}})", huge,
+           {"/mesh/mass: the total mass 1 shared by 3 vertices (\"area\") gives vertex 1 a mass of ",
+            "nan: expected a finite mass > 0"});  // "nan" or "-nan"
+  rejected(R"({"schema_version": 1, "mesh": {"file": "m.obj", "mass": 1, "k": 1}})", huge,
+           {"/mesh/file: mesh vertices 1 and 2, at (0, 0, 0) and (1e+200, 0, 0), are too far apart for a spring"});
 }
 
 TEST(MeshScene, ShippedClothPatchScenePinsItsTopCorners) {

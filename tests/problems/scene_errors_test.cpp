@@ -174,6 +174,19 @@ TEST(SceneErrors, ClosedFormMustStartAtTheInitialState) {
                   {"/closed_form/kind: unknown value 'spring'", "expected one of: \"oscillator\""});
 }
 
+// Seen reading the reader for fuzz/scene_reader_fuzz.cpp, and reproduced by
+// it: a closed form whose own checks fail (here an orbit that is not bound)
+// threw std::invalid_argument out of the reader.
+TEST(SceneErrors, ClosedFormThatCannotBeEvaluated) {
+  const std::string two = R"([{"mass": 0.5, "position": [-0.5, 0, 0], "velocity": [0, -5, 0]},
+                              {"mass": 0.5, "position": [0.5, 0, 0], "velocity": [0, 5, 0]}])";
+  expect_rejected(scene(two, R"([{"type": "gravitation", "G": 1}])")
+                      .insert(1, R"("closed_form": {"kind": "kepler", "bodies": [0, 1], "mu": 1, "q0": [1, 0, 0],
+                                                    "v0": [0, 10, 0]}, )"),
+                  {"bad.json: /closed_form: the closed form cannot be evaluated: KeplerOrbit: the orbit is not "
+                   "elliptic (energy >= 0)"});
+}
+
 TEST(SceneErrors, BadMeshesNameTheObjFileAndLine) {
   expect_rejected(R"({"schema_version": 1, "mesh": {"file": "bad_index.obj", "mass": 1, "k": 1}})",
                   {"bad_index.obj:7: face vertex index: expected an integer in [1, 4]", "found '9'",
@@ -233,6 +246,33 @@ TEST(SceneErrors, GridSpringFamilies) {
                   {"/forces/0/families/0/rest_length: expected a finite number >= 0"});
 }
 
+// Seen reading the reader for fuzz/scene_reader_fuzz.cpp, and reproduced by
+// it (UBSan): an offset of -2^63 passed the range check (|di| overflowed)
+// and its negation was undefined behaviour; one above 2^63 - 1 was read as
+// a wrapped-around negative offset.
+TEST(SceneErrors, GridSpringOffsetsBeyondALongLong) {
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [-9223372036854775808, 1], "k": 1}])")),
+                  {"/forces/0/families/0/offset: offset [-9223372036854775808, 1]: expected |di| < nx = 3"});
+  expect_rejected(scene(kSix, grid("3", "2", R"([{"offset": [18446744073709551615, 1], "k": 1}])")),
+                  {"/forces/0/families/0/offset/0: expected an integer below 2^63, found the number "
+                   "18446744073709551615"});
+}
+
+// Seen reading the reader for fuzz/scene_reader_fuzz.cpp, and reproduced by
+// it: ends whose distance overflows gave an infinite default rest length
+// (std::invalid_argument from the spring network; a grid kept it silently)
+// and a non-finite force.
+TEST(SceneErrors, SpringEndsTooFarApart) {
+  const std::string far = R"([{"mass": 1, "position": [0, 0, 0]}, {"mass": 1, "position": [1e200, 0, 0]}])";
+  expect_rejected(scene(far, springs(R"({"i": 0, "j": 1, "k": 1})")),
+                  {"/forces/0/springs/0: particles 0 and 1, at (0, 0, 0) and (1e+200, 0, 0), are too far apart for a "
+                   "spring: their distance overflows a double; expected ends less than 1e154 apart"});
+  expect_rejected(scene(far, springs(R"({"i": 0, "j": 1, "k": 1, "rest_length": 1})")),
+                  {"/forces/0/springs/0: particles 0 and 1", "too far apart"});
+  expect_rejected(scene(far, grid("2", "1", R"([{"offset": [1, 0], "k": 1}])")),
+                  {"/forces/0/families/0: particles 0 and 1, at (0, 0, 0) and (1e+200, 0, 0), are too far apart"});
+}
+
 TEST(SceneErrors, GridSpringsWithCoincidentEnds) {
   std::string six = kSix;
   six.replace(six.find("[1, 1, 0]"), 9, "[0, 1, 0]");  // particle 4 onto particle 3
@@ -241,6 +281,11 @@ TEST(SceneErrors, GridSpringsWithCoincidentEnds) {
       {"/forces/0/families/0: particles 3 and 4 coincide at (0, 1, 0)", "expected distinct initial positions"});
   // A family that does not join them is fine.
   EXPECT_NO_THROW((void)parse_scene(scene(six, grid("3", "2", R"([{"offset": [0, 1], "k": 1}])")), "ok.json"));
+  // Distinct, but so close that their distance rounds to 0, as "springs" rejects them.
+  six = kSix;
+  six.replace(six.find("[1, 1, 0]"), 9, "[1e-200, 1, 0]");
+  expect_rejected(scene(six, grid("3", "2", R"([{"offset": [1, 0], "k": 1}])")),
+                  {"/forces/0/families/0: particles 3 and 4 coincide at (0, 1, 0)"});
 }
 
 TEST(SceneErrors, MissingSceneFile) {

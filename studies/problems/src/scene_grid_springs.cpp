@@ -8,7 +8,6 @@
 #include "scene_parts.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -34,8 +33,8 @@ GridSpringFamily read_family(const Node& node, Index nx, Index ny) {
   if (!o.is_array() || o.size() != 2 || !o[0].is_number_integer() || !o[1].is_number_integer()) {
     offset.fail_expected("an array of 2 integers [di, dj]");
   }
-  const Index di = o[0].get<Index>();
-  const Index dj = o[1].get<Index>();
+  const Index di = offset[0].integer();
+  const Index dj = offset[1].integer();
   // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + a
   // temporary string.
   std::string text = "[";
@@ -46,7 +45,8 @@ GridSpringFamily read_family(const Node& node, Index nx, Index ny) {
   if (!(dj > 0 || (dj == 0 && di > 0))) {
     offset.fail("offset " + text + ": expected dj > 0, or dj = 0 and di > 0 (each pair of particles once)");
   }
-  if (std::llabs(di) >= nx || dj >= ny) {
+  // Not |di| >= nx: |di| overflows for di = -2^63.
+  if (di <= -nx || di >= nx || dj >= ny) {
     offset.fail("offset " + text + ": expected |di| < nx = " + std::to_string(nx) +
                 " and dj < ny = " + std::to_string(ny) + " (a family without a spring)");
   }
@@ -56,14 +56,18 @@ GridSpringFamily read_family(const Node& node, Index nx, Index ny) {
   return family;
 }
 
-// As for "springs": a spring's direction is undefined where its ends coincide.
-void check_distinct_ends(const Node& node, const GridSpringFamily& f, Index nx, Index ny,
-                         const SceneParticles& particles) {
+// As for "springs": a spring's direction is undefined where its ends
+// coincide (or are so close that their distance rounds to 0), and its force
+// is not finite where their distance overflows.
+void check_spring_lengths(const Node& node, const GridSpringFamily& f, Index nx, Index ny,
+                          const SceneParticles& particles) {
   for (Index j = 0; j + f.dj < ny; ++j) {
     for (Index i = std::max<Index>(0, -f.di); i < nx - std::max<Index>(0, f.di); ++i) {
       const auto a = static_cast<std::size_t>(j * nx + i);
       const auto b = static_cast<std::size_t>((j + f.dj) * nx + i + f.di);
-      if (particles.position[a] != particles.position[b]) continue;
+      const Real length = spring_length(node, particles.position[a], particles.position[b], static_cast<Index>(a),
+                                        static_cast<Index>(b));
+      if (length != 0) continue;
       node.fail("particles " + std::to_string(a) + " and " + std::to_string(b) + " coincide at " +
                 point_text(particles.position[a]) +
                 ": the spring's direction is undefined; expected distinct initial positions");
@@ -88,7 +92,7 @@ std::shared_ptr<const Force> read_grid_springs(const Node& force, const ScenePar
   std::vector<GridSpringFamily> families;
   for (std::size_t k = 0; k < list.size(); ++k) {
     families.push_back(read_family(list[k], nx, ny));
-    check_distinct_ends(list[k], families.back(), nx, ny, particles);
+    check_spring_lengths(list[k], families.back(), nx, ny, particles);
   }
   Matrix3X positions(3, particles.size());
   for (Index p = 0; p < particles.size(); ++p) positions.col(p) = particles.position[static_cast<std::size_t>(p)];

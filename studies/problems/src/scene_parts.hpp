@@ -5,11 +5,13 @@
 #include <odeval/core/force.hpp>
 #include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/problems/closed_form.hpp>
+#include <odeval/problems/scene.hpp>
 
 #include "json_node.hpp"
 
 #include <filesystem>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 namespace odeval::detail {
@@ -27,9 +29,10 @@ struct SceneParticles {
 void read_particles(const Node& particles, SceneParticles& out);
 
 // /mesh: appends the OBJ file's vertices as particles and returns the spring
-// network of its edges. Relative paths are taken from `base_directory`.
+// network of its edges. Relative paths are taken from `base_directory`; the
+// mesh itself comes from `mesh_reader`.
 [[nodiscard]] std::shared_ptr<const Force> read_mesh(const Node& mesh, const std::filesystem::path& base_directory,
-                                                     SceneParticles& out);
+                                                     const MeshReader& mesh_reader, SceneParticles& out);
 
 // /forces/k.
 [[nodiscard]] std::shared_ptr<const Force> read_force(const Node& force, const SceneParticles& particles);
@@ -42,6 +45,14 @@ void read_particles(const Node& particles, SceneParticles& out);
 // /closed_form.
 [[nodiscard]] ClosedForm read_closed_form(const Node& form, Index particles);
 [[nodiscard]] nlohmann::ordered_json closed_form_json(const ClosedForm& form);
+
+// The initial distance of a spring's ends `a` and `b` (in messages: "<what>
+// <i> and <j>"), from which its direction and default rest length come.
+// Fails at `node` where the distance overflows: Eigen's norm squares it, so
+// ends about 1e154 apart give infinity, and the spring's force would not be
+// finite.
+[[nodiscard]] Real spring_length(const Node& node, const Vec3& a, const Vec3& b, Index i, Index j,
+                                 std::string_view what = "particles");
 
 // "(x, y, z)" for messages.
 [[nodiscard]] std::string point_text(const Vec3& p);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace odeval {
 
@@ -84,7 +85,14 @@ void read_conservation(const Node& node, Problem& p) {
 // A closed form that does not start where the scene does is a mistake in
 // the scene: catch it here rather than as a huge error in a study.
 void check_closed_form(const Node& node, const Problem& p) {
-  const State at_t0 = p.exact(p.t0);
+  State at_t0;
+  try {
+    at_t0 = p.exact(p.t0);
+  } catch (const std::invalid_argument& e) {
+    // The closed forms check their own parameters (a Kepler orbit must be
+    // bound, an oscillator's mass positive, ...).
+    node.fail(std::string("the closed form cannot be evaluated: ") + e.what());
+  }
   for (Index i = 0; i < p.initial.size(); ++i) {
     const Vec3 x = p.initial.x().col(i);
     const Vec3 v = p.initial.v().col(i);
@@ -100,7 +108,8 @@ void check_closed_form(const Node& node, const Problem& p) {
 
 }  // namespace
 
-Problem parse_scene(std::string_view text, std::string_view source_name, const std::filesystem::path& base_directory) {
+Problem parse_scene(std::string_view text, std::string_view source_name, const std::filesystem::path& base_directory,
+                    const MeshReader& mesh_reader) {
   const json doc = parse_json(text, source_name);
   const Node root(doc, source_name);
   root.expect_object({"schema_version", "name", "description", "t0", "particles", "mesh", "forces", "run", "scales",
@@ -116,7 +125,9 @@ Problem parse_scene(std::string_view text, std::string_view source_name, const s
   }
   if (const auto list = root.find("particles")) read_particles(*list, particles);
   std::shared_ptr<const Force> mesh_springs;
-  if (const auto mesh = root.find("mesh")) mesh_springs = detail::read_mesh(*mesh, base_directory, particles);
+  if (const auto mesh = root.find("mesh")) {
+    mesh_springs = detail::read_mesh(*mesh, base_directory, mesh_reader, particles);
+  }
   const Node where_particles = root.find("particles") ? root.at("particles") : root.at("mesh");
   if (particles.size() == 0) where_particles.fail("expected at least one particle, found none");
   if (std::find(particles.pinned.begin(), particles.pinned.end(), false) == particles.pinned.end()) {
