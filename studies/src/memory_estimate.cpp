@@ -17,11 +17,6 @@ constexpr double kReal = sizeof(Real);
 // A State: 6 reals a particle (positions, then velocities).
 double state_bytes(Index particles) { return 6 * kReal * static_cast<double>(particles); }
 
-// A number as the CSV writers print it (round-trip: up to 24 characters) and
-// its comma.
-constexpr double kCsvNumber = 25;
-// A std::string grown by appending holds up to twice its text.
-constexpr double kStringGrowth = 2;
 // A table cell, held at once as a Cell (a std::variant with a std::string:
 // 40 bytes), as a JSON value in its row object (value, map node and column
 // name: about 110) and as dumped JSON text (about 40); the CSV and Markdown
