@@ -18,7 +18,11 @@ import subprocess
 import sys
 import time
 
-BOUND = 1.0  # seconds from the signal to the exit
+# Seconds from the signal to the exit, at most: a hang detector, not a timing
+# target. That the stop comes at the next step or right-hand side is what
+# interrupt_test.cpp checks, by counting the work done after the request; the
+# latency printed here (0.01 to 0.05 s on a quiet machine) is for people.
+BOUND = 10.0
 
 
 def snapshot(folder):

@@ -1,7 +1,16 @@
 // A stop request (RunControl::stop: the command line's Ctrl-C) ends every
-// runner promptly with Interrupted, wherever the time goes: a case loop, a
-// fixed-step run, a bisection, a CVODE or GSL reference solve. An interrupted
-// reference is not cached.
+// runner with Interrupted at its next check, wherever the time goes: a case
+// loop, a fixed-step run, a bisection, a CVODE or GSL reference solve. An
+// interrupted reference is not cached.
+//
+// The stop is requested from inside the run, by a force that contributes
+// nothing and requests it at its N-th evaluation, and the test counts the
+// force evaluations that follow: at most the rest of one step (fixed-step
+// runs check the token every step) or none (the references check it at every
+// right-hand side). Counting work rather than seconds keeps the tests exact
+// under any load or sanitizer; how long a stop takes in seconds is measured
+// from outside by interrupt_cli.py.
+#include <odeval/core/integrators/newton_velocity_step.hpp>
 #include <odeval/problems/catalog.hpp>
 #include <odeval/studies/convergence.hpp>
 #include <odeval/studies/drift.hpp>
@@ -12,47 +21,56 @@
 
 #include <unistd.h>
 
-#include <chrono>
+#include <atomic>
 #include <filesystem>
-#include <functional>
-#include <iostream>
+#include <memory>
 #include <sstream>
-#include <thread>
 
 namespace odeval {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
-// The bound of the issue: a stop is seen within a second.
-constexpr double kPromptly = 1.0;
-
-double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-// Runs `run` with a stop requested `after` seconds in, and returns how long
-// after the request it ended; fails unless it ended with Interrupted.
-double latency_of_stop(const std::function<void(const RunControl&)>& run, double after, unsigned jobs = 2) {
-  std::stop_source source;
-  RunControl control;
-  control.jobs = jobs;
-  control.stop = source.get_token();
-  std::jthread stopper([&source, after](std::stop_token) {
-    std::this_thread::sleep_for(std::chrono::duration<double>(after));
-    source.request_stop();
-  });
-  const auto start = Clock::now();
-  bool interrupted = false;
-  try {
-    run(control);
-  } catch (const Interrupted&) {
-    interrupted = true;
+// A zero force that requests `stop` at its `trigger`-th evaluation and
+// counts the evaluations after that.
+class StopAtEvaluation final : public Force {
+ public:
+  StopAtEvaluation(std::stop_source stop, long trigger) : stop_(std::move(stop)), trigger_(trigger) {}
+  std::string describe() const override { return "stop request at evaluation " + std::to_string(trigger_); }
+  void accumulate(const ForceInput&, Points) const override {
+    if (++evaluations_ == trigger_) stop_.request_stop();
   }
-  const double elapsed = seconds(Clock::now() - start);
-  EXPECT_TRUE(interrupted) << "the run ended without Interrupted after " << elapsed << " s";
-  EXPECT_GE(elapsed, after) << "the run ended before the stop was requested: too short a run to test with";
-  std::cout << "stopped " << elapsed - after << " s after the request\n";
-  return elapsed - after;
+  Real potential_energy(const ForceInput&) const override { return 0; }
+  void add_jacobian(const ForceInput&, JacobianSink&) const override {}
+  Index jacobian_blocks(Index) const override { return 0; }
+  [[nodiscard]] long after_the_request() const { return std::max(0L, evaluations_.load() - trigger_); }
+  [[nodiscard]] bool triggered() const { return evaluations_.load() >= trigger_; }
+
+ private:
+  mutable std::stop_source stop_;
+  long trigger_;
+  mutable std::atomic<long> evaluations_{0};
+};
+
+// `name` with the stop force added, and the force.
+struct Rigged {
+  Problem problem;
+  std::shared_ptr<const StopAtEvaluation> force;
+};
+
+Rigged rigged(const Problem& base, const std::stop_source& stop, long trigger) {
+  Rigged r{base, std::make_shared<const StopAtEvaluation>(stop, trigger)};
+  r.problem.exact = nullptr;  // the closed form no longer describes it; the reference is numerical
+  r.problem.closed_form.reset();
+  r.problem.system.add(r.force);
+  return r;
+}
+
+RunControl control_of(const std::stop_source& stop) {
+  RunControl rc;
+  rc.jobs = 1;  // one thread: the evaluations after the request are this run's only
+  rc.stop = stop.get_token();
+  return rc;
 }
 
 std::vector<IntegratorChoice> named(std::initializer_list<const char*> names) {
@@ -61,63 +79,64 @@ std::vector<IntegratorChoice> named(std::initializer_list<const char*> names) {
   return out;
 }
 
-TEST(Interrupt, ARequestBeforeTheRunEndsItAtOnce) {
-  std::stop_source source;
-  source.request_stop();
-  RunControl control;
-  control.stop = source.get_token();
-  const auto start = Clock::now();
-  EXPECT_THROW((void)run_convergence({make_problem("cloth")}, all_builtin_integrators(), {}, control), Interrupted);
-  EXPECT_LT(seconds(Clock::now() - start), 0.1);
+TEST(Interrupt, ARequestBeforeTheRunEndsItBeforeAnyWork) {
+  std::stop_source stop;
+  const Rigged r = rigged(make_problem("cloth"), stop, 1);
+  stop.request_stop();
+  EXPECT_THROW((void)run_convergence({r.problem}, all_builtin_integrators(), {}, control_of(stop)), Interrupted);
+  EXPECT_FALSE(r.force->triggered()) << "forces were evaluated after the stop request";
 }
 
-// cloth 32 x 32: its GSL rk8pd reference (and the CVODE Adams cross-check)
-// take several seconds; the stop comes during the solve.
-TEST(Interrupt, ConvergenceStopsInsideAGslReferenceSolve) {
+// The cloth's GSL rk8pd reference: the request comes during the solve, and
+// the solver evaluates no right-hand side after it.
+TEST(Interrupt, ConvergenceStopsInsideAGslReferenceSolveAtTheNextRightHandSide) {
+  std::stop_source stop;
   ProblemOptions options;
-  options.cloth_size = 32;
-  const std::vector<Problem> problems = {make_problem("cloth", options)};
-  const double latency = latency_of_stop(
-      [&](const RunControl& rc) { (void)run_convergence(problems, named({"symplectic-euler"}), {}, rc); }, 0.3);
-  EXPECT_LT(latency, kPromptly);
+  options.cloth_size = 8;
+  const Rigged r = rigged(make_problem("cloth", options), stop, 500);
+  ConvergenceSettings s;
+  s.reference = "gsl-rk8pd";
+  EXPECT_THROW((void)run_convergence({r.problem}, named({"symplectic-euler"}), s, control_of(stop)), Interrupted);
+  ASSERT_TRUE(r.force->triggered());
+  EXPECT_EQ(r.force->after_the_request(), 0);
 }
 
-// cloth-stiff: CVODE BDF with KLU takes about 8 s to its first answer.
-TEST(Interrupt, ConvergenceStopsInsideACvodeReferenceSolve) {
+// cloth-stiff's CVODE BDF reference (KLU): likewise.
+TEST(Interrupt, ConvergenceStopsInsideACvodeReferenceSolveAtTheNextRightHandSide) {
+  std::stop_source stop;
+  const Rigged r = rigged(make_problem("cloth-stiff"), stop, 200);
   ConvergenceSettings s;
   s.reference = "cvode-bdf";
-  const std::vector<Problem> problems = {make_problem("cloth-stiff")};
-  const double latency = latency_of_stop(
-      [&](const RunControl& rc) { (void)run_convergence(problems, named({"implicit-euler"}), s, rc); }, 0.3, 1);
-  EXPECT_LT(latency, kPromptly);
+  EXPECT_THROW((void)run_convergence({r.problem}, named({"implicit-euler"}), s, control_of(stop)), Interrupted);
+  ASSERT_TRUE(r.force->triggered());
+  EXPECT_EQ(r.force->after_the_request(), 0);
 }
 
-// Long fixed-step runs: 300 periods of explicit methods on the stiff chain
-// at tiny steps, no reference.
-TEST(Interrupt, DriftStopsInsideAFixedStepRun) {
+// A long fixed-step run (no reference): rk4 finishes the step it is in (its
+// four stages) and stops.
+TEST(Interrupt, DriftStopsAtTheNextStepOfAFixedStepRun) {
+  std::stop_source stop;
+  const Rigged r = rigged(make_problem("spring-stiff-chain"), stop, 10001);  // inside step 2501
   DriftSettings s;
   s.position_error = false;
   s.dts = {1e-6};
-  const std::vector<Problem> problems = {make_problem("spring-stiff-chain")};
-  const double latency = latency_of_stop(
-      [&](const RunControl& rc) {
-        (void)run_drift(problems, named({"rk4", "velocity-verlet"}), s, rc);
-      },
-      0.3);
-  EXPECT_LT(latency, kPromptly);
+  EXPECT_THROW((void)run_drift({r.problem}, named({"rk4"}), s, control_of(stop)), Interrupted);
+  ASSERT_TRUE(r.force->triggered());
+  EXPECT_LE(r.force->after_the_request(), 3) << "more than the rest of one rk4 step after the request";
 }
 
-// The implicit methods' bisection on cloth-stiff takes minutes.
-TEST(Interrupt, StabilityStopsInsideTheBisection) {
+// The implicit methods' bisection on cloth-stiff: backward Euler ends the
+// Newton iteration of the step it is in, and no other step starts.
+TEST(Interrupt, StabilityStopsAtTheNextStepInsideTheBisection) {
+  std::stop_source stop;
+  const Rigged r = rigged(make_problem("cloth-stiff"), stop, 300);
   StabilitySettings s;
   s.bisect_implicit_on_stiff = true;
-  const std::vector<Problem> problems = {make_problem("cloth-stiff")};
-  const double latency = latency_of_stop(
-      [&](const RunControl& rc) {
-        (void)run_stability(problems, named({"implicit-euler", "implicit-midpoint"}), s, rc);
-      },
-      0.5);
-  EXPECT_LT(latency, kPromptly);
+  EXPECT_THROW((void)run_stability({r.problem}, named({"implicit-euler"}), s, control_of(stop)), Interrupted);
+  ASSERT_TRUE(r.force->triggered());
+  // A step's Newton iteration evaluates the force once an iteration (and
+  // once more for the predictor), at most NewtonOptions::max_iterations times.
+  EXPECT_LE(r.force->after_the_request(), NewtonOptions{}.max_iterations + 1);
 }
 
 // An interrupted solve leaves nothing in the cache (no entry, no temporary
@@ -128,14 +147,11 @@ TEST(Interrupt, AnInterruptedReferenceIsNotCached) {
   std::ostringstream warnings;
   ReferenceSource source(ReferenceCache(dir), {"v1.0-0-gabcdef012345", "", "test", "gcc"}, warnings);
   ProblemOptions options;
-  options.cloth_size = 32;
-  const Problem p = make_problem("cloth", options);
-  const std::vector<Real> times = output_times(p.t0, p.run.t_end, p.run.output_interval);
+  options.cloth_size = 8;
   std::stop_source stop;
-  std::jthread stopper([&stop](std::stop_token) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    stop.request_stop();
-  });
+  const Rigged r = rigged(make_problem("cloth", options), stop, 500);  // inside the solve
+  const Problem& p = r.problem;
+  const std::vector<Real> times = output_times(p.t0, p.run.t_end, p.run.output_interval);
   EXPECT_THROW((void)source.get(p, times, ReferenceRequest{"gsl-rk8pd"}, stop.get_token()), Interrupted);
   EXPECT_EQ(source.solves(), 0);
   std::size_t files = 0;
