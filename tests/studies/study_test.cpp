@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -277,6 +278,30 @@ TEST(Drift, ARunWhoseStepDoesNotDivideItsSpanSaysWhereItEnds) {
   EXPECT_NE(notes.find("dt does not divide the span of 1 run: spring at dt = 0.3 ends at t = 0.9 (0.1 short of t = 1)"),
             std::string::npos)
       << notes;
+}
+
+TEST(Drift, SampleTimesCoverThePhaseOfTheOrbitInsteadOfLockingOntoIt) {
+  // The spring's drift run is 300 periods with 240 samples: evenly spaced,
+  // they would fall every 1.25 periods, at four phases only, and an energy
+  // error that oscillates within the period would be seen at those four.
+  const Problem p = make_problem("spring");
+  const Real period = 2 * std::acos(-1.0) / *p.max_frequency;
+  ASSERT_NEAR((p.run.drift_t_end - p.t0) / period, 300, 1e-9);
+  DriftSettings s;
+  s.position_error = false;
+  const DriftResult r = run_drift({p}, {builtin_integrator("velocity-verlet")}, s, RunControl{1});
+  std::vector<Real> phases;
+  for (const auto& smp : r.cases.at(0).samples) {
+    const Real cycles = (smp.t - p.t0) / period;
+    phases.push_back(cycles - std::floor(cycles));
+  }
+  ASSERT_EQ(phases.size(), 240u);
+  std::sort(phases.begin(), phases.end());
+  Real widest_gap = 1 - phases.back() + phases.front();
+  for (std::size_t i = 1; i < phases.size(); ++i) widest_gap = std::max(widest_gap, phases[i] - phases[i - 1]);
+  // 240 phases spread over the period leave gaps of a few thousandths; the
+  // four phases of even spacing leave gaps of a quarter.
+  EXPECT_LT(widest_gap, 0.05);
 }
 
 TEST(Drift, AnEnergyErrorOfHalfTheScaleIsADivergenceNotABound) {
