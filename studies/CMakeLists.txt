@@ -32,6 +32,7 @@ add_library(odeval_studies
   src/drift.cpp
   src/stability.cpp
   src/workprecision.cpp
+  src/advice.cpp
   src/trajectories.cpp
   src/merge.cpp
   src/manifest.cpp

@@ -8,7 +8,7 @@ import multiprocessing
 import os
 import sys
 
-from . import fig_convergence, fig_drift, fig_stability, fig_trajectories, fig_workprecision
+from . import fig_advice, fig_convergence, fig_drift, fig_stability, fig_trajectories, fig_workprecision
 from .figure_common import Scales
 from .html_page import render_html
 from .style import StyleBook, setup_matplotlib
@@ -19,7 +19,7 @@ from .tables import REPORT_SUBDIR, ReportError, load_results
 EXIT_INPUT_ERROR = 2
 
 # Each family module offers problems(results) and draw(problem, results, scales, styles, folder).
-FIGURE_FAMILIES = [fig_convergence, fig_drift, fig_workprecision, fig_stability, fig_trajectories]
+FIGURE_FAMILIES = [fig_convergence, fig_drift, fig_workprecision, fig_stability, fig_trajectories, fig_advice]
 JOBS_VARIABLE = "ODEVAL_REPORT_JOBS"  # worker processes for the figures; 1 draws them in this process
 
 # What the workers draw from: set before the pool forks, so the tables are not pickled per job.

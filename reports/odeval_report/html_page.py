@@ -8,7 +8,8 @@ from .text import TONE_SYMBOL, esc, verdict_tone
 
 MAX_ROWS = 200      # longer tables (time series) show their head and link the full CSV
 MAX_COLUMNS = 24    # wide tables (trajectories of a cloth) likewise
-KIND_ORDER = ["convergence", "energy", "position", "dissipation", "workprecision", "stability", "trajectory"]
+KIND_ORDER = ["convergence", "energy", "position", "dissipation", "workprecision", "stability", "trajectory",
+              "advice"]
 VERDICT_COLUMNS = {"verdict", "class", "status", "result", "pass", "passed", "outcome"}
 
 CSS = """

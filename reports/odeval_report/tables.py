@@ -24,6 +24,8 @@ REQUIRED_COLUMNS = {
     "crosscheck": ["problem", "reference", "against", "error_position", "verdict"],
     "trajectories": ["problem", "integrator", "dt", "t"],
     "cloth_frames": ["problem", "integrator", "dt", "t"],
+    "advice": ["problem", "integrator", "target", "dt", "force_evaluations", "achieved_error", "status"],
+    "advice_points": ["problem", "integrator", "dt", "force_evaluations", "error", "target", "recommended"],
 }
 
 # The tables a full study writes, in reading order; used to say what is missing.

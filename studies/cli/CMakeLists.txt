@@ -11,6 +11,7 @@ add_executable(odeval
   cmd_drift.cpp
   cmd_stability.cpp
   cmd_workprecision.cpp
+  cmd_advise.cpp
   cmd_study.cpp
   cmd_report.cpp
   cmd_merge.cpp

@@ -117,6 +117,7 @@ void add_convergence(CLI::App& app, Invocation& inv);
 void add_drift(CLI::App& app, Invocation& inv);
 void add_stability(CLI::App& app, Invocation& inv);
 void add_workprecision(CLI::App& app, Invocation& inv);
+void add_advise(CLI::App& app, Invocation& inv);
 void add_study(CLI::App& app, Invocation& inv);
 void add_report(CLI::App& app, Invocation& inv);
 void add_merge(CLI::App& app, Invocation& inv);

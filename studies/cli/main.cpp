@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   add_drift(app, inv);
   add_stability(app, inv);
   add_workprecision(app, inv);
+  add_advise(app, inv);
   add_study(app, inv);
   add_report(app, inv);
   add_merge(app, inv);

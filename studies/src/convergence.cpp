@@ -33,8 +33,27 @@ std::int64_t steps_in(Real interval, Real dt) {
   return (n >= 1 && std::abs(ratio - n) <= 1e-9 * n) ? static_cast<std::int64_t>(n) : 0;
 }
 
-ConvergencePoint run_point(const Problem& p, const IntegratorChoice& choice, Real dt, const ProblemReference& ref,
-                           const std::stop_token& stop) {
+OrderFit fit_of(const ConvergenceCase& c, bool velocity, const OrderFitRule& rule) {
+  std::vector<Real> dts, errors;
+  std::vector<bool> valid;
+  for (const auto& pt : c.points) {
+    dts.push_back(pt.dt);
+    errors.push_back(velocity ? pt.error_velocity : pt.error_position);
+    valid.push_back(!pt.diverged);
+  }
+  return fit_order(dts, errors, valid, rule);
+}
+
+// The floor the fit used for this case (see run_convergence).
+Real rule_floor(const ConvergenceCase& c) {
+  const Real base = OrderFitRule{}.floor;
+  return std::isfinite(c.reference_resolution) ? std::max(base, 100 * c.reference_resolution) : base;
+}
+
+}  // namespace
+
+ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice& choice, Real dt,
+                                       const ProblemReference& ref, const std::stop_token& stop) {
   ConvergencePoint pt;
   pt.dt = dt;
   const std::int64_t every = steps_in(p.run.output_interval, dt);
@@ -73,25 +92,6 @@ ConvergencePoint run_point(const Problem& p, const IntegratorChoice& choice, Rea
   }
   return pt;
 }
-
-OrderFit fit_of(const ConvergenceCase& c, bool velocity, const OrderFitRule& rule) {
-  std::vector<Real> dts, errors;
-  std::vector<bool> valid;
-  for (const auto& pt : c.points) {
-    dts.push_back(pt.dt);
-    errors.push_back(velocity ? pt.error_velocity : pt.error_position);
-    valid.push_back(!pt.diverged);
-  }
-  return fit_order(dts, errors, valid, rule);
-}
-
-// The floor the fit used for this case (see run_convergence).
-Real rule_floor(const ConvergenceCase& c) {
-  const Real base = OrderFitRule{}.floor;
-  return std::isfinite(c.reference_resolution) ? std::max(base, 100 * c.reference_resolution) : base;
-}
-
-}  // namespace
 
 std::vector<Real> convergence_ladder(const Problem& p, const ConvergenceSettings& s) {
   std::vector<Real> dts = s.dts;
@@ -173,7 +173,8 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
     if (!ref.ok()) {
       c.reference_failure = ref.failure;
     } else {
-      for (Real dt : ladders[jobs[n].problem]) c.points.push_back(run_point(p, choice, dt, ref, control.stop));
+      for (Real dt : ladders[jobs[n].problem])
+        c.points.push_back(run_convergence_point(p, choice, dt, ref, control.stop));
       OrderFitRule rule = settings.fit;
       // The fit never reaches below what the reference can resolve.
       if (std::isfinite(ref.resolution)) rule.floor = std::max(rule.floor, 100 * ref.resolution);

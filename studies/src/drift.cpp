@@ -213,6 +213,8 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
         return true;
       });
   c.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
+  c.steps = out.steps;
+  c.force_evaluations = integrator->force_evaluations();
   if (out.diverged || blown) {
     c.diverged = true;
     c.diverged_at = out.time;

@@ -1,6 +1,7 @@
 odeval_test(studies_tests
   SOURCES fit_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp stiff_stability_test.cpp
           reference_cache_test.cpp interrupt_test.cpp memory_estimate_test.cpp plugin_integrator_test.cpp
+          advice_test.cpp
   LIBS odeval::studies
   LABELS unit)
 
@@ -44,10 +45,14 @@ odeval_cli_failure(memory_study_size 2 "study: --size 1000 [(]cloth: 1000000 par
 set_tests_properties(cli.memory_study_size PROPERTIES ENVIRONMENT ODEVAL_MEMORY_BYTES=16e9)
 # (2^40 output intervals of the spring: a span convergence accepts.)
 odeval_cli_failure(memory_convergence_span 2 "convergence: --t-end 9.46456e[+]11 needs about [0-9.]+ [TPE]B [(]spring: closed-form reference, .* states of 2 particles" convergence -p spring --t-end 946455636745.9926 --no-cache --out ${_out}/memory_convergence_span)
+odeval_cli_failure(advise_needs_a_target 2 "--target is required" advise -p spring --out ${_out}/advise_needs_a_target)
+odeval_cli_failure(advise_bad_target 2 "--target 'position=-1': '-1' is not a number > 0 [(]expected KIND=VALUE, KIND one of position, position-m, velocity, velocity-mps, energy" advise -p spring --target position=-1 --out ${_out}/advise_bad_target)
+odeval_cli_failure(advise_unknown_kind 2 "--target 'positon=1e-3': unknown kind 'positon'" advise -p spring --target positon=1e-3 --out ${_out}/advise_unknown_kind)
+odeval_cli_failure(advise_below_resolution 2 "--target position <= 1e-13 L: below what spring's reference resolves" advise -p spring -i rk4 --target position=1e-13 --no-cache --out ${_out}/advise_below_resolution)
 odeval_cli_failure(gate_missing_file 2 "--gates: File does not exist" gate --gates ${_out}/no-such-gates.json --junit ${_out}/gate_missing_file/gates.xml)
 
 # Every command answers --help.
-foreach(cmd list export run crosscheck convergence drift stability workprecision study report merge gate)
+foreach(cmd list export run crosscheck convergence drift stability workprecision advise study report merge gate)
   add_test(NAME cli.help.${cmd} COMMAND $<TARGET_FILE:odeval> ${cmd} --help)
   set_tests_properties(cli.help.${cmd} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "Usage")
 endforeach()
@@ -204,3 +209,15 @@ add_test(NAME cli.plugin_failures_are_rows
                  --out ${_out}/plugin_failures_are_rows)
 set_tests_properties(cli.plugin_failures_are_rows PROPERTIES LABELS cli TIMEOUT 120
                      PASS_REGULAR_EXPRESSION "status 7: the solver gave up,[^\n]*\nspring,nan-step,[^\n]*,diverged at t = 1.1,")
+
+# The dt advisor on the command line, and its report: a table and one
+# error-against-cost figure per problem.
+add_test(NAME cli.advise.run COMMAND $<TARGET_FILE:odeval> advise -p spring -p cloth --size 4 -i symplectic-euler
+         -i velocity-verlet -i rk4 --target position=1e-3 -q --no-cache --out ${_out}/advise)
+set_tests_properties(cli.advise.run PROPERTIES LABELS cli FIXTURES_SETUP advise_results
+  PASS_REGULAR_EXPRESSION "[|] spring [|] rk4 [|] 0.001 [|][^\n]*[|] true [|] [0-9]+ [|] fit held")
+if(ODEVAL_PYTHON)
+  add_test(NAME cli.advise.report COMMAND $<TARGET_FILE:odeval> report ${_out}/advise)
+  set_tests_properties(cli.advise.report PROPERTIES LABELS cli FIXTURES_REQUIRED advise_results
+    PASS_REGULAR_EXPRESSION "odeval report: 2 figures")
+endif()

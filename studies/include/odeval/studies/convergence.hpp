@@ -65,6 +65,12 @@ struct ConvergenceResult {
 // output interval.
 [[nodiscard]] std::vector<Real> convergence_ladder(const Problem& p, const ConvergenceSettings& s);
 
+// One point of a ladder: `choice` at `dt` (which divides p's output
+// interval) over ref's times, its error the maximum over them. A blow-up or a
+// non-finite state is reported as diverged at the step it happens.
+[[nodiscard]] ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice& choice, Real dt,
+                                                     const ProblemReference& ref, const std::stop_token& stop = {});
+
 [[nodiscard]] ConvergenceResult run_convergence(const std::vector<Problem>& problems,
                                                 const std::vector<IntegratorChoice>& integrators,
                                                 const ConvergenceSettings& settings, const RunControl& control);

@@ -86,6 +86,8 @@ struct DriftCase {
   Real diverged_at = 0;
   std::string failure;  // a failed step's message (an implicit method's Newton iteration)
   std::string reference_failure;
+  std::int64_t steps = 0;  // taken (up to the divergence)
+  std::uint64_t force_evaluations = 0;
   bool position_error_unresolved = false;  // within 100 x the reference's tolerance
   Real wall_seconds = 0;
 };
