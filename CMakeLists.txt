@@ -13,6 +13,7 @@ option(ODEVAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(ODEVAL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ODEVAL_BUILD_EXAMPLES "Build the examples (examples/)" ON)
 option(ODEVAL_BUILD_FUZZERS "Build the libFuzzer targets (fuzz/, clang only), every library with ASan and UBSan" OFF)
+option(ODEVAL_PRECOMPILED_HEADERS "Precompile the heavy third-party headers (GoogleTest, Eigen, CLI11, nlohmann/json) of the test and command-line targets" ON)
 option(ODEVAL_NATIVE "Compile every odeval target with -march=native, for benchmarking (Eigen's alignment must agree across them)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

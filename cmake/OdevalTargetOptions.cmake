@@ -37,3 +37,14 @@ function(odeval_target_options target)
     target_compile_options(${target} PUBLIC -fsanitize=fuzzer-no-link)
   endif()
 endfunction()
+
+# Precompiles the third-party `headers` of `target` (ODEVAL_PRECOMPILED_HEADERS):
+# each test and command-line source parses GoogleTest, Eigen, CLI11 or
+# nlohmann/json anew, most of its compile time. Only headers from outside the
+# project, which every source of the target includes anyway, so that a source
+# that forgets one of its own includes still fails to build.
+function(odeval_precompile_headers target)
+  if(ODEVAL_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()

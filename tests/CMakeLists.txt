@@ -9,6 +9,7 @@ function(odeval_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   odeval_target_options(${name})
+  odeval_precompile_headers(${name} <gtest/gtest.h> <Eigen/Core>)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -22,3 +22,4 @@ target_compile_definitions(odeval PRIVATE
   ODEVAL_PYTHON_STATUS="${ODEVAL_PYTHON_STATUS}"
   ODEVAL_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/reports/make_report.py")
 odeval_target_options(odeval)
+odeval_precompile_headers(odeval <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core>)
