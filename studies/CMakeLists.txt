@@ -37,6 +37,7 @@ add_library(odeval_studies
   src/merge.cpp
   src/manifest.cpp
   src/gate_file.cpp
+  src/claimed_gates.cpp
   src/gate_run.cpp
   src/memory_estimate.cpp
   src/plugin_library.cpp

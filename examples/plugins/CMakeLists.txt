@@ -11,4 +11,9 @@ add_test(NAME example.plugin.leapfrog
 add_test(NAME example.plugin.game_loop
          COMMAND odeval gate --no-cache --plugin $<TARGET_FILE:game_loop>
                  --gates ${CMAKE_CURRENT_SOURCE_DIR}/game_loop.gates.json)
-set_tests_properties(example.plugin.leapfrog example.plugin.game_loop PROPERTIES LABELS gates TIMEOUT 300)
+# ... and, without a gates file, the gates of what it claims (order,
+# symplectic flag: `odeval gate --plugin LIB`).
+add_test(NAME example.plugin.leapfrog_claims COMMAND odeval gate --no-cache --plugin $<TARGET_FILE:leapfrog>)
+add_test(NAME example.plugin.game_loop_claims COMMAND odeval gate --no-cache --plugin $<TARGET_FILE:game_loop>)
+set_tests_properties(example.plugin.leapfrog example.plugin.game_loop example.plugin.leapfrog_claims
+                     example.plugin.game_loop_claims PROPERTIES LABELS gates TIMEOUT 300)

@@ -49,9 +49,15 @@ void print(const Table& t, const std::string& format) {
 }
 
 int run(const Args& a, const std::stop_token& stop) {
-  GateFile file = selected(a.gates.empty() ? default_gates() : read_gates(a.gates), a.only);
   GateEnvironment env = builtin_gate_environment();
-  for (auto& p : load_plugins(a.plugins)) env.integrators.push_back(std::move(p));
+  std::vector<IntegratorChoice> plugins = load_plugins(a.plugins);
+  for (const auto& p : plugins) env.integrators.push_back(p);
+  // Plugins without a gates file get the gates of their claims; the built-in
+  // integrators, the default gates.
+  GateFile file = selected(!a.gates.empty()   ? read_gates(a.gates)
+                           : !plugins.empty() ? claimed_gates(plugins)
+                                              : default_gates(),
+                           a.only);
   check_gates(file, env);  // a bad file fails before any output is prepared
   if (a.list) {
     Table t;
@@ -97,7 +103,9 @@ void add_gate(CLI::App& app, Invocation& inv) {
       "gate",
       "Run accuracy gates: bounds on orders, energy errors, drift classes, errors, momentum drifts, reference "
       "agreement and stable steps. Exit status 0 when every gate passes, 1 when any fails, 2 on a bad gates file.");
-  cmd->add_option("--gates", args->gates, "Gates file (JSON, see studies/GATES.md; default: the built-in gates)")
+  cmd->add_option("--gates", args->gates,
+                  "Gates file (JSON, see studies/GATES.md; default: the built-in gates, or with --plugin the gates "
+                  "of each plugin's claimed order and symplectic flag)")
       ->check(CLI::ExistingFile);
   add_plugin_option(*cmd, args->plugins);
   cmd->add_option("--junit", args->junit, "Also write the verdicts as JUnit XML to this file");

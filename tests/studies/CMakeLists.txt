@@ -187,7 +187,17 @@ add_test(NAME gates.plugin.old_velocity_fails_game_loop_gates
          COMMAND ${_gate_failure} spring/game-loop/drift_class --
                  $<TARGET_FILE:odeval> gate --no-cache --plugin $<TARGET_FILE:test_plugin_game_loop_old_velocity>
                  --gates ${_plugin_gates}/game_loop.gates.json)
+# ... and the default gates of a plugin, those of its claims: both claim to be
+# symplectic (of order 1), and neither has the bounded energy error that
+# brings: explicit Euler's grows without bound.
+add_test(NAME gates.plugin.euler_fails_claimed_gates
+         COMMAND ${_gate_failure} spring/leapfrog/drift_class --
+                 $<TARGET_FILE:odeval> gate --no-cache --plugin $<TARGET_FILE:test_plugin_euler_as_leapfrog>)
+add_test(NAME gates.plugin.old_velocity_fails_claimed_gates
+         COMMAND ${_gate_failure} spring/game-loop/drift_class --
+                 $<TARGET_FILE:odeval> gate --no-cache --plugin $<TARGET_FILE:test_plugin_game_loop_old_velocity>)
 set_tests_properties(gates.plugin.euler_fails_leapfrog_gates gates.plugin.old_velocity_fails_game_loop_gates
+                     gates.plugin.euler_fails_claimed_gates gates.plugin.old_velocity_fails_claimed_gates
                      PROPERTIES LABELS gates TIMEOUT 300)
 
 # run takes one integrator: a built-in or a plugin. The leapfrog plugin's

@@ -86,6 +86,15 @@ struct GateFile {
 // The default gates (studies/gates.json, compiled in).
 [[nodiscard]] GateFile default_gates();
 
+// The default gates of integrators that are not built in (plugins), from
+// what each claims (IntegratorTraits): its order on spring and
+// kepler-eccentric, its order with velocity-dependent forces on
+// spring-damped-under (each within 0.2), and, when it claims to be
+// symplectic, a bounded energy error on spring and kepler-eccentric and the
+// angular momentum conserved to 1e-10 on kepler-eccentric, at the dt of the
+// built-in methods' default gates.
+[[nodiscard]] GateFile claimed_gates(const std::vector<IntegratorChoice>& integrators);
+
 // What gates run on: problems by name and the integrators that can be gated.
 // The default is the built-in catalog; a user adds their own integrators, a
 // test swaps in a deliberately wrong one under a built-in name.
