@@ -226,6 +226,11 @@ add_test(NAME cli.advise.run COMMAND $<TARGET_FILE:odeval> advise -p spring -p c
          -i velocity-verlet -i rk4 --target position=1e-3 -q --no-cache --out ${_out}/advise)
 set_tests_properties(cli.advise.run PROPERTIES LABELS cli FIXTURES_SETUP advise_results
   PASS_REGULAR_EXPRESSION "[|] spring [|] rk4 [|] 0.001 [|][^\n]*[|] true [|] [0-9]+ [|] fit held")
+# ... and on a plugin, which it advises like a built-in method.
+add_test(NAME cli.advise.plugin COMMAND $<TARGET_FILE:odeval> advise -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog>
+         --target position=1e-3 -q --no-cache --out ${_out}/advise_plugin)
+set_tests_properties(cli.advise.plugin PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "[|] spring [|] leapfrog [|] 0.001 [|][^\n]*[|] fit held")
 if(ODEVAL_PYTHON)
   add_test(NAME cli.advise.report COMMAND $<TARGET_FILE:odeval> report ${_out}/advise)
   set_tests_properties(cli.advise.report PROPERTIES LABELS cli FIXTURES_REQUIRED advise_results
