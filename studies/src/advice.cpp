@@ -1,3 +1,5 @@
+#include "message_number.hpp"
+
 #include <odeval/studies/advice.hpp>
 #include <odeval/studies/convergence.hpp>
 #include <odeval/studies/drift.hpp>
@@ -12,10 +14,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 namespace odeval {
+
+using detail::message_number;
 
 namespace {
 
@@ -29,13 +32,6 @@ constexpr Real kFitAim = 0.9;
 
 // Energy errors below this (in energy scales) are rounding (drift.cpp).
 constexpr Real kEnergyRoundingLevel = 1e-11;
-
-std::string number(Real x) {
-  std::ostringstream out;
-  out.precision(6);
-  out << x;
-  return out.str();
-}
 
 struct KindName {
   AdviceTarget::Kind kind;
@@ -94,7 +90,7 @@ class CaseAdvisor {
     }
     n_stable_ = steps_for(c_.grid, *c_.stable_dt);
     if (n_stable_ > n_max_) {
-      c_.status = "stable only below dt = " + number(*c_.stable_dt) + ", beyond the step limit (" +
+      c_.status = "stable only below dt = " + message_number(*c_.stable_dt) + ", beyond the step limit (" +
                   std::to_string(s_.max_steps) + " steps)";
       return c_;
     }
@@ -113,9 +109,9 @@ class CaseAdvisor {
     bool fit_held = false;
     if (n_fit) fit_held = measure(*n_fit, "verify").meets(c_.target);
     if (!met()) {
-      c_.status = "not met down to dt = " + number(c_.grid / static_cast<Real>(n_max_)) + " (" +
+      c_.status = "not met down to dt = " + message_number(c_.grid / static_cast<Real>(n_max_)) + " (" +
                   std::to_string(s_.max_steps) + " steps, --max-steps)" +
-                  (c_.fit_dt ? "; the fit asks for dt = " + number(*c_.fit_dt) : "");
+                  (c_.fit_dt ? "; the fit asks for dt = " + message_number(*c_.fit_dt) : "");
       return c_;
     }
     std::string how;
@@ -126,10 +122,11 @@ class CaseAdvisor {
       how = "the fit's dt is beyond the step limit: the finest dt that meets it";
     } else if (!fit_held) {
       const AdvicePoint& v = at(*n_fit);
-      const std::string error = v.diverged ? v.failure : "the error is " + number(v.error);
-      how = capped ? "FIT DID NOT HOLD: it asks for dt = " + number(*c_.fit_dt) + ", beyond the stability limit; at " +
-                         "the limit's dt = " + number(v.dt) + " " + error + "; bisected"
-                   : "FIT DID NOT HOLD: at its dt = " + number(v.dt) + " " + error + "; bisected";
+      const std::string error = v.diverged ? v.failure : "the error is " + message_number(v.error);
+      how = capped ? "FIT DID NOT HOLD: it asks for dt = " + message_number(*c_.fit_dt) +
+                         ", beyond the stability limit; at " + "the limit's dt = " + message_number(v.dt) + " " +
+                         error + "; bisected"
+                   : "FIT DID NOT HOLD: at its dt = " + message_number(v.dt) + " " + error + "; bisected";
       bisect();
     } else {
       how = "fit held";
@@ -175,7 +172,8 @@ class CaseAdvisor {
       pt.force_evaluations = d.force_evaluations;
       pt.diverged = d.diverged;
       pt.error = d.diverged ? kNaN : d.max_energy_error;
-      pt.failure = d.diverged ? (d.failure.empty() ? "diverged at t = " + number(d.diverged_at) : d.failure) : "";
+      pt.failure =
+          d.diverged ? (d.failure.empty() ? "diverged at t = " + message_number(d.diverged_at) : d.failure) : "";
       pt.wall_seconds = d.wall_seconds;
     } else {
       const ConvergencePoint cp = run_convergence_point(p_, choice_, dt, *ref_, stop_);
@@ -183,7 +181,8 @@ class CaseAdvisor {
       pt.force_evaluations = cp.force_evaluations;
       pt.diverged = cp.diverged;
       pt.error = s_.target.is_velocity() ? cp.error_velocity : cp.error_position;
-      pt.failure = cp.diverged ? (cp.failure.empty() ? "diverged at t = " + number(cp.diverged_at) : cp.failure) : "";
+      pt.failure =
+          cp.diverged ? (cp.failure.empty() ? "diverged at t = " + message_number(cp.diverged_at) : cp.failure) : "";
       pt.wall_seconds = cp.wall_seconds;
     }
     index_[n] = c_.points.size();
@@ -241,7 +240,7 @@ class CaseAdvisor {
     const OrderFit f = fit_order(dts, errors, valid, rule);
     c_.fit_why = f.why;
     if (!f.ok || !(f.order > Real{0.2})) {
-      if (f.ok) c_.fit_why = "the error does not fall with dt (order " + number(f.order) + ")";
+      if (f.ok) c_.fit_why = "the error does not fall with dt (order " + message_number(f.order) + ")";
       return;
     }
     Real sum = 0;
@@ -303,7 +302,7 @@ std::string AdviceTarget::text() const {
   const KindName& k = kind_name(kind);
   std::string what = k.name;
   if (const auto dash = what.find('-'); dash != std::string::npos) what.resize(dash);
-  return what + " <= " + number(value) + " " + k.unit;
+  return what + " <= " + message_number(value) + " " + k.unit;
 }
 
 AdviceTarget parse_advice_target(const std::string& text) {
@@ -348,13 +347,13 @@ AdviceResult run_advice(const std::vector<Problem>& problems, const std::vector<
     if (!energy) {
       // As the convergence study: errors at the output times, the last of them the end.
       if (span < p.run.output_interval || plan_steps(0, span, p.run.output_interval).miss != 0) {
-        throw std::invalid_argument("--t-end: the span " + number(span) + " is not a multiple of " + p.name +
-                                    "'s output interval " + number(p.run.output_interval));
+        throw std::invalid_argument("--t-end: the span " + message_number(span) + " is not a multiple of " + p.name +
+                                    "'s output interval " + message_number(p.run.output_interval));
       }
     }
     if (energy && !(settings.target.value > kEnergyRoundingLevel)) {
       throw std::invalid_argument("--target " + settings.target.text() + ": at or below the rounding level of " +
-                                  "energy errors, " + number(kEnergyRoundingLevel) + " E_s");
+                                  "energy errors, " + message_number(kEnergyRoundingLevel) + " E_s");
     }
   }
   if (settings.max_steps < 1) throw std::invalid_argument("--max-steps: expected at least 1");
@@ -378,7 +377,7 @@ AdviceResult run_advice(const std::vector<Problem>& problems, const std::vector<
     if (std::isfinite(refs[i].resolution)) floors[i] = std::max(floors[i], 100 * refs[i].resolution);
     if (!(settings.target.scaled(problems[i]) > floors[i])) {
       throw std::invalid_argument("--target " + settings.target.text() + ": below what " + problems[i].name +
-                                  "'s reference resolves (errors under " + number(floors[i]) +
+                                  "'s reference resolves (errors under " + message_number(floors[i]) +
                                   " in scaled units are the reference's own)");
     }
   }

@@ -1,3 +1,5 @@
+#include "message_number.hpp"
+
 #include <odeval/studies/convergence.hpp>
 #include <odeval/studies/interrupt.hpp>
 #include <odeval/studies/metrics.hpp>
@@ -8,21 +10,15 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 namespace odeval {
 
+using detail::message_number;
+
 namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
-
-std::string number(Real x) {
-  std::ostringstream out;
-  out.precision(6);
-  out << x;
-  return out.str();
-}
 
 Real span_end(const Problem& p, const ConvergenceSettings& s) { return s.t_end ? *s.t_end : p.run.t_end; }
 
@@ -104,26 +100,27 @@ std::vector<Real> convergence_ladder(const Problem& p, const ConvergenceSettings
   const Real span = span_end(p, s) - p.t0;
   if (!std::isfinite(span) || span <= 0) throw std::invalid_argument("--t-end: expected a time after t0");
   if (span < p.run.output_interval) {
-    throw std::invalid_argument("--t-end: the span " + number(span) + " is shorter than " + p.name +
-                                "'s output interval " + number(p.run.output_interval));
+    throw std::invalid_argument("--t-end: the span " + message_number(span) + " is shorter than " + p.name +
+                                "'s output interval " + message_number(p.run.output_interval));
   }
   // Errors are compared at the output times, so the last of them must be the
   // end of the span: a span that is no multiple of the interval would end the
   // comparison short of it without saying so.
   if (plan_steps(0, span, p.run.output_interval).miss != 0) {
-    throw std::invalid_argument("--t-end: the span " + number(span) + " is not a multiple of " + p.name +
-                                "'s output interval " + number(p.run.output_interval) +
+    throw std::invalid_argument("--t-end: the span " + message_number(span) + " is not a multiple of " + p.name +
+                                "'s output interval " + message_number(p.run.output_interval) +
                                 " (errors are compared at the output times, the last of them at the end)");
   }
   for (Real dt : dts) {
     if (!std::isfinite(dt) || dt <= 0)
-      throw std::invalid_argument("--dt: expected a finite value > 0, got " + number(dt));
+      throw std::invalid_argument("--dt: expected a finite value > 0, got " + message_number(dt));
     if (dt > span) {
-      throw std::invalid_argument("--dt: " + number(dt) + " is longer than the time span " + number(span));
+      throw std::invalid_argument("--dt: " + message_number(dt) + " is longer than the time span " +
+                                  message_number(span));
     }
     if (steps_in(p.run.output_interval, dt) == 0) {
-      throw std::invalid_argument("--dt: " + number(dt) + " does not divide " + p.name + "'s output interval " +
-                                  number(p.run.output_interval) +
+      throw std::invalid_argument("--dt: " + message_number(dt) + " does not divide " + p.name + "'s output interval " +
+                                  message_number(p.run.output_interval) +
                                   " (errors are compared at output times common to the whole ladder)");
     }
   }
@@ -213,7 +210,7 @@ Table ConvergenceResult::points_table() const {
         local = std::log(c.points[k - 1].error_position / pt.error_position) / std::log(c.points[k - 1].dt / pt.dt);
       }
       const std::string status = !pt.failure.empty() ? pt.failure
-                                 : pt.diverged       ? "diverged at t = " + number(pt.diverged_at)
+                                 : pt.diverged       ? "diverged at t = " + message_number(pt.diverged_at)
                                                      : "ok";
       add_row(t, c.case_index,
               {c.problem, c.integrator, pt.dt, pt.steps, static_cast<std::int64_t>(pt.force_evaluations),
@@ -265,10 +262,11 @@ Table ConvergenceResult::fits_table() const {
     } else if (used == 0) {
       adequacy = "-";
     } else if (100 * c.reference_resolution <= smallest) {
-      adequacy = "adequate: resolves " + number(c.reference_resolution) + ", smallest error fitted " + number(smallest);
+      adequacy = "adequate: resolves " + message_number(c.reference_resolution) + ", smallest error fitted " +
+                 message_number(smallest);
     } else {
-      adequacy = "INADEQUATE: reference resolves only " + number(c.reference_resolution) + ", smallest error fitted " +
-                 number(smallest);
+      adequacy = "INADEQUATE: reference resolves only " + message_number(c.reference_resolution) +
+                 ", smallest error fitted " + message_number(smallest);
     }
     std::string verdict;
     std::size_t at_floor = 0;

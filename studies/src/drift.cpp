@@ -1,3 +1,5 @@
+#include "message_number.hpp"
+
 #include <odeval/studies/drift.hpp>
 #include <odeval/studies/fit.hpp>
 #include <odeval/studies/interrupt.hpp>
@@ -12,10 +14,11 @@
 #include <limits>
 #include <map>
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
 
 namespace odeval {
+
+using detail::message_number;
 
 namespace {
 
@@ -24,13 +27,6 @@ constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
 // problem's (explicit Euler's Kepler orbit has spiralled out towards E = 0,
 // where |E - E0| / |E0| saturates at 1 and would pass for "bounded").
 constexpr Real kEnergyBlowUp = 0.5;
-
-std::string number(Real x) {
-  std::ostringstream out;
-  out.precision(6);
-  out << x;
-  return out.str();
-}
 
 Real span_of(const Problem& p, const DriftSettings& s) {
   if (s.t_end) return *s.t_end - p.t0;
@@ -265,8 +261,9 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
     const std::vector<Real> dts = settings.dts.empty() ? std::vector<Real>{p.run.drift_dt} : settings.dts;
     for (Real dt : dts) {
       if (!std::isfinite(dt) || dt <= 0)
-        throw std::invalid_argument("--dt: expected a finite value > 0, got " + number(dt));
-      if (dt > span) throw std::invalid_argument("--dt: " + number(dt) + " is longer than the span " + number(span));
+        throw std::invalid_argument("--dt: expected a finite value > 0, got " + message_number(dt));
+      if (dt > span)
+        throw std::invalid_argument("--dt: " + message_number(dt) + " is longer than the span " + message_number(span));
       for (std::size_t j = 0; j < integrators.size(); ++j) {
         if (in_shard(control, index)) jobs.push_back({i, j, dt, static_cast<std::int64_t>(index)});
         ++index;
@@ -318,9 +315,9 @@ std::string end_misses(const std::vector<DriftCase>& cases) {
   for (const auto& c : cases) {
     if (c.t_end_miss == 0) continue;
     if (++count <= 5) {
-      listed += std::string(count > 1 ? "; " : "") + c.problem + " at dt = " + number(c.dt) +
-                " ends at t = " + number(c.t_end) + " (" + number(std::abs(c.t_end_miss)) +
-                (c.t_end_miss > 0 ? " past" : " short of") + " t = " + number(c.t_end - c.t_end_miss) + ")";
+      listed += std::string(count > 1 ? "; " : "") + c.problem + " at dt = " + message_number(c.dt) +
+                " ends at t = " + message_number(c.t_end) + " (" + message_number(std::abs(c.t_end_miss)) +
+                (c.t_end_miss > 0 ? " past" : " short of") + " t = " + message_number(c.t_end - c.t_end_miss) + ")";
     }
   }
   if (count == 0) return {};
@@ -360,11 +357,11 @@ Table DriftResult::summary_table() const {
                "energy_trend"};
   for (const auto& c : cases) {
     const bool d = c.diverged;
-    std::string status = !c.failure.empty() ? c.failure : d ? "diverged at t = " + number(c.diverged_at) : "ok";
+    std::string status = !c.failure.empty() ? c.failure : d ? "diverged at t = " + message_number(c.diverged_at) : "ok";
     if (const auto& g = c.growth_before_divergence) {
       status += std::string("; before it: ") + to_string(g->kind);
-      if (g->kind == DriftClass::secular) status += " (t^" + number(g->exponent) + ")";
-      if (g->kind == DriftClass::exponential) status += " (rate " + number(g->rate) + ")";
+      if (g->kind == DriftClass::secular) status += " (t^" + message_number(g->exponent) + ")";
+      if (g->kind == DriftClass::exponential) status += " (rate " + message_number(g->rate) + ")";
     }
     if (!c.reference_failure.empty()) status += "; reference failed: " + c.reference_failure;
     if (c.position_error_unresolved) status += "; position error within 100x the reference's tolerance";
@@ -382,7 +379,7 @@ Table DriftResult::summary_table() const {
   t.notes.push_back(
       "max_position_error: against the problem's closed form, or its numerical reference at rtol = "
       "atol = " +
-      number(reference_tolerance) + " (scaled by L and V).");
+      message_number(reference_tolerance) + " (scaled by L and V).");
   t.notes.push_back(
       "With damping or drag the energy budget |E(t) + W(t) - E(0)| / E_s is measured, W by Simpson's rule.");
   if (const std::string misses = end_misses(cases); !misses.empty()) t.notes.push_back(misses);

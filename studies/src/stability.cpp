@@ -1,3 +1,5 @@
+#include "message_number.hpp"
+
 #include <odeval/problems/stiffness_spectrum.hpp>
 #include <odeval/studies/interrupt.hpp>
 #include <odeval/studies/metrics.hpp>
@@ -7,9 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace odeval {
+
+using detail::message_number;
 
 namespace {
 
@@ -71,13 +74,6 @@ bool stable_at(const Problem& p, const IntegratorChoice& choice, Real dt, Real s
 
 namespace {
 
-std::string number(Real x) {
-  std::ostringstream out;
-  out.precision(6);
-  out << x;
-  return out.str();
-}
-
 bool is_implicit(const std::string& integrator) { return integrator.rfind("implicit-", 0) == 0; }
 
 // The largest frequency of a stiff problem, computed once per problem (a
@@ -99,8 +95,8 @@ void set_theory(StabilityCase& c, const Problem& p, const std::string& integrato
                         : "A-stable: no step limit on linear oscillations (this problem states no frequency)";
   } else if (computed_w && limit) {
     c.theoretical_dt = *limit / *computed_w;
-    c.theory_note = "computed: " + number(*limit) +
-                    " / w_max, w_max = sqrt(lambda_max(M^-1 K)) = " + number(*computed_w) + " at t0" +
+    c.theory_note = "computed: " + message_number(*limit) +
+                    " / w_max, w_max = sqrt(lambda_max(M^-1 K)) = " + message_number(*computed_w) + " at t0" +
                     (p.conserves_energy ? "" : " (undamped limit)");
   } else if ((computed_w || p.max_frequency) && p.conserves_energy && integrator == "explicit-euler") {
     c.theory_note = "none: unstable for every h > 0 (the finite-span value shrinks as the span grows)";
