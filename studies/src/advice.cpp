@@ -128,13 +128,15 @@ class CaseAdvisor {
                          error + "; bisected"
                    : "FIT DID NOT HOLD: at its dt = " + message_number(v.dt) + " " + error + "; bisected";
       bisect();
+    } else if (capped) {
+      how = "at the stability limit: the fit asks for dt = " + message_number(*c_.fit_dt) + ", beyond it";
     } else {
       how = "fit held";
     }
     const std::int64_t n = *smallest_meeting();
     c_.recommended = index_.at(n);
     if (fit_held && n < *n_fit) how += "; a coarser ladder dt meets it too";
-    if (capped || n == n_stable_) how += "; at the stability limit";
+    if (n == n_stable_ && !(capped && fit_held)) how += "; at the stability limit";
     if (n == 1 && !s_.target.is_energy()) how += "; dt is the output interval, the largest the error is measured at";
     c_.status = how;
     return c_;
@@ -457,8 +459,9 @@ Table AdviceResult::table() const {
       "largest stable dt over the span (stability study). force_evaluations: its cost over the span; cheapest: the "
       "fewest on the problem (implicit methods also solve linear systems, not counted).");
   t.notes.push_back(
-      "status: \"fit held\" when the run at the fit's dt met the target; \"FIT DID NOT HOLD\" or \"no fit\" when it "
-      "did not or there was none, and the dt was bisected between runs that met and missed the target.");
+      "status: \"fit held\" when the run at the fit's dt met the target; \"at the stability limit\" when the fit's dt "
+      "lies beyond it and the run at the limit met the target; \"FIT DID NOT HOLD\" or \"no fit\" when the run "
+      "missed or there was no fit, and the dt was bisected between runs that met and missed the target.");
   return t;
 }
 

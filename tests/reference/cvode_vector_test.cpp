@@ -62,10 +62,10 @@ TEST(CvodeVector, KeplerEccentricAdamsAndBdfIdenticalOnBothVectors) {
 // A small damped cloth under gravity (6 x 6, two corners pinned): every
 // linear solver of the BDF reference, and Adams.
 ExactProblem small_cloth() {
-  const Index side = 6;
+  constexpr Index side = 6;
   const Real l = 0.1;
   const Index n = side * side;
-  auto id = [side](Index i, Index j) { return i * side + j; };
+  auto id = [](Index i, Index j) { return i * side + j; };
   std::vector<bool> pinned(static_cast<std::size_t>(n), false);
   pinned[static_cast<std::size_t>(id(0, 0))] = true;
   pinned[static_cast<std::size_t>(id(0, side - 1))] = true;

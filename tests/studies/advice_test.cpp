@@ -44,6 +44,36 @@ TEST(AdviceTarget, RefusesWhatIsNotKindEqualsAPositiveNumber) {
   }
 }
 
+// The advisor's whole path on a small case (the battery below is too long
+// for the sanitizer pass, which runs this one).
+TEST(Advice, OnTheSpringEachRecommendationIsARunThatMetTheTargetWithinTheStabilityLimit) {
+  AdviceSettings s;
+  s.target = parse_advice_target("position=1e-3");
+  const std::vector<IntegratorChoice> integrators = {builtin_integrator("symplectic-euler"),
+                                                     builtin_integrator("velocity-verlet"), builtin_integrator("rk4")};
+  const AdviceResult r = run_advice({make_problem("spring")}, integrators, s, RunControl{1});
+  ASSERT_EQ(r.cases.size(), 3u);
+  for (const AdviceCase& c : r.cases) {
+    SCOPED_TRACE(c.integrator + ": " + c.status);
+    const AdvicePoint* rec = c.recommendation();
+    ASSERT_NE(rec, nullptr);
+    EXPECT_FALSE(rec->diverged);
+    EXPECT_LE(rec->error, 1e-3);
+    ASSERT_TRUE(c.stable_dt.has_value());
+    EXPECT_LE(rec->dt, *c.stable_dt);
+    EXPECT_TRUE(c.fit_ok);
+    EXPECT_EQ(c.status, "fit held");
+    // No run that met the target took a larger dt.
+    for (const AdvicePoint& pt : c.points) {
+      if (pt.meets(1e-3)) {
+        EXPECT_LE(pt.dt, rec->dt);
+      }
+    }
+  }
+  const Table t = r.table();
+  EXPECT_EQ(std::get<bool>(t.rows.at(2).at(column(t, "cheapest"))), true);  // rk4: 120 force evaluations
+}
+
 // The error at grid / n, measured again outside the advisor.
 using Measure = std::function<AdvicePoint(std::int64_t n)>;
 
