@@ -18,6 +18,9 @@ namespace {
 
 constexpr std::string_view kUndampedSuffix = "-undamped";
 constexpr std::string_view kGridSuffix = "-grid";
+// The grid kernel on the baseline instruction set where the default would
+// take AVX2: cloth64-grid-sse2 against cloth64-grid.
+constexpr std::string_view kBaselineSuffix = "-sse2";
 // Rounding of a few springs' worth of sums; a wrong edge or sign is O(1).
 // On the grid cases this is also the stencil kernel's agreement with the
 // edge loop (another order of summation).
@@ -67,9 +70,18 @@ ParticleSystem without_damping(const ParticleSystem& system, const State& initia
   return with_springs(system, std::make_shared<SpringNetwork>(std::move(springs), system.size()));
 }
 
+// The same grid springs on another instruction set.
+ParticleSystem with_kernel(const ParticleSystem& system, const State& initial, GridKernel kernel) {
+  const auto& grid = dynamic_cast<const GridSprings&>(*system.forces().at(0));
+  return with_springs(system,
+                      std::make_shared<GridSprings>(grid.nx(), grid.ny(), grid.families(), initial.x(), kernel));
+}
+
 BenchCase spring_case(std::string_view name) {
   const bool undamped = name.ends_with(kUndampedSuffix);
   std::string_view base = undamped ? name.substr(0, name.size() - kUndampedSuffix.size()) : name;
+  const bool baseline = base.ends_with(kBaselineSuffix);
+  if (baseline) base.remove_suffix(kBaselineSuffix.size());
   const bool grid = base.ends_with(kGridSuffix);
   if (grid) base.remove_suffix(kGridSuffix.size());
   Problem problem =
@@ -78,7 +90,12 @@ BenchCase spring_case(std::string_view name) {
     throw std::invalid_argument("benchmark case '" + std::string(name) + "': " + std::string(base) +
                                 " has no grid springs");
   }
+  if (baseline && !grid) {
+    throw std::invalid_argument("benchmark case '" + std::string(name) + "': " + std::string(kBaselineSuffix) +
+                                " needs " + std::string(kGridSuffix));
+  }
   ParticleSystem system = grid ? problem.system : as_edge_list(problem.system);
+  if (baseline) system = with_kernel(system, problem.initial, GridKernel::baseline);
   if (undamped) system = without_damping(system, problem.initial);
   BenchCase c{std::string(name), std::move(system), problem.initial, problem.run.drift_dt, std::nullopt};
   c.plain = plain_copy(c.system);

@@ -19,15 +19,38 @@ constexpr std::array<std::string_view, 10> kCases = {
     "cloth64-undamped", "cloth256-undamped", "nbody3",   "nbody100", "nbody1000"};
 // The cloth's own GridSprings (the stencil kernel) beside the edge-list
 // cases above: force/core/cloth64-grid against force/core/cloth64. Their
-// raw loop is that of the edge-list case.
-constexpr std::array<std::string_view, 5> kGridCases = {"cloth16-grid", "cloth64-grid", "cloth256-grid",
-                                                        "cloth64-grid-undamped", "cloth256-grid-undamped"};
+// raw loop is that of the edge-list case. -sse2: the kernel on the baseline
+// instruction set, where the default takes AVX2.
+constexpr std::array<std::string_view, 7> kGridCases = {
+    "cloth16-grid",       "cloth64-grid",          "cloth256-grid",         "cloth64-grid-sse2",
+    "cloth256-grid-sse2", "cloth64-grid-undamped", "cloth256-grid-undamped"};
+
+// The spring force alone, edge list and stencil kernel, at the sizes the
+// kernel's target names.
+constexpr std::array<std::string_view, 6> kSpringCases = {"cloth64",       "cloth256",          "cloth64-grid",
+                                                          "cloth256-grid", "cloth64-grid-sse2", "cloth256-grid-sse2"};
 
 void evaluate_core_force(benchmark::State& state, const BenchCase& c) {
   Matrix3X a(3, c.system.size());
   for (auto _ : state) {
     c.system.accelerations(0, c.initial.x(), c.initial.v(), a);
     benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  report_particle_costs(state, static_cast<std::size_t>(c.system.size()), state.iterations());
+}
+
+// The spring force alone (the system's first force) into a zeroed buffer:
+// the edge loop against the stencil kernel without the gravity, the sum of
+// the forces and the division by the masses that both cases share.
+void evaluate_core_springs(benchmark::State& state, const BenchCase& c) {
+  const Force& springs = *c.system.forces().at(0);
+  Matrix3X f(3, c.system.size());
+  const ForceInput in{0, c.initial.x(), c.initial.v(), c.system.masses()};
+  for (auto _ : state) {
+    f.setZero();
+    springs.accumulate(in, f);
+    benchmark::DoNotOptimize(f.data());
     benchmark::ClobberMemory();
   }
   report_particle_costs(state, static_cast<std::size_t>(c.system.size()), state.iterations());
@@ -57,6 +80,7 @@ void register_force_benchmarks(CaseLibrary& cases) {
                   case_name.ends_with("-undamped") ? evaluate_plain_force<false> : evaluate_plain_force<true>);
   }
   for (const auto case_name : kGridCases) register_case(cases, "force/core", case_name, evaluate_core_force);
+  for (const auto case_name : kSpringCases) register_case(cases, "force/springs", case_name, evaluate_core_springs);
 }
 
 }  // namespace odeval::bench

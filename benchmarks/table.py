@@ -26,7 +26,8 @@ from pathlib import Path
 CASE_ORDER = [
     "cloth16", "cloth64", "cloth256", "rope",
     "cloth16-undamped", "cloth64-undamped", "cloth256-undamped",
-    "cloth16-grid", "cloth64-grid", "cloth256-grid", "cloth64-grid-undamped", "cloth256-grid-undamped",
+    "cloth16-grid", "cloth64-grid", "cloth256-grid", "cloth64-grid-sse2", "cloth256-grid-sse2",
+    "cloth64-grid-undamped", "cloth256-grid-undamped",
     "nbody3", "nbody100", "nbody1000",
 ]
 FAMILY_ORDER = ["raw", "force", "core", "odeint", "gsl", "cvode"]
@@ -101,7 +102,7 @@ def medians(report):
 
 def baseline_key(case):
     # A grid case (the stencil kernel) against the raw edge loop of the same cloth.
-    case = case.replace("-grid", "")
+    case = case.replace("-grid", "").replace("-sse2", "")
     if case.endswith("-undamped"):
         return ("raw", "symplectic-euler-elastic", case)
     return ("raw", "symplectic-euler", case)
@@ -113,13 +114,15 @@ def sort_key(key):
     if family == "raw":
         method_rank = 0 if method == "symplectic-euler" else 1
     if family == "force":
-        method_rank = 0 if method == "raw" else 1
+        method_rank = {"raw": 0, "core": 1}.get(method, 2)
     return (FAMILY_ORDER.index(family), method_rank, method)
 
 
 def label(family, method):
     if family == "raw":
         return "raw loop, symplectic Euler" + (" (elastic force only)" if method.endswith("-elastic") else "")
+    if family == "force" and method == "springs":
+        return "spring force only (core)"
     if family == "force":
         return f"acceleration evaluation only ({method})"
     if family == "core":
@@ -182,11 +185,15 @@ def print_scaling(results):
         if a and b:
             print(f"- core {method}: ns/particle-step cloth256 / cloth64 = {b['particle_step'] / a['particle_step']:.2f}")
     for size in ("cloth64", "cloth256"):
-        for suffix in ("", "-undamped"):
-            edge, grid = results.get(("force", "core", size + suffix)), results.get(("force", "core", size + "-grid" + suffix))
-            if edge and grid:
-                print(f"- force evaluation on {size + suffix}: edge list / grid springs (stencil kernel) = "
-                      f"{edge['particle_eval'] / grid['particle_eval']:.2f}")
+        for method, what in (("core", "acceleration evaluation"), ("springs", "spring force alone")):
+            for suffix in ("", "-undamped"):
+                edge = results.get(("force", method, size + suffix))
+                for kernel in ("-grid", "-grid-sse2"):
+                    grid = results.get(("force", method, size + kernel + suffix))
+                    if edge and grid:
+                        print(f"- {what} on {size + suffix}: edge list / stencil kernel"
+                              f"{' (baseline SSE2)' if kernel.endswith('sse2') else ''} = "
+                              f"{edge['particle_eval'] / grid['particle_eval']:.2f}")
     for method in CORE_ORDER:
         a, b = results.get(("core", method, "nbody100")), results.get(("core", method, "nbody1000"))
         if a and b:

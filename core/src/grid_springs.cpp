@@ -8,17 +8,40 @@
 #include <stdexcept>
 #include <string>
 
+// The AVX2 build of the kernel: x86-64 with GCC or Clang (function target
+// attributes and __builtin_cpu_supports).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ODEVAL_GRID_AVX2 1
+#else
+#define ODEVAL_GRID_AVX2 0
+#endif
+
 namespace odeval {
 
 namespace {
 
-// Springs per pass of the row kernel within a row (dj = 0): their forces
-// wait in a buffer on the stack (3 KiB) between the loop that computes them
-// and the two that add them to the ends. One pass over a row would alias: in
-// a (1, 0) family the spring at i writes particle i + 1, which the spring at
-// i + 1 writes too, and that dependence keeps the compiler from vectorising a
-// fused loop.
-constexpr Index kChunk = 128;
+// The stencil kernel works on tiles of kTile base columns: it copies a
+// tile's rows (with kHalo columns either side) out of the xyz-interleaved
+// state into one array per component, computes each family's springs there
+// with nothing but contiguous loads and stores (four springs per instruction
+// with AVX2, two with SSE2), gathers the forces per component and adds them
+// to f when no later row can reach the row. Interleaved, the compiler spent
+// more shuffles unpacking xyz than arithmetic on the springs. A ring of
+// kRows rows covers families with dj < kRows; the tile's buffers (43 KiB)
+// live on the stack, so nothing is allocated and a force shared between
+// threads holds no scratch. Families beyond these reaches take the edge
+// list's per-spring loop.
+constexpr Index kTile = 128;
+constexpr Index kHalo = 8;
+constexpr Index kRows = 4;
+constexpr Index kWidth = kTile + 2 * kHalo;
+
+// One row of a tile, by component: local column l holds grid column origin + l.
+struct TileRow {
+  alignas(32) Real x[3][kWidth];
+  alignas(32) Real v[3][kWidth];
+  alignas(32) Real f[3][kWidth];
+};
 
 void check(bool ok, std::size_t family, const std::string& what) {
   if (!ok) throw std::invalid_argument("grid spring family " + std::to_string(family) + ": " + what);
@@ -35,68 +58,69 @@ std::string offset_text(Index di, Index dj) {
   return text;
 }
 
-// Spring s of a strip: base at xa + 3 s, far end at xb + 3 s (likewise v),
-// rest length rest[s]. The formula of SpringNetwork::accumulate with 1 / r
-// taken once (one division instead of three or four): the same figures to
-// rounding. Returns the force on the base as scale * d.
-struct StripSpring {
-  Real d0, d1, d2, scale;
-};
+// The forces on the bases of m springs, g[c][s] for s < m: base at local
+// column `base` of row a, far end di columns on in row b. The formula of
+// SpringNetwork::accumulate with 1 / r taken once (one division instead of
+// three or four): the same figures to rounding.
 template <bool Damped>
-inline StripSpring strip_spring(const Real* xa, const Real* xb, const Real* va, const Real* vb, const Real* rest,
-                                Real k, Real nu, Index s) {
-  const Real d0 = xb[3 * s] - xa[3 * s];
-  const Real d1 = xb[3 * s + 1] - xa[3 * s + 1];
-  const Real d2 = xb[3 * s + 2] - xa[3 * s + 2];
-  // The sum in Eigen's order for norm(): the same r as the edge list, so a
-  // spring at its rest length exerts exactly 0 in both.
-  const Real r = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-  const Real inverse = 1 / r;
-  Real magnitude = k * (r - rest[s]);
-  if constexpr (Damped) {
-    const Real rate =
-        ((vb[3 * s] - va[3 * s]) * d0 + (vb[3 * s + 1] - va[3 * s + 1]) * d1 + (vb[3 * s + 2] - va[3 * s + 2]) * d2) *
-        inverse;
-    magnitude += nu * rate;
-  }
-  return {d0, d1, d2, magnitude * inverse};
-}
-
-// g[3 s + c] = the force on the base of spring s, for s < m.
-template <bool Damped>
-void spring_forces(const Real* xa, const Real* xb, const Real* va, const Real* vb, const Real* rest, Real k, Real nu,
-                   Index m, Real* g) {
+[[gnu::always_inline]] inline void spring_forces(const TileRow& a, const TileRow& b, Index base, Index di, Index m,
+                                                 const Real* rest, Real k, Real nu, Real (*__restrict g)[kTile]) {
+  const Real *xa0 = a.x[0] + base, *xa1 = a.x[1] + base, *xa2 = a.x[2] + base;
+  const Real *xb0 = b.x[0] + base + di, *xb1 = b.x[1] + base + di, *xb2 = b.x[2] + base + di;
+  const Real *va0 = a.v[0] + base, *va1 = a.v[1] + base, *va2 = a.v[2] + base;
+  const Real *vb0 = b.v[0] + base + di, *vb1 = b.v[1] + base + di, *vb2 = b.v[2] + base + di;
   for (Index s = 0; s < m; ++s) {
-    const StripSpring t = strip_spring<Damped>(xa, xb, va, vb, rest, k, nu, s);
-    g[3 * s] = t.scale * t.d0;
-    g[3 * s + 1] = t.scale * t.d1;
-    g[3 * s + 2] = t.scale * t.d2;
+    const Real d0 = xb0[s] - xa0[s];
+    const Real d1 = xb1[s] - xa1[s];
+    const Real d2 = xb2[s] - xa2[s];
+    // The sum in Eigen's order for norm(): the same r as the edge list, so a
+    // spring at its rest length exerts exactly 0 in both.
+    const Real r = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    const Real inverse = 1 / r;
+    Real magnitude = k * (r - rest[s]);
+    if constexpr (Damped) {
+      const Real rate = ((vb0[s] - va0[s]) * d0 + (vb1[s] - va1[s]) * d1 + (vb2[s] - va2[s]) * d2) * inverse;
+      magnitude += nu * rate;
+    }
+    const Real scale = magnitude * inverse;
+    g[0][s] = scale * d0;
+    g[1][s] = scale * d1;
+    g[2][s] = scale * d2;
   }
 }
 
-// The same springs with their forces added straight to the ends: fa[3 s + c]
-// += g, fb[3 s + c] -= g. Only where the two ranges of m particles are
-// disjoint, which `__restrict` tells the compiler (it cannot prove it, and
-// would not vectorise otherwise), and where f does not overlap x or v (a
-// force adds into its own buffer). Saves the buffer's store and two reloads.
-template <bool Damped>
-void add_spring_forces(const Real* xa, const Real* xb, const Real* va, const Real* vb, const Real* rest, Real k,
-                       Real nu, Index m, Real* __restrict fa, Real* __restrict fb) {
-  for (Index s = 0; s < m; ++s) {
-    const StripSpring t = strip_spring<Damped>(xa, xb, va, vb, rest, k, nu, s);
-    fa[3 * s] += t.scale * t.d0;
-    fa[3 * s + 1] += t.scale * t.d1;
-    fa[3 * s + 2] += t.scale * t.d2;
-    fb[3 * s] -= t.scale * t.d0;
-    fb[3 * s + 1] -= t.scale * t.d1;
-    fb[3 * s + 2] -= t.scale * t.d2;
+// f[c][l] += sign g[c][s] for the m springs whose ends sit at l = first + s.
+// A separate pass from spring_forces: in a (1, 0) family spring s writes the
+// column spring s + 1 writes too, a dependence that would keep a fused loop
+// from vectorising.
+template <int Sign>
+[[gnu::always_inline]] inline void gather(Real (*__restrict f)[kWidth], Index first, Index m,
+                                          const Real (*__restrict g)[kTile]) {
+  for (int c = 0; c < 3; ++c) {
+    Real* __restrict out = f[c] + first;
+    if constexpr (Sign > 0) {
+      for (Index s = 0; s < m; ++s) out[s] += g[c][s];
+    } else {
+      for (Index s = 0; s < m; ++s) out[s] -= g[c][s];
+    }
   }
 }
 
 }  // namespace
 
-GridSprings::GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> families, ConstPoints positions)
-    : nx_(nx), ny_(ny), families_(std::move(families)) {
+GridKernel fastest_grid_kernel() {
+#if ODEVAL_GRID_AVX2
+  if (__builtin_cpu_supports("avx2")) return GridKernel::avx2;
+#endif
+  return GridKernel::baseline;
+}
+
+GridSprings::GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> families, ConstPoints positions,
+                         GridKernel kernel)
+    : nx_(nx), ny_(ny), families_(std::move(families)), kernel_(kernel) {
+  if (kernel == GridKernel::avx2 && fastest_grid_kernel() != GridKernel::avx2) {
+    throw std::invalid_argument("grid springs: the avx2 kernel was asked for, but this CPU (or build) has no AVX2");
+  }
   if (nx < 1 || ny < 1) {
     throw std::invalid_argument("grid springs: expected nx, ny >= 1, got " + std::to_string(nx) + " x " +
                                 std::to_string(ny));
@@ -122,6 +146,8 @@ GridSprings::GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> famil
             "rest length: expected a finite value >= 0, got " + detail::number(*fam.rest_length));
     }
     damped_ = damped_ || fam.damping != 0;
+    halo_ = std::max(halo_, std::abs(fam.di));
+    reach_ = std::max(reach_, fam.dj);
 
     const Span span{std::max<Index>(0, -fam.di), nx - std::abs(fam.di), ny - fam.dj, rest_.size()};
     spans_.push_back(span);
@@ -134,6 +160,7 @@ GridSprings::GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> famil
       }
     }
   }
+  tiled_ = halo_ <= kHalo && reach_ < kRows;
 }
 
 template <class Visit>
@@ -165,38 +192,12 @@ std::string GridSprings::describe() const {
          std::to_string(families_.size()) + " families, " + std::to_string(rest_.size()) + " edges)";
 }
 
-template <bool Damped>
-void GridSprings::accumulate_row(std::size_t family, Index j, const Real* x, const Real* v, Real* f) const {
-  const GridSpringFamily& fam = families_[family];
-  const Span& span = spans_[family];
-  const Index far = fam.dj * nx_ + fam.di;  // b - a
-  if (fam.dj > 0) {
-    // The far ends are a row or more ahead: b - a = dj nx + di >= nx - |di|
-    // = width, so the bases [a, a + width) and the far ends never overlap.
-    const Index a = j * nx_ + span.first;
-    add_spring_forces<Damped>(x + 3 * a, x + 3 * (a + far), v + 3 * a, v + 3 * (a + far),
-                              rest_.data() + span.offset + static_cast<std::size_t>(j * span.width), fam.stiffness,
-                              fam.damping, span.width, f + 3 * a, f + 3 * (a + far));
-    return;
-  }
-  Real g[3 * kChunk];
-  for (Index start = 0; start < span.width; start += kChunk) {
-    const Index m = std::min(kChunk, span.width - start);
-    const Index a = j * nx_ + span.first + start;
-    const Real* rest = rest_.data() + span.offset + static_cast<std::size_t>(j * span.width + start);
-    spring_forces<Damped>(x + 3 * a, x + 3 * (a + far), v + 3 * a, v + 3 * (a + far), rest, fam.stiffness, fam.damping,
-                          m, g);
-    Real* fa = f + 3 * a;
-    for (Index c = 0; c < 3 * m; ++c) fa[c] += g[c];
-    Real* fb = f + 3 * (a + far);
-    for (Index c = 0; c < 3 * m; ++c) fb[c] -= g[c];
-  }
-}
-
 void GridSprings::accumulate(const ForceInput& in, Points f) const {
-  if (in.x.outerStride() != 3 || in.v.outerStride() != 3 || f.outerStride() != 3) {
+  const bool contiguous = in.x.outerStride() == 3 && in.v.outerStride() == 3 && f.outerStride() == 3;
+  if (!contiguous || !tiled_) {
     // Not the contiguous 3 x N layout the kernel reads (never the case for a
-    // State or a Matrix3X): the edge list's loop, spring by spring.
+    // State or a Matrix3X), or a family reaching beyond the tile's ring: the
+    // edge list's loop, spring by spring.
     for_each_spring([&](const Spring& s) {
       const Vec3 fi = detail::spring_force(s, in);
       f.col(s.i) += fi;
@@ -204,21 +205,85 @@ void GridSprings::accumulate(const ForceInput& in, Points f) const {
     });
     return;
   }
-  // Row by row, every family's springs from that row: the rows a family
-  // reaches (j to j + dj) are still in cache for the next family. An
-  // undamped family skips the velocity loads (the damping term would add
-  // exactly 0).
-  for (Index j = 0; j < ny_; ++j) {
-    for (std::size_t k = 0; k < families_.size(); ++k) {
-      if (j >= spans_[k].rows) continue;
-      if (families_[k].damping != 0) {
-        accumulate_row<true>(k, j, in.x.data(), in.v.data(), f.data());
-      } else {
-        accumulate_row<false>(k, j, in.x.data(), in.v.data(), f.data());
+#if ODEVAL_GRID_AVX2
+  if (kernel_ == GridKernel::avx2) {
+    accumulate_avx2(in.x.data(), in.v.data(), f.data());
+    return;
+  }
+#endif
+  accumulate_baseline(in.x.data(), in.v.data(), f.data());
+}
+
+// The kernel proper, compiled twice (below) for two instruction sets. Only
+// additions, multiplications, divisions and square roots of IEEE doubles,
+// lane by lane in the same order and never fused (-mavx2 does not enable
+// FMA): both give the same bits.
+[[gnu::always_inline]] inline void GridSprings::accumulate_tiles(const Real* x, const Real* v, Real* f) const {
+  const Index ring = reach_ + 1;  // rows a base row's springs touch
+  TileRow rows[kRows];
+  Real g[3][kTile];
+  for (Index c0 = 0; c0 < nx_; c0 += kTile) {
+    const Index c1 = std::min(nx_, c0 + kTile);
+    const Index origin = c0 - halo_;  // the grid column of local column 0
+    const Index first = std::max<Index>(0, origin);
+    const Index last = std::min(nx_, c1 + halo_);
+    auto load = [&](Index j) {
+      TileRow& row = rows[j % ring];
+      const Real* xj = x + 3 * j * nx_;
+      const Real* vj = v + 3 * j * nx_;
+      for (Index i = first; i < last; ++i) {
+        for (int c = 0; c < 3; ++c) {
+          row.x[c][i - origin] = xj[3 * i + c];
+          row.f[c][i - origin] = 0;
+        }
       }
+      if (!damped_) return;  // no family reads them
+      for (Index i = first; i < last; ++i) {
+        for (int c = 0; c < 3; ++c) row.v[c][i - origin] = vj[3 * i + c];
+      }
+    };
+    auto flush = [&](Index j) {
+      const TileRow& row = rows[j % ring];
+      Real* fj = f + 3 * j * nx_;
+      for (Index i = first; i < last; ++i) {
+        for (int c = 0; c < 3; ++c) fj[3 * i + c] += row.f[c][i - origin];
+      }
+    };
+    for (Index j = 0; j < std::min(ring, ny_); ++j) load(j);
+    for (Index j = 0; j < ny_; ++j) {
+      for (std::size_t k = 0; k < families_.size(); ++k) {
+        const GridSpringFamily& fam = families_[k];
+        const Span& span = spans_[k];
+        const Index from = std::max(c0, span.first);
+        const Index to = std::min(c1, span.first + span.width);
+        if (j >= span.rows || from >= to) continue;
+        TileRow& a = rows[j % ring];
+        TileRow& b = rows[(j + fam.dj) % ring];
+        const Index m = to - from;
+        const Real* rest = rest_.data() + span.offset + static_cast<std::size_t>(j * span.width + from - span.first);
+        // An undamped family skips the velocity terms (they would add exactly 0).
+        if (fam.damping != 0) {
+          spring_forces<true>(a, b, from - origin, fam.di, m, rest, fam.stiffness, fam.damping, g);
+        } else {
+          spring_forces<false>(a, b, from - origin, fam.di, m, rest, fam.stiffness, fam.damping, g);
+        }
+        gather<+1>(a.f, from - origin, m, g);
+        gather<-1>(b.f, from - origin + fam.di, m, g);
+      }
+      // No later row's springs reach row j (dj >= 0): its forces are whole.
+      flush(j);
+      if (j + ring < ny_) load(j + ring);
     }
   }
 }
+
+void GridSprings::accumulate_baseline(const Real* x, const Real* v, Real* f) const { accumulate_tiles(x, v, f); }
+
+#if ODEVAL_GRID_AVX2
+__attribute__((target("avx2"))) void GridSprings::accumulate_avx2(const Real* x, const Real* v, Real* f) const {
+  accumulate_tiles(x, v, f);
+}
+#endif
 
 Real GridSprings::potential_energy(const ForceInput& in) const {
   Real u = 0;

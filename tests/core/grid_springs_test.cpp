@@ -87,8 +87,9 @@ class RecordingSink final : public JacobianSink {
   bool definite_;
 };
 
-// (nx, ny, damping scale): square and oblong grids, one wider than the
-// kernel's chunk of 128 springs, damped and undamped.
+// (nx, ny, damping scale): square and oblong grids, two wider than the
+// kernel's tile of 128 columns (tiles and their halos meet; 300 x 7 also
+// cycles the ring of rows), damped and undamped.
 class GridAgainstEdgeList : public testing::TestWithParam<std::tuple<Index, Index, Real>> {};
 
 TEST_P(GridAgainstEdgeList, ForcesAgreeToRoundingAndColdPathsExactly) {
@@ -121,11 +122,11 @@ TEST_P(GridAgainstEdgeList, ForcesAgreeToRoundingAndColdPathsExactly) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Grids, GridAgainstEdgeList,
-                         testing::Values(std::make_tuple(Index{6}, Index{6}, Real{1}),
-                                         std::make_tuple(Index{9}, Index{4}, Real{1}),
-                                         std::make_tuple(Index{300}, Index{3}, Real{1}),
-                                         std::make_tuple(Index{7}, Index{5}, Real{0})));
+INSTANTIATE_TEST_SUITE_P(
+    Grids, GridAgainstEdgeList,
+    testing::Values(std::make_tuple(Index{6}, Index{6}, Real{1}), std::make_tuple(Index{9}, Index{4}, Real{1}),
+                    std::make_tuple(Index{300}, Index{3}, Real{1}), std::make_tuple(Index{300}, Index{7}, Real{1}),
+                    std::make_tuple(Index{129}, Index{5}, Real{0}), std::make_tuple(Index{7}, Index{5}, Real{0})));
 
 TEST(GridSprings, AtRestLengthsExertExactlyNothing) {
   const Index n = 17;
@@ -178,6 +179,49 @@ TEST(GridSprings, StridedViewsGiveTheSameForce) {
   ASSERT_NE(f_view.outerStride(), 3);
   grid.accumulate({0, xv.topRows<3>(), xv.bottomRows<3>(), m}, f_view);
   EXPECT_LE(relative_difference(f.topRows<3>(), force_of(grid, s, m)), kAgreement);
+}
+
+// The two instruction sets of the kernel: the same bits, so a trajectory
+// (and a scene's re-import) does not depend on the machine it runs on.
+TEST(GridSprings, BaselineAndAvx2KernelsGiveTheSameBits) {
+  if (fastest_grid_kernel() != GridKernel::avx2) GTEST_SKIP() << "this CPU has no AVX2";
+  for (const auto& [nx, ny] : {std::pair<Index, Index>{37, 23}, std::pair<Index, Index>{301, 6}}) {
+    SCOPED_TRACE(nx);
+    const Real h = 1 / static_cast<Real>(nx - 1);
+    const Matrix3X rest = grid_positions(nx, ny, h);
+    const GridSprings avx2(nx, ny, cloth_families(1, h), rest, GridKernel::avx2);
+    const GridSprings baseline(nx, ny, cloth_families(1, h), rest, GridKernel::baseline);
+    EXPECT_EQ(avx2.kernel(), GridKernel::avx2);
+    EXPECT_EQ(baseline.kernel(), GridKernel::baseline);
+    ASSERT_TRUE(avx2.stencil());
+    const State s = deformed(rest, h, 4);
+    const VectorX m = VectorX::Constant(nx * ny, 0.01);
+    const Matrix3X fa = force_of(avx2, s, m);
+    const Matrix3X fb = force_of(baseline, s, m);
+    EXPECT_TRUE(fa == fb) << "largest difference " << (fa - fb).cwiseAbs().maxCoeff();
+  }
+}
+
+// Families that reach beyond the tile's halo (8 columns) or ring (3 rows on)
+// take the edge list's loop: then the force is the edge list's bit for bit.
+// Within those reaches, the stencil kernel.
+TEST(GridSprings, FamiliesBeyondTheStencilsReachTakeTheEdgeLoop) {
+  const Index nx = 20, ny = 9;
+  const Matrix3X rest = grid_positions(nx, ny, 0.1);
+  const State s = deformed(rest, 0.1, 5);
+  const VectorX m = VectorX::Constant(nx * ny, 0.01);
+  const std::vector<std::vector<GridSpringFamily>> beyond = {{{1, 0, 5, 0.1}, {9, 0, 3, 0.2}},
+                                                             {{0, 1, 5, 0.1}, {-2, 4, 3, 0.2}}};
+  for (const auto& families : beyond) {
+    const GridSprings grid(nx, ny, families, rest);
+    EXPECT_FALSE(grid.stencil());
+    const SpringNetwork edges(grid.edges(), nx * ny);
+    EXPECT_TRUE(force_of(grid, s, m) == force_of(edges, s, m));
+  }
+  const GridSprings within(nx, ny, {{8, 0, 5, 0.1}, {-8, 3, 3, 0.2}, {1, 1, 2, 0}}, rest);
+  EXPECT_TRUE(within.stencil());
+  EXPECT_LE(relative_difference(force_of(within, s, m), force_of(SpringNetwork(within.edges(), nx * ny), s, m)),
+            kAgreement);
 }
 
 TEST(GridSprings, RejectsBadGridsAndFamilies) {

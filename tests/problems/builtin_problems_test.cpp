@@ -125,7 +125,9 @@ TEST(Cloth, IsAGridSpringForceWithTheEdgeListsSprings) {
     SCOPED_TRACE(bending);
     constexpr int n = 5;
     const Problem p = make_problem("cloth", {.cloth_size = n, .cloth_bending = bending});
-    ASSERT_NE(dynamic_cast<const GridSprings*>(p.system.forces().front().get()), nullptr);
+    const auto* grid = dynamic_cast<const GridSprings*>(p.system.forces().front().get());
+    ASSERT_NE(grid, nullptr);
+    EXPECT_TRUE(grid->stencil());
     std::vector<Spring> expected;
     const auto at = [](int i, int j) { return static_cast<Index>(j) * n + i; };
     const auto link = [&](Index a, Index b, Real k) {

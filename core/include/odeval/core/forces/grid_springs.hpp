@@ -8,13 +8,15 @@
 // (i, j) and j the far end:
 //   f_i = (k (r - l) + nu ((v_j - v_i) . u)) u,   f_j = -f_i.
 //
-// Why a second spring force: accumulate is a stencil kernel. It walks each
-// family row by row over contiguous particles, with no index list to load
-// and no scattered writes, and the compiler vectorises it (one division and
-// one square root per two springs with SSE2, per four with AVX2); measured
-// on the cloth, 1.3 to 2.0 times faster than SpringNetwork's edge loop at the
-// baseline x86-64 flags (SSE2: unpacking the xyz-interleaved positions costs
-// shuffles) and 1.8 to 2.9 times with -march=native (README, Performance).
+// Why a second spring force: accumulate is a stencil kernel. It copies the
+// grid, in tiles of 128 columns and a ring of rows, out of the xyz-interleaved
+// state into one array per component and walks each family's springs there
+// with contiguous loads and stores only, no index list and no scattered
+// writes, so the compiler vectorises it (two springs per instruction with
+// SSE2, four with AVX2, chosen at run time: GridKernel). On the cloth the
+// spring force is 2 to 3.5 times faster than SpringNetwork's edge loop with
+// AVX2 (README, Performance). Families reaching more than 8 columns or 3 rows
+// from their base take the edge list's loop instead (stencil()).
 // It sums each particle's springs in another order than the edge loop, so
 // the two agree to rounding (1e-13 of the force), not bit for bit. The
 // cold paths (energy, dissipated power, Jacobian) visit the springs in the
@@ -40,18 +42,31 @@ struct GridSpringFamily {
   std::optional<Real> rest_length = std::nullopt;
 };
 
+// The instruction set the stencil kernel runs on: baseline x86-64 (SSE2) or
+// AVX2, whichever the CPU has (fastest_grid_kernel); chosen at run time, so
+// one build serves both. They give the same bits (tested), so trajectories do
+// not depend on the machine's vector width.
+enum class GridKernel { baseline, avx2 };
+[[nodiscard]] GridKernel fastest_grid_kernel();
+
 class GridSprings final : public Force {
  public:
   // Throws std::invalid_argument naming the family on nx or ny < 1, a grid of
   // more particles than `positions` has columns, an offset outside the grid
   // or not in the canonical direction above, a negative or non-finite k, nu
-  // or rest length.
-  GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> families, ConstPoints positions);
+  // or rest length, and on the avx2 kernel where the CPU lacks AVX2.
+  GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> families, ConstPoints positions,
+              GridKernel kernel = fastest_grid_kernel());
 
   [[nodiscard]] Index nx() const { return nx_; }
   [[nodiscard]] Index ny() const { return ny_; }
   [[nodiscard]] const std::vector<GridSpringFamily>& families() const { return families_; }
   [[nodiscard]] Index spring_count() const { return static_cast<Index>(rest_.size()); }
+  [[nodiscard]] GridKernel kernel() const { return kernel_; }
+  // Whether accumulate runs the stencil kernel: every family within 8
+  // columns and 3 rows of its base (the cloth's reach 2). Otherwise it runs
+  // the edge list's loop over edges().
+  [[nodiscard]] bool stencil() const { return tiled_; }
 
   // The same springs as an edge list, cell by cell (row j, then column),
   // each cell's springs in family order; a family with di < 0 is listed at
@@ -80,9 +95,10 @@ class GridSprings final : public Force {
   // Calls visit(spring) for every spring in the order of edges().
   template <class Visit>
   void for_each_spring(Visit&& visit) const;
-  // Adds the forces of one family's springs based on row j.
-  template <bool Damped>
-  void accumulate_row(std::size_t family, Index j, const Real* x, const Real* v, Real* f) const;
+  // The stencil kernel (grid_springs.cpp), and its two instruction sets.
+  void accumulate_tiles(const Real* x, const Real* v, Real* f) const;
+  void accumulate_baseline(const Real* x, const Real* v, Real* f) const;
+  void accumulate_avx2(const Real* x, const Real* v, Real* f) const;
 
   Index nx_;
   Index ny_;
@@ -90,6 +106,10 @@ class GridSprings final : public Force {
   std::vector<Span> spans_;
   std::vector<Real> rest_;
   bool damped_ = false;
+  Index halo_ = 0;   // the largest |di|
+  Index reach_ = 0;  // the largest dj
+  bool tiled_ = false;
+  GridKernel kernel_;
 };
 
 }  // namespace odeval
