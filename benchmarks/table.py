@@ -43,6 +43,10 @@ def parse_args():
     parser.add_argument("--repetitions", type=int, default=5, help="repetitions per benchmark (default 5; medians)")
     parser.add_argument("--min-time", type=float, default=0.1, help="seconds per repetition (default 0.1)")
     parser.add_argument("--filter", default="", help="--benchmark_filter regex (default: every benchmark)")
+    parser.add_argument("--no-interleave", action="store_true",
+                        help="run each benchmark's repetitions back to back (default: Google Benchmark's random "
+                             "interleaving, so that a change in the machine's speed during the run moves every "
+                             "figure alike instead of the ratios)")
     parser.add_argument("--json", type=Path, help="read this saved JSON output instead of running")
     parser.add_argument("--save", type=Path, help="also keep the raw JSON output here")
     args = parser.parse_args()
@@ -62,6 +66,8 @@ def run_benchmarks(args):
             f"--benchmark_out={out}",
             "--benchmark_out_format=json",
         ]
+        if not args.no_interleave:
+            command.append("--benchmark_enable_random_interleaving=true")
         if args.filter:
             command.append(f"--benchmark_filter={args.filter}")
         # The console report goes to stderr as progress; stdout is the table.

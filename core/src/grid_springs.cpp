@@ -58,17 +58,35 @@ std::string offset_text(Index di, Index dj) {
   return text;
 }
 
-// The forces on the bases of m springs, g[c][s] for s < m: base at local
-// column `base` of row a, far end di columns on in row b. The formula of
-// SpringNetwork::accumulate with 1 / r taken once (one division instead of
-// three or four): the same figures to rounding.
-template <bool Damped>
+// Where spring_forces puts the force g on the base of each spring s: into a
+// buffer (out[c][s] = g), or, Fused, straight onto both ends (out[c][s] += g
+// at the base, far[c][s] -= g at the far end). Fused only where the two
+// ends lie in different rows (dj > 0): within a row, in a (1, 0) family,
+// spring s writes the column spring s + 1 writes too, a dependence that
+// would keep the loop from vectorising.
+template <bool Fused>
+struct SpringOutput {
+  Real* __restrict out[3];
+  Real* __restrict far[3];
+};
+
+// The forces of m springs: base at local column `base` of row a, far end di
+// columns on in row b. The formula of SpringNetwork::accumulate with 1 / r
+// taken once (one division instead of three or four): the same figures to
+// rounding.
+template <bool Damped, bool Fused>
 [[gnu::always_inline]] inline void spring_forces(const TileRow& a, const TileRow& b, Index base, Index di, Index m,
-                                                 const Real* rest, Real k, Real nu, Real (*__restrict g)[kTile]) {
+                                                 const Real* rest, Real k, Real nu, const SpringOutput<Fused>& o) {
   const Real *xa0 = a.x[0] + base, *xa1 = a.x[1] + base, *xa2 = a.x[2] + base;
   const Real *xb0 = b.x[0] + base + di, *xb1 = b.x[1] + base + di, *xb2 = b.x[2] + base + di;
   const Real *va0 = a.v[0] + base, *va1 = a.v[1] + base, *va2 = a.v[2] + base;
   const Real *vb0 = b.v[0] + base + di, *vb1 = b.v[1] + base + di, *vb2 = b.v[2] + base + di;
+  Real* __restrict o0 = o.out[0];
+  Real* __restrict o1 = o.out[1];
+  Real* __restrict o2 = o.out[2];
+  Real* __restrict n0 = o.far[0];
+  Real* __restrict n1 = o.far[1];
+  Real* __restrict n2 = o.far[2];
   for (Index s = 0; s < m; ++s) {
     const Real d0 = xb0[s] - xa0[s];
     const Real d1 = xb1[s] - xa1[s];
@@ -83,16 +101,24 @@ template <bool Damped>
       magnitude += nu * rate;
     }
     const Real scale = magnitude * inverse;
-    g[0][s] = scale * d0;
-    g[1][s] = scale * d1;
-    g[2][s] = scale * d2;
+    const Real g0 = scale * d0, g1 = scale * d1, g2 = scale * d2;
+    if constexpr (Fused) {
+      o0[s] += g0;
+      o1[s] += g1;
+      o2[s] += g2;
+      n0[s] -= g0;
+      n1[s] -= g1;
+      n2[s] -= g2;
+    } else {
+      o0[s] = g0;
+      o1[s] = g1;
+      o2[s] = g2;
+    }
   }
 }
 
-// f[c][l] += sign g[c][s] for the m springs whose ends sit at l = first + s.
-// A separate pass from spring_forces: in a (1, 0) family spring s writes the
-// column spring s + 1 writes too, a dependence that would keep a fused loop
-// from vectorising.
+// The buffered forces onto the ends: f[c][first + s] += g[c][s] (Sign
+// +1, the bases) or -= (the far ends).
 template <int Sign>
 [[gnu::always_inline]] inline void gather(Real (*__restrict f)[kWidth], Index first, Index m,
                                           const Real (*__restrict g)[kTile]) {
@@ -104,6 +130,21 @@ template <int Sign>
       for (Index s = 0; s < m; ++s) out[s] -= g[c][s];
     }
   }
+}
+
+// One family's springs from one row of a tile.
+template <bool Damped>
+[[gnu::always_inline]] inline void family_row(TileRow& a, TileRow& b, bool same_row, Index base, Index di, Index m,
+                                              const Real* rest, Real k, Real nu, Real (*__restrict g)[kTile]) {
+  if (same_row) {
+    spring_forces<Damped, false>(a, b, base, di, m, rest, k, nu, SpringOutput<false>{{g[0], g[1], g[2]}, {}});
+    gather<+1>(a.f, base, m, g);
+    gather<-1>(b.f, base + di, m, g);
+    return;
+  }
+  const SpringOutput<true> ends{{a.f[0] + base, a.f[1] + base, a.f[2] + base},
+                                {b.f[0] + base + di, b.f[1] + base + di, b.f[2] + base + di}};
+  spring_forces<Damped, true>(a, b, base, di, m, rest, k, nu, ends);
 }
 
 }  // namespace
@@ -263,12 +304,10 @@ void GridSprings::accumulate(const ForceInput& in, Points f) const {
         const Real* rest = rest_.data() + span.offset + static_cast<std::size_t>(j * span.width + from - span.first);
         // An undamped family skips the velocity terms (they would add exactly 0).
         if (fam.damping != 0) {
-          spring_forces<true>(a, b, from - origin, fam.di, m, rest, fam.stiffness, fam.damping, g);
+          family_row<true>(a, b, fam.dj == 0, from - origin, fam.di, m, rest, fam.stiffness, fam.damping, g);
         } else {
-          spring_forces<false>(a, b, from - origin, fam.di, m, rest, fam.stiffness, fam.damping, g);
+          family_row<false>(a, b, fam.dj == 0, from - origin, fam.di, m, rest, fam.stiffness, fam.damping, g);
         }
-        gather<+1>(a.f, from - origin, m, g);
-        gather<-1>(b.f, from - origin + fam.di, m, g);
       }
       // No later row's springs reach row j (dj >= 0): its forces are whole.
       flush(j);
