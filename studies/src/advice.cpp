@@ -154,6 +154,13 @@ class CaseAdvisor {
 
   const AdvicePoint& at(std::int64_t n) const { return c_.points[index_.at(n)]; }
 
+  // What a run that did not finish says: its own failure (a step that
+  // threw), or where it blew up.
+  static std::string failure_text(bool diverged, const std::string& failure, Real diverged_at) {
+    if (!diverged) return "";
+    return failure.empty() ? "diverged at t = " + message_number(diverged_at) : failure;
+  }
+
   // The run at dt = grid / n (once).
   const AdvicePoint& measure(std::int64_t n, const std::string& role) {
     if (const auto it = index_.find(n); it != index_.end()) return c_.points[it->second];
@@ -174,8 +181,7 @@ class CaseAdvisor {
       pt.force_evaluations = d.force_evaluations;
       pt.diverged = d.diverged;
       pt.error = d.diverged ? kNaN : d.max_energy_error;
-      pt.failure =
-          d.diverged ? (d.failure.empty() ? "diverged at t = " + message_number(d.diverged_at) : d.failure) : "";
+      pt.failure = failure_text(d.diverged, d.failure, d.diverged_at);
       pt.wall_seconds = d.wall_seconds;
     } else {
       const ConvergencePoint cp = run_convergence_point(p_, choice_, dt, *ref_, stop_);
@@ -183,8 +189,7 @@ class CaseAdvisor {
       pt.force_evaluations = cp.force_evaluations;
       pt.diverged = cp.diverged;
       pt.error = s_.target.is_velocity() ? cp.error_velocity : cp.error_position;
-      pt.failure =
-          cp.diverged ? (cp.failure.empty() ? "diverged at t = " + message_number(cp.diverged_at) : cp.failure) : "";
+      pt.failure = failure_text(cp.diverged, cp.failure, cp.diverged_at);
       pt.wall_seconds = cp.wall_seconds;
     }
     index_[n] = c_.points.size();
