@@ -15,8 +15,9 @@
 // writes, so the compiler vectorises it (two springs per instruction with
 // SSE2, four with AVX2, chosen at run time: GridKernel). On the cloth the
 // spring force is about 2.4 to 2.9 times faster than SpringNetwork's edge
-// loop with AVX2 and 1.3 to 1.7 times with SSE2 (README, Performance). Families reaching more than 8 columns or 3 rows
-// from their base take the edge list's loop instead (stencil()).
+// loop with AVX2 and 1.3 to 1.7 times with SSE2 (README, Performance).
+// Families reaching more than 8 columns or 3 rows from their base take the
+// edge list's loop instead (stencil()).
 // It sums each particle's springs in another order than the edge loop, so
 // the two agree to rounding (1e-13 of the force), not bit for bit. The
 // cold paths (energy, dissipated power, Jacobian) visit the springs in the
