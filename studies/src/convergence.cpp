@@ -134,14 +134,6 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   std::vector<std::vector<Real>> ladders;
   for (const auto& p : problems) ladders.push_back(convergence_ladder(p, settings));  // validate first
 
-  // One reference per problem, shared by every integrator and dt.
-  result.references.resize(problems.size());
-  parallel_for(problems.size(), control.jobs, control.stop, [&](std::size_t i) {
-    const Problem& p = problems[i];
-    result.references[i] = solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
-                                           ReferenceRequest{settings.reference, true, settings.reference_max_steps, 0});
-  });
-
   struct Job {
     std::size_t problem, integrator;
   };
@@ -154,7 +146,16 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   result.cases.resize(jobs.size());
   result.total_cases = static_cast<std::int64_t>(problems.size() * integrators.size());
   Progress progress("convergence", jobs.size(), control.progress);
-  parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
+  // One reference per problem, shared by every integrator and dt; a case
+  // starts as soon as its own problem's reference is there.
+  result.references.resize(problems.size());
+  const auto solve = [&](std::size_t i) {
+    const Problem& p = problems[i];
+    result.references[i] = solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
+                                           ReferenceRequest{settings.reference, true, settings.reference_max_steps, 0});
+  };
+  const auto problem_of = [&](std::size_t n) { return jobs[n].problem; };
+  parallel_for_after(problems.size(), jobs.size(), control.jobs, control.stop, solve, problem_of, [&](std::size_t n) {
     const Problem& p = problems[jobs[n].problem];
     const IntegratorChoice& choice = integrators[jobs[n].integrator];
     const ProblemReference& ref = result.references[jobs[n].problem];

@@ -275,27 +275,35 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
   const auto measured = [&](std::size_t problem) {
     return settings.position_error && problems[problem].run.drift_position_error;
   };
+  std::vector<std::pair<std::size_t, Real>> keys;
   if (settings.position_error) {
     for (const auto& job : jobs) {
       if (measured(job.problem)) refs.try_emplace({job.problem, job.dt});
     }
-    std::vector<std::pair<std::size_t, Real>> keys;
     for (const auto& [key, value] : refs) keys.push_back(key);
-    parallel_for(keys.size(), control.jobs, control.stop, [&](std::size_t n) {
-      const auto [i, dt] = keys[n];
-      const Problem& p = problems[i];
-      const std::int64_t steps = plan_steps(p.t0, p.t0 + span_of(p, settings), dt).steps;
-      std::vector<Real> times;
-      for (std::int64_t k : sample_steps(steps, settings.samples)) times.push_back(p.t0 + static_cast<Real>(k) * dt);
-      refs.at(keys[n]) = solve_reference(control, p, times,
-                                         ReferenceRequest{settings.reference, false, 0, settings.reference_tolerance});
-    });
   }
+  const auto solve = [&](std::size_t n) {
+    const auto [i, dt] = keys[n];
+    const Problem& p = problems[i];
+    const std::int64_t steps = plan_steps(p.t0, p.t0 + span_of(p, settings), dt).steps;
+    std::vector<Real> times;
+    for (std::int64_t k : sample_steps(steps, settings.samples)) times.push_back(p.t0 + static_cast<Real>(k) * dt);
+    refs.at(keys[n]) = solve_reference(control, p, times,
+                                       ReferenceRequest{settings.reference, false, 0, settings.reference_tolerance});
+  };
+  // A case waits for its own reference only (none where the problem's
+  // position error is not measured); keys are sorted, as the map is.
+  const auto reference_of = [&](std::size_t n) {
+    const Job& job = jobs[n];
+    if (!measured(job.problem)) return keys.size();
+    const std::pair<std::size_t, Real> key{job.problem, job.dt};
+    return static_cast<std::size_t>(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin());
+  };
   DriftResult result;
   result.reference_tolerance = settings.reference_tolerance;
   result.cases.resize(jobs.size());
   Progress progress("drift", jobs.size(), control.progress);
-  parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
+  parallel_for_after(keys.size(), jobs.size(), control.jobs, control.stop, solve, reference_of, [&](std::size_t n) {
     const Job& job = jobs[n];
     const ProblemReference* ref = measured(job.problem) ? &refs.at({job.problem, job.dt}) : nullptr;
     result.cases[n] = run_case(problems[job.problem], integrators[job.integrator], job.dt, settings, ref, control.stop);

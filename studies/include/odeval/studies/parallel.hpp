@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <cstddef>
 #include <exception>
 #include <functional>
@@ -56,6 +57,53 @@ inline void parallel_for(std::size_t n, unsigned jobs, const std::stop_token& st
 
 inline void parallel_for(std::size_t n, unsigned jobs, const std::function<void(std::size_t)>& work) {
   parallel_for(n, jobs, std::stop_token{}, work);
+}
+
+// Runs prepare(k) for k in [0, prepares) and work(n) for n in [0, works)
+// on `jobs` threads with no barrier between the two: work(n) waits for
+// prepare(needs(n)) only (needs(n) >= prepares: for nothing). Where one
+// preparation is slow (a stiff problem's reference solve) the other threads
+// go on with the works whose preparation is done instead of idling. The
+// preparations are handed out first, so a work only ever waits for one that
+// is running. A work whose preparation threw does not run; the exception
+// ends the loop as in parallel_for.
+inline void parallel_for_after(std::size_t prepares, std::size_t works, unsigned jobs, const std::stop_token& stop,
+                               const std::function<void(std::size_t)>& prepare,
+                               const std::function<std::size_t(std::size_t)>& needs,
+                               const std::function<void(std::size_t)>& work) {
+  enum class Outcome : unsigned char { pending, done, failed };
+  std::vector<Outcome> outcome(prepares, Outcome::pending);
+  std::mutex mutex;
+  std::condition_variable_any finished;
+  parallel_for(prepares + works, jobs, stop, [&](std::size_t i) {
+    if (i < prepares) {
+      // Published however prepare ends, so that no work waits forever.
+      struct Publish {
+        std::size_t k;
+        Outcome result = Outcome::failed;
+        std::vector<Outcome>& outcome;
+        std::mutex& mutex;
+        std::condition_variable_any& finished;
+        ~Publish() {
+          {
+            std::lock_guard lock(mutex);
+            outcome[k] = result;
+          }
+          finished.notify_all();
+        }
+      } publish{i, Outcome::failed, outcome, mutex, finished};
+      prepare(i);
+      publish.result = Outcome::done;
+      return;
+    }
+    const std::size_t n = i - prepares;
+    if (const std::size_t k = needs(n); k < prepares) {
+      std::unique_lock lock(mutex);
+      if (!finished.wait(lock, stop, [&] { return outcome[k] != Outcome::pending; })) throw_if_interrupted(stop);
+      if (outcome[k] == Outcome::failed) return;
+    }
+    work(n);
+  });
 }
 
 inline unsigned default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
