@@ -76,6 +76,9 @@ namespace {
 
 bool is_implicit(const std::string& integrator) { return integrator.rfind("implicit-", 0) == 0; }
 
+// Half-width of the bracket about a theoretical limit, relative.
+constexpr Real kTheoryBracket = 0.02;
+
 // The largest frequency of a stiff problem, computed once per problem (a
 // dense eigen-solve, or Lanczos for large networks).
 std::optional<Real> computed_frequency(const Problem& p) {
@@ -129,11 +132,18 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
   // time scales: the floor comes down to h w_max = 0.25.
   Real floor = s.dt_floor * T;
   if (const auto w = computed_w ? computed_w : p.max_frequency) floor = std::min(floor, Real{0.25} / *w);
-  // Bracket: from T/10, halve until stable (or the floor), double until unstable.
-  Real lo = 0, hi = 0, dt = T / 10;
+  set_theory(c, p, choice.name, computed_w);
+  // Bracket: halve until stable (or the floor), double until unstable. Where
+  // theory gives a limit the bracket starts as its +-2%, which the runs
+  // confirm or widen: the bisection then needs 6 runs near the limit, the
+  // costliest ones, instead of 10 from a factor-2 bracket. The result is
+  // still the measured limit; only the starting guess comes from theory.
+  const Real start = c.theoretical_dt ? (1 - kTheoryBracket) * *c.theoretical_dt : T / 10;
+  const Real up = c.theoretical_dt ? (1 + kTheoryBracket) / (1 - kTheoryBracket) : 2;
+  Real lo = 0, hi = 0, dt = start;
   if (stable(dt)) {
     lo = dt;
-    for (hi = 2 * dt; stable(hi) && hi < c.span; hi *= 2) lo = hi;
+    for (hi = up * dt; stable(hi) && hi < c.span; hi *= 2) lo = hi;
   } else {
     hi = dt;
     for (dt = hi / 2; dt >= floor; dt /= 2) {
@@ -151,7 +161,6 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
     }
   }
   if (lo > 0) c.largest_stable_dt = lo;
-  set_theory(c, p, choice.name, computed_w);
   // A run of its own rather than a comparison with the bisection's result,
   // which assumes a single stable interval.
   if (stiff && kFrameTime <= c.span) c.stable_at_frame_time = stable(kFrameTime);
@@ -211,7 +220,9 @@ Table StabilityResult::table() const {
   }
   t.notes.push_back(
       "Stable: over the span the state stays finite and within 10 of its initial scale; bisection to "
-      "0.1%. theoretical_dt = (h w)_max / w_max: 2 for the symplectic Eulers and Verlet, 2 sqrt(2) for "
+      "0.1%, from a bracket of theoretical_dt +-2% where that holds (runs confirm it; else widened by "
+      "factors of 2), else from T/10. theoretical_dt = (h w)_max / w_max: 2 for the symplectic Eulers and Verlet, 2 "
+      "sqrt(2) for "
       "rk4, 1.5734 for forest-ruth; w_max stated on undamped springs, computed (largest eigenvalue of "
       "M^-1 K at t0) on stiff problems. Implicit methods: A-stable, no linear limit (a measured limit is "
       "nonlinear: where Newton stops converging, or the midpoint rule's energy instability). "

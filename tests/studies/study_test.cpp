@@ -385,6 +385,31 @@ TEST(Stability, LargestStableDtMatchesTheOscillatorLimits) {
   EXPECT_GE(growth, std::log(81.0) * 0.95);
   EXPECT_LE(growth, std::log(100.0) * 1.05);
   EXPECT_FALSE(r.cases[5].theoretical_dt);
+  // The bracket started at theory +-2% and held: 2 runs, then 6 bisections
+  // from 4% to 0.1%.
+  EXPECT_LE(r.cases[0].runs, 8);
+}
+
+// The bracket only starts at the theoretical limit: a wrong theory (a
+// problem stating twice or half its frequency) widens it, and the measured
+// limit is the same.
+TEST(Stability, AWrongTheoreticalLimitOnlyCostsRuns) {
+  const Problem spring = make_problem("spring");
+  const Real w = *spring.max_frequency;
+  const auto measured = [&](Real stated) {
+    Problem p = spring;
+    p.max_frequency = stated;
+    const auto r = run_stability({p}, {builtin_integrator("velocity-verlet")}, {}, RunControl{1});
+    EXPECT_TRUE(r.cases[0].theoretical_dt);
+    return r.cases[0].largest_stable_dt.value_or(0) * w;
+  };
+  const Real right = measured(w);
+  for (const Real stated : {2 * w, w / 2}) {
+    const Real hw = measured(stated);
+    EXPECT_NEAR(hw, right, 2e-3 * right) << stated;  // both within the bisection's 0.1% of the limit
+    EXPECT_LE(hw, 2 * 1.001);
+    EXPECT_GE(hw, 2 * 0.97);
+  }
 }
 
 }  // namespace

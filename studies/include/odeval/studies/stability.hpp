@@ -5,7 +5,9 @@
 //
 // Stable at dt: over the span, the state stays finite and within `factor` of
 // its initial scale (max_i |x_i - x_i(0)| / L and max_i |v_i| / V at most
-// `factor`). Bisection assumes one stable interval (0, dt*]; "none" means no
+// `factor`). Bisection assumes one stable interval (0, dt*]; it starts from
+// the theoretical limit +-2% where one is known (the runs confirm the
+// bracket or widen it), else from T / 10. "none" means no
 // dt down to `dt_floor` periods (or 0.25 / w_max, when that is smaller: a
 // stiff problem's explicit limits lie far below its time scale) was stable.
 //
