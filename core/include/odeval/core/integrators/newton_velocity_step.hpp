@@ -17,7 +17,15 @@
 // ODE codes: the matrix is evaluated once, at the start of the step, and
 // reused, since assembling it costs more than an iteration; its convergence
 // is then linear with a rate of order h times the change of the Jacobian over
-// the step. Updates are damped by the natural monotonicity test (Deuflhard,
+// the step. As in CVODE, the matrix then serves the next steps too (at most
+// kMaxMatrixAge of them) while they are of the same system, h and method,
+// the coupling is moderate (kReuseCouplingLimit) and the iteration keeps
+// contracting undamped: such a step's predictor is Newton's first update
+// from dv = 0 with the kept matrix, J^-1 h a(x0 + p0 h v0, v0) (the
+// linearised step itself on a linear force and a fresh J), and it skips the
+// assembly and factorisation (measured: about 45% less time for the
+// implicit methods on the study's cloths, rope and chain).
+// Updates are damped by the natural monotonicity test (Deuflhard,
 // Newton Methods for Nonlinear Problems, 2004, section 3.3), and where the
 // iteration contracts slowly or had to be damped the matrix is re-evaluated
 // at every later iterate (full Newton), as it is past half the iteration cap.
@@ -45,6 +53,10 @@ struct NewtonOptions {
   // cloth codes do; full Newton, when the iteration contracts slowly, takes
   // the exact Jacobian.
   bool definite_jacobian = true;
+  // Keep the Newton matrix for later steps while it serves (see above);
+  // false evaluates it at every step's start. Either way the residual is
+  // exact: the results agree to the tolerance.
+  bool reuse_matrix = true;
 };
 
 struct StageCoefficients {
@@ -95,10 +107,10 @@ class NewtonVelocityStep : public Integrator {
   void solve_velocity_change(const ParticleSystem& system, const State& s, Real t, Real h, const StageCoefficients& c) {
     const Index n = s.size();
     const Real v_scale = s.v().cwiseAbs().maxCoeff();
-    // The predictor is only Newton's starting point: solved to the accuracy
-    // asked of an update, since Newton corrects the rest (solving it to
-    // rounding took half of BiCGSTAB's iterations on the 16 x 16 cloth).
-    predict_velocity_change(system, s, t, h, c, Real{0.1} * options_.tolerance * v_scale);
+    const bool reuse = options_.reuse_matrix && kept_.valid && kept_.system == &system && kept_.particles == n &&
+                       kept_.h == h && kept_.c.p0 == c.p0 && kept_.c.p1 == c.p1 && kept_.c.q == c.q &&
+                       kept_.age < kMaxMatrixAge;
+    kept_.valid = false;
     residual_.resize(3, n);
     trial_.resize(3, n);
     trial_residual_.resize(3, n);
@@ -112,6 +124,25 @@ class NewtonVelocityStep : public Integrator {
       r = dv - h * a_;
       return r.cwiseAbs().maxCoeff();
     };
+    // The predictor is only Newton's starting point: solved to the accuracy
+    // asked of an update, since Newton corrects the rest (solving it to
+    // rounding took half of BiCGSTAB's iterations on the 16 x 16 cloth).
+    const Real predictor_accuracy = Real{0.1} * options_.tolerance * v_scale;
+    if (reuse) {
+      // With the kept matrix J: dv = J^-1 h a(x0 + p0 h v0, v0), Newton's
+      // first update from dv = 0, taken whole as the linearised step is (it
+      // is that step on a linear force, up to the matrix's age).
+      ++kept_.age;
+      stage_.resize(n);
+      a_.resize(3, n);
+      dv_.setZero(3, n);
+      (void)residual_at(dv_, residual_);
+      if (!matrix_.solve(residual_, dv_, predictor_accuracy)) fail(t, h, matrix_.why());
+      dv_ = -dv_;
+    } else {
+      predict_velocity_change(system, s, t, h, c, predictor_accuracy);
+      kept_ = {&system, n, h, c, 0, false};
+    }
     Real norm = residual_at(dv_, residual_);
     bool full_newton = false;
     Real previous_size = 0;
@@ -127,6 +158,7 @@ class NewtonVelocityStep : public Integrator {
     const Real floor = 8 * std::numeric_limits<Real>::epsilon() * s.x().cwiseAbs().maxCoeff() / std::abs(h) *
                        std::min(Real{1}, matrix_.coupling());
     bool have_update = false;  // update_ already holds J^-1 R at dv (from the line search)
+    bool matrix_changed = false;
     for (iterations_ = 1; iterations_ <= options_.max_iterations; ++iterations_) {
       if (full_newton || 2 * iterations_ > options_.max_iterations) {
         // The stage of the current iterate: residual_at left it there.
@@ -135,6 +167,7 @@ class NewtonVelocityStep : public Integrator {
         // matrix) may not contract at all.
         matrix_.use_definite_part(false);
         jacobian(system, ts, c.q * h, c.p1 * h * h);
+        matrix_changed = true;
         have_update = false;
       }
       const Real resolved = options_.tolerance * std::max(v_scale, (s.v() + dv_).cwiseAbs().maxCoeff()) + floor;
@@ -145,6 +178,9 @@ class NewtonVelocityStep : public Integrator {
       const Real size = update_.cwiseAbs().maxCoeff();
       if (size <= resolved) {
         dv_ -= update_;
+        // The matrix is still the one evaluated at a step's start: the next
+        // step of the same system and h may iterate with it.
+        kept_.valid = !full_newton && !matrix_changed && matrix_.coupling() <= kReuseCouplingLimit;
         return;
       }
       // Damping by Deuflhard's natural monotonicity test: far from the
@@ -208,6 +244,24 @@ class NewtonVelocityStep : public Integrator {
  private:
   NewtonOptions options_;
   int iterations_ = 0;
+  // What the Newton matrix in matrix_ was evaluated for.
+  struct KeptMatrix {
+    const ParticleSystem* system = nullptr;
+    Index particles = 0;
+    Real h = 0;
+    StageCoefficients c{};
+    int age = 0;         // steps it has served since its evaluation
+    bool valid = false;  // false: evaluate afresh at the next step
+  };
+  KeptMatrix kept_;
+  static constexpr int kMaxMatrixAge = 20;
+  // The largest coupling (about (h w)^2, StepMatrix::coupling) at which a
+  // matrix is kept. Beyond it the step equation is far from linear over a
+  // step and a kept matrix's predictor may lead Newton to another of its
+  // roots: implicit midpoint on `spring` at h w = 45 took, at the fourth
+  // step, a solution with 6 times the velocity amplitude. Below it the kept
+  // and fresh predictors differ little; the limit costs 4% of the gain.
+  static constexpr Real kReuseCouplingLimit = 10;
   State stage_;
   Matrix3X dv_;
   Matrix3X a_;
