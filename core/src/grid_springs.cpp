@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 // The AVX2 build of the kernel: x86-64 with GCC or Clang (function target
 // attributes and __builtin_cpu_supports).
@@ -59,14 +60,16 @@ std::string offset_text(Index di, Index dj) {
 }
 
 // Where spring_forces puts the force g on the base of each spring s: into a
-// buffer (out[c][s] = g), or, Fused, straight onto both ends (out[c][s] += g
-// at the base, far[c][s] -= g at the far end). Fused only where the two
-// ends lie in different rows (dj > 0): within a row, in a (1, 0) family,
-// spring s writes the column spring s + 1 writes too, a dependence that
-// would keep the loop from vectorising.
-template <bool Fused>
-struct SpringOutput {
-  Real* __restrict out[3];
+// buffer (Buffer: g[c][s] = g), or straight onto both ends (BothEnds:
+// base[c][s] += g, far[c][s] -= g). Both ends only where they lie in
+// different rows (dj > 0): within a row, in a (1, 0) family, spring s writes
+// the column spring s + 1 writes too, a dependence that would keep the loop
+// from vectorising.
+struct Buffer {
+  Real* __restrict g[3];
+};
+struct BothEnds {
+  Real* __restrict base[3];
   Real* __restrict far[3];
 };
 
@@ -74,19 +77,26 @@ struct SpringOutput {
 // columns on in row b. The formula of SpringNetwork::accumulate with 1 / r
 // taken once (one division instead of three or four): the same figures to
 // rounding.
-template <bool Damped, bool Fused>
+template <bool Damped, class Output>
 [[gnu::always_inline]] inline void spring_forces(const TileRow& a, const TileRow& b, Index base, Index di, Index m,
-                                                 const Real* rest, Real k, Real nu, const SpringOutput<Fused>& o) {
+                                                 const Real* rest, Real k, Real nu, const Output& o) {
+  constexpr bool kBothEnds = std::is_same_v<Output, BothEnds>;
   const Real *xa0 = a.x[0] + base, *xa1 = a.x[1] + base, *xa2 = a.x[2] + base;
   const Real *xb0 = b.x[0] + base + di, *xb1 = b.x[1] + base + di, *xb2 = b.x[2] + base + di;
   const Real *va0 = a.v[0] + base, *va1 = a.v[1] + base, *va2 = a.v[2] + base;
   const Real *vb0 = b.v[0] + base + di, *vb1 = b.v[1] + base + di, *vb2 = b.v[2] + base + di;
-  Real* __restrict o0 = o.out[0];
-  Real* __restrict o1 = o.out[1];
-  Real* __restrict o2 = o.out[2];
-  Real* __restrict n0 = o.far[0];
-  Real* __restrict n1 = o.far[1];
-  Real* __restrict n2 = o.far[2];
+  Real* __restrict o0;
+  Real* __restrict o1;
+  Real* __restrict o2;
+  Real* __restrict n0 = nullptr;
+  Real* __restrict n1 = nullptr;
+  Real* __restrict n2 = nullptr;
+  if constexpr (kBothEnds) {
+    o0 = o.base[0], o1 = o.base[1], o2 = o.base[2];
+    n0 = o.far[0], n1 = o.far[1], n2 = o.far[2];
+  } else {
+    o0 = o.g[0], o1 = o.g[1], o2 = o.g[2];
+  }
   for (Index s = 0; s < m; ++s) {
     const Real d0 = xb0[s] - xa0[s];
     const Real d1 = xb1[s] - xa1[s];
@@ -102,7 +112,7 @@ template <bool Damped, bool Fused>
     }
     const Real scale = magnitude * inverse;
     const Real g0 = scale * d0, g1 = scale * d1, g2 = scale * d2;
-    if constexpr (Fused) {
+    if constexpr (kBothEnds) {
       o0[s] += g0;
       o1[s] += g1;
       o2[s] += g2;
@@ -137,14 +147,14 @@ template <bool Damped>
 [[gnu::always_inline]] inline void family_row(TileRow& a, TileRow& b, bool same_row, Index base, Index di, Index m,
                                               const Real* rest, Real k, Real nu, Real (*__restrict g)[kTile]) {
   if (same_row) {
-    spring_forces<Damped, false>(a, b, base, di, m, rest, k, nu, SpringOutput<false>{{g[0], g[1], g[2]}, {}});
+    spring_forces<Damped>(a, b, base, di, m, rest, k, nu, Buffer{{g[0], g[1], g[2]}});
     gather<+1>(a.f, base, m, g);
     gather<-1>(b.f, base + di, m, g);
     return;
   }
-  const SpringOutput<true> ends{{a.f[0] + base, a.f[1] + base, a.f[2] + base},
-                                {b.f[0] + base + di, b.f[1] + base + di, b.f[2] + base + di}};
-  spring_forces<Damped, true>(a, b, base, di, m, rest, k, nu, ends);
+  const BothEnds ends{{a.f[0] + base, a.f[1] + base, a.f[2] + base},
+                      {b.f[0] + base + di, b.f[1] + base + di, b.f[2] + base + di}};
+  spring_forces<Damped>(a, b, base, di, m, rest, k, nu, ends);
 }
 
 }  // namespace
@@ -201,7 +211,7 @@ GridSprings::GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> famil
       }
     }
   }
-  tiled_ = halo_ <= kHalo && reach_ < kRows;
+  stencil_ = halo_ <= kHalo && reach_ < kRows;
 }
 
 template <class Visit>
@@ -235,7 +245,7 @@ std::string GridSprings::describe() const {
 
 void GridSprings::accumulate(const ForceInput& in, Points f) const {
   const bool contiguous = in.x.outerStride() == 3 && in.v.outerStride() == 3 && f.outerStride() == 3;
-  if (!contiguous || !tiled_) {
+  if (!contiguous || !stencil_) {
     // Not the contiguous 3 x N layout the kernel reads (never the case for a
     // State or a Matrix3X), or a family reaching beyond the tile's ring: the
     // edge list's loop, spring by spring.

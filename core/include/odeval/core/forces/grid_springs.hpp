@@ -67,7 +67,7 @@ class GridSprings final : public Force {
   // Whether accumulate runs the stencil kernel: every family within 8
   // columns and 3 rows of its base (the cloth's reach 2). Otherwise it runs
   // the edge list's loop over edges().
-  [[nodiscard]] bool stencil() const { return tiled_; }
+  [[nodiscard]] bool stencil() const { return stencil_; }
 
   // The same springs as an edge list, cell by cell (row j, then column),
   // each cell's springs in family order; a family with di < 0 is listed at
@@ -99,7 +99,7 @@ class GridSprings final : public Force {
   // The stencil kernel (grid_springs.cpp), and its two instruction sets.
   void accumulate_tiles(const Real* x, const Real* v, Real* f) const;
   void accumulate_baseline(const Real* x, const Real* v, Real* f) const;
-  void accumulate_avx2(const Real* x, const Real* v, Real* f) const;
+  void accumulate_avx2(const Real* x, const Real* v, Real* f) const;  // defined and called on x86-64 only
 
   Index nx_;
   Index ny_;
@@ -109,7 +109,7 @@ class GridSprings final : public Force {
   bool damped_ = false;
   Index halo_ = 0;   // the largest |di|
   Index reach_ = 0;  // the largest dj
-  bool tiled_ = false;
+  bool stencil_ = false;
   GridKernel kernel_;
 };
 
