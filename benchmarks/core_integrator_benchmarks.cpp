@@ -5,8 +5,11 @@
 #include "registration.hpp"
 
 #include <odeval/core/integrator_catalog.hpp>
+#include <odeval/core/integrators/implicit_euler.hpp>
+#include <odeval/core/integrators/implicit_midpoint.hpp>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -31,8 +34,7 @@ constexpr std::array<std::string_view, 3> kUndampedIntegrators = {"symplectic-eu
 // the cases above keep the generic edge-list force.
 constexpr std::array<std::string_view, 3> kGridCases = {"cloth16-grid", "cloth64-grid", "cloth256-grid"};
 
-void step_core_integrator(benchmark::State& state, const BenchCase& c, std::string_view name) {
-  const auto integrator = make_integrator(name);
+void step_core_integrator(benchmark::State& state, const BenchCase& c, std::unique_ptr<Integrator> integrator) {
   State s = c.initial;
   std::int64_t since_restart = 0;
   try {
@@ -54,9 +56,23 @@ void step_core_integrator(benchmark::State& state, const BenchCase& c, std::stri
 }
 
 void register_integrator(CaseLibrary& cases, std::string_view integrator, std::string_view case_name) {
-  register_case(
-      cases, "core/" + std::string(integrator), case_name,
-      [integrator](benchmark::State& state, const BenchCase& c) { step_core_integrator(state, c, integrator); });
+  register_case(cases, "core/" + std::string(integrator), case_name,
+                [integrator](benchmark::State& state, const BenchCase& c) {
+                  step_core_integrator(state, c, make_integrator(integrator));
+                });
+}
+
+// The Newton methods with a matrix evaluated at every step's start
+// (NewtonOptions::reuse_matrix = false), beside the default that keeps it
+// while it serves: what keeping it saves.
+template <class Method>
+void register_fresh_matrix(CaseLibrary& cases, std::string_view integrator, std::string_view case_name) {
+  register_case(cases, "core/" + std::string(integrator) + "-fresh-matrix", case_name,
+                [](benchmark::State& state, const BenchCase& c) {
+                  NewtonOptions options;
+                  options.reuse_matrix = false;
+                  step_core_integrator(state, c, std::make_unique<Method>(options));
+                });
 }
 
 }  // namespace
@@ -70,6 +86,8 @@ void register_core_integrator_benchmarks(CaseLibrary& cases) {
   }
   for (const auto c : kSmallCases) {
     for (const auto i : kImplicit) register_integrator(cases, i, c);
+    register_fresh_matrix<ImplicitEuler>(cases, "implicit-euler", c);
+    register_fresh_matrix<ImplicitMidpoint>(cases, "implicit-midpoint", c);
   }
   for (const auto c : kUndampedCases) {
     for (const auto i : kUndampedIntegrators) register_integrator(cases, i, c);

@@ -33,7 +33,8 @@ CASE_ORDER = [
 FAMILY_ORDER = ["raw", "force", "core", "odeint", "gsl", "cvode"]
 CORE_ORDER = [
     "explicit-euler", "symplectic-euler", "symplectic-euler-x", "velocity-verlet", "rk4", "forest-ruth",
-    "implicit-euler", "implicit-midpoint", "implicit-euler-linear",
+    "implicit-euler", "implicit-euler-fresh-matrix", "implicit-midpoint", "implicit-midpoint-fresh-matrix",
+    "implicit-euler-linear",
 ]
 
 
@@ -200,6 +201,11 @@ def print_scaling(results):
                         print(f"- {what} on {size + suffix}: edge list / stencil kernel"
                               f"{' (baseline SSE2)' if kernel.endswith('sse2') else ''} = "
                               f"{edge['particle_eval'] / grid['particle_eval']:.2f}")
+    for (family, method, case), b in sorted(results.items()):
+        kept = results.get((family, method.removesuffix("-fresh-matrix"), case))
+        if family == "core" and method.endswith("-fresh-matrix") and kept:
+            print(f"- core {method.removesuffix('-fresh-matrix')} on {case}: ns/particle-step with a fresh Newton "
+                  f"matrix every step / with the kept matrix = {b['particle_step'] / kept['particle_step']:.2f}")
     for method in CORE_ORDER:
         a, b = results.get(("core", method, "nbody100")), results.get(("core", method, "nbody1000"))
         if a and b:

@@ -82,7 +82,7 @@ TEST(NewtonMatrixReuse, MidpointGivesTheSameTrajectoryWithFewerMatrices) {
   expect_the_same_trajectory_with_fewer_matrices<ImplicitMidpoint>();
 }
 
-TEST(NewtonMatrixReuse, AnotherStepSizeOrSystemGetsAFreshMatrix) {
+TEST(NewtonMatrixReuse, AnotherStepSizeSystemOrAResetGetsAFreshMatrix) {
   const Sheet sheet = hanging_sheet(4);
   const Sheet other = hanging_sheet(4);
   ImplicitEuler be;
@@ -94,6 +94,11 @@ TEST(NewtonMatrixReuse, AnotherStepSizeOrSystemGetsAFreshMatrix) {
   EXPECT_EQ(be.jacobian_evaluations(), 2u);  // another h
   be.step(other.system, s, 4e-3, 2e-3);
   EXPECT_EQ(be.jacobian_evaluations(), 3u);  // another system
+  be.step(other.system, s, 6e-3, 2e-3);
+  EXPECT_EQ(be.jacobian_evaluations(), 3u);  // kept
+  be.reset();
+  be.step(other.system, s, 8e-3, 2e-3);
+  EXPECT_EQ(be.jacobian_evaluations(), 4u);  // forgotten by reset()
 }
 
 // Past the coupling limit every step evaluates its own matrix: there a kept

@@ -3,8 +3,9 @@
 //
 // An Integrator object advances one trajectory: it owns the scratch buffers
 // of its stages (allocated on the first step, reused afterwards, so a step
-// never touches the heap) and may carry the last force evaluation from one
-// step to the next. Call reset() before stepping a state that the previous
+// never touches the heap) and may carry the last force evaluation (the
+// Verlet methods) or its Newton matrix (the implicit methods) from one step
+// to the next. Call reset() before stepping a state that the previous
 // step() did not produce.
 
 #include <odeval/core/particle_system.hpp>

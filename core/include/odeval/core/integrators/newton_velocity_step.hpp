@@ -74,6 +74,9 @@ class NewtonVelocityStep : public Integrator {
   // Newton iterations of the last step.
   [[nodiscard]] int last_iterations() const { return iterations_; }
 
+  // The next step evaluates its own Newton matrix.
+  void reset() override { kept_.valid = false; }
+
  protected:
   // The linearised step (Baraff and Witkin's, for backward Euler): a
   // expanded about (x0, v0, t) turns R(dv) = 0 into
