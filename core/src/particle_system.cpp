@@ -50,8 +50,12 @@ void ParticleSystem::total_force(Real t, ConstPoints x, ConstPoints v, Points f)
 }
 
 void ParticleSystem::accelerations(Real t, ConstPoints x, ConstPoints v, Points a) const {
-  total_force(t, x, v, a);
-  a.array().rowwise() *= inverse_mass_.transpose().array();
+  a.setZero();
+  if (forces_.empty()) return;
+  const ForceInput in{t, x, v, mass_};
+  for (std::size_t k = 0; k + 1 < forces_.size(); ++k) forces_[k]->accumulate(in, a);
+  // The last force scales by 1 / m in its own pass over a where it can.
+  forces_.back()->accumulate_then_scale(in, a, inverse_mass_);
 }
 
 void ParticleSystem::derivative(Real t, const State& s, State& dsdt) const {

@@ -17,6 +17,11 @@ std::string UniformGravity::describe() const {
 
 void UniformGravity::accumulate(const ForceInput& in, Points f) const { f.noalias() += g_ * in.mass.transpose(); }
 
+void UniformGravity::accumulate_then_scale(const ForceInput& in, Points f, const VectorX& inverse_mass) const {
+  // (f + m g) / m as accumulate and the scaling compute it, in one pass.
+  for (Index i = 0; i < f.cols(); ++i) f.col(i) = (f.col(i) + g_ * in.mass[i]) * inverse_mass[i];
+}
+
 Real UniformGravity::potential_energy(const ForceInput& in) const { return -(g_.transpose() * in.x * in.mass)(0); }
 
 }  // namespace odeval

@@ -70,6 +70,15 @@ class Force {
   // Adds this force to f (3 x N). Never overwrites: forces compose by summation.
   virtual void accumulate(const ForceInput& in, Points f) const = 0;
 
+  // accumulate, then f.col(i) *= inverse_mass[i]: how the last force of an
+  // acceleration evaluation is added. A force whose term is per particle
+  // (uniform gravity) does both in one pass over f, with the same arithmetic
+  // in the same order.
+  virtual void accumulate_then_scale(const ForceInput& in, Points f, const VectorX& inverse_mass) const {
+    accumulate(in, f);
+    f.array().rowwise() *= inverse_mass.transpose().array();
+  }
+
   // Potential energy of this force; zero for non-conservative terms.
   [[nodiscard]] virtual Real potential_energy(const ForceInput& in) const = 0;
 

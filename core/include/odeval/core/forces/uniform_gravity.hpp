@@ -16,6 +16,7 @@ class UniformGravity final : public Force {
 
   [[nodiscard]] std::string describe() const override;
   void accumulate(const ForceInput& in, Points f) const override;
+  void accumulate_then_scale(const ForceInput& in, Points f, const VectorX& inverse_mass) const override;
   [[nodiscard]] Real potential_energy(const ForceInput& in) const override;
   void add_jacobian(const ForceInput& /*in*/, JacobianSink& /*sink*/) const override {}
   [[nodiscard]] Index jacobian_blocks(Index /*particles*/) const override { return 0; }

@@ -16,8 +16,16 @@ class SymplecticEuler final : public Integrator {
   void step(const ParticleSystem& system, State& s, Real t, Real h) override {
     a_.resize(3, s.size());
     accelerations(system, t, s.x(), s.v(), a_);
-    s.v() += h * a_;
-    s.x() += h * s.v();
+    // Both updates in one pass over the 3N components (a State is x then v,
+    // contiguous); the same arithmetic as s.v() += h a; s.x() += h s.v().
+    const Index m = 3 * s.size();
+    Real* __restrict x = s.data().data();
+    Real* __restrict v = x + m;
+    const Real* __restrict a = a_.data();
+    for (Index k = 0; k < m; ++k) {
+      v[k] += h * a[k];
+      x[k] += h * v[k];
+    }
   }
 
  private:
