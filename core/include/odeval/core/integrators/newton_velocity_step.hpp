@@ -135,10 +135,9 @@ class NewtonVelocityStep : public Integrator {
       // With the kept matrix J: dv = J^-1 h a(x0 + p0 h v0, v0), Newton's
       // first update from dv = 0, taken whole as the linearised step is (it
       // is that step on a linear force, up to the matrix's age).
+      // (The work arrays have this size since the matrix's own step.)
       ++kept_.age;
-      stage_.resize(n);
-      a_.resize(3, n);
-      dv_.setZero(3, n);
+      dv_.setZero();
       (void)residual_at(dv_, residual_);
       if (!matrix_.solve(residual_, dv_, predictor_accuracy)) fail(t, h, matrix_.why());
       dv_ = -dv_;
