@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace odeval {
 namespace {
 
@@ -75,6 +77,34 @@ TEST(Spring, PotentialAndDissipatedPower) {
   EXPECT_DOUBLE_EQ(net.dissipated_power(in), 12.0);
   EXPECT_TRUE(net.velocity_dependent());
   EXPECT_FALSE(SpringNetwork({{0, 1, 2.0, 1.0, 0.0}}, 2).velocity_dependent());
+}
+
+// The contiguous 3 x N layout takes a loop on plain pointers; any other
+// stride, the per-spring formula through Eigen views. Both add the same bits
+// to what f holds, damped or not.
+TEST(Spring, ContiguousAndStridedLayoutsAddTheSameBits) {
+  std::mt19937_64 rng(11);
+  const Index n = 20;
+  const State s = testing::random_state(rng, n);
+  const VectorX m = testing::random_masses(rng, n);
+  for (const Real damping : {0.0, 0.5}) {
+    const SpringNetwork net(testing::random_springs(rng, n, 60, damping), n);
+    ASSERT_EQ(net.velocity_dependent(), damping != 0);
+    Matrix3X before(3, n);
+    for (Index i = 0; i < n; ++i) before.col(i) = testing::random_vec(rng);
+    Matrix3X contiguous = before;
+    net.accumulate({0, s.x(), s.v(), m}, contiguous);
+    Eigen::Matrix<Real, 6, Eigen::Dynamic> xv(6, n);
+    xv.topRows<3>() = s.x();
+    xv.bottomRows<3>() = s.v();
+    Eigen::Matrix<Real, 6, Eigen::Dynamic> f = Eigen::Matrix<Real, 6, Eigen::Dynamic>::Zero(6, n);
+    f.topRows<3>() = before;
+    Points f_view = f.topRows<3>();
+    ASSERT_NE(f_view.outerStride(), 3);
+    net.accumulate({0, xv.topRows<3>(), xv.bottomRows<3>(), m}, f_view);
+    EXPECT_TRUE(contiguous == f.topRows<3>()) << "damping " << damping;
+    EXPECT_FALSE(contiguous == before) << "damping " << damping;  // the springs did add something
+  }
 }
 
 TEST(Spring, RejectsBadParametersNamingTheSpring) {
