@@ -221,14 +221,12 @@ Table StabilityResult::table() const {
   t.notes.push_back(
       "Stable: over the span the state stays finite and within 10 of its initial scale; bisection to "
       "0.1%, from a bracket of theoretical_dt +-2% where that holds (runs confirm it; else widened by "
-      "factors of 2), else from T/10. theoretical_dt = (h w)_max / w_max: 2 for the symplectic Eulers and Verlet, 2 "
-      "sqrt(2) for "
-      "rk4, 1.5734 for forest-ruth; w_max stated on undamped springs, computed (largest eigenvalue of "
-      "M^-1 K at t0) on stiff problems. Implicit methods: A-stable, no linear limit (a measured limit is "
-      "nonlinear: where Newton stops converging, or the midpoint rule's energy instability). "
-      "stable_at_frame_time: one "
-      "run at dt = 1/60 s, stiff problems only (\"not bisected\": an implicit method on a stiff problem, "
-      "run at the frame time only).");
+      "factors of 2), else from T/10. theoretical_dt = (h w)_max / w_max: 2 for the symplectic Eulers "
+      "and Verlet, 2 sqrt(2) for rk4, 1.5734 for forest-ruth; w_max stated on undamped springs, "
+      "computed (largest eigenvalue of M^-1 K at t0) on stiff problems. Implicit methods: A-stable, no "
+      "linear limit (a measured limit is nonlinear: where Newton stops converging, or the midpoint "
+      "rule's energy instability). stable_at_frame_time: one run at dt = 1/60 s, stiff problems only "
+      "(\"not bisected\": an implicit method on a stiff problem, run at the frame time only).");
   return t;
 }
 
