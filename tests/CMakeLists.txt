@@ -27,6 +27,7 @@ odeval_test(core_tests
     core/integrate_test.cpp
     core/implicit_test.cpp
     core/newton_matrix_reuse_test.cpp
+    core/step_matrix_test.cpp
     core/pairwise_test.cpp
     core/block_sparse_matrix_test.cpp
     core/jacobian_product_test.cpp

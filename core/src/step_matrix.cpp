@@ -14,6 +14,7 @@ void StepMatrix::begin(const ParticleSystem& system, Real cv, Real cx) {
     for (const auto& f : system.forces()) blocks += f->jacobian_blocks(n);
     dense_ = n <= kTinyLimit || (n <= kDenseLimit && 4 * blocks >= n * n);
     sparse_lu_ready_ = false;
+    symmetric_ready_ = false;
     reuse_pattern_ = false;  // another system: its own pattern
     if (dense_) {
       dense_matrix_.resize(3 * n, 3 * n);
@@ -23,6 +24,8 @@ void StepMatrix::begin(const ParticleSystem& system, Real cv, Real cx) {
     }
     rhs_.resize(3 * n);
     solution_.resize(3 * n);
+    symmetric_rhs_.resize(3 * n);
+    check_.resize(3 * n);
   }
   inverse_mass_ = system.inverse_masses();
   cv_ = cv;
@@ -73,12 +76,13 @@ bool StepMatrix::finish() {
     // again from scratch, collecting every block.
     reuse_pattern_ = false;
     sparse_lu_ready_ = false;
+    symmetric_ready_ = false;
     return false;
   }
   if (!reuse_pattern_) record_pattern();
   sparse_.off_identity_row_sums(row_sums_);
   coupling_ = row_sums_.maxCoeff();
-  factored_ = false;
+  factors_ = Factors::none;
   direct_ = coupling_ > kIterativeCouplingLimit;
   if (!direct_) {
     sparse_.diagonal(inverse_diagonal_);
@@ -102,6 +106,7 @@ void StepMatrix::record_pattern() {
   }
   reuse_pattern_ = true;
   sparse_lu_ready_ = false;
+  symmetric_ready_ = false;
 }
 
 bool StepMatrix::solve(ConstPoints r, Points y, Real accuracy) {
@@ -190,22 +195,95 @@ bool StepMatrix::solve_iterative(Real tolerance, int max_iterations) {
 }
 
 bool StepMatrix::solve_direct() {
-  method_ = "sparse LU";
-  if (!factored_) {
-    if (sparse_.to_compressed(compressed_)) sparse_lu_ready_ = false;
-    if (!sparse_lu_ready_) {
-      sparse_lu_.analyzePattern(compressed_);
-      sparse_lu_ready_ = true;
+  if (factors_ == Factors::none) {
+    if (sparse_.to_compressed(compressed_)) {
+      sparse_lu_ready_ = false;
+      symmetric_ready_ = false;
     }
-    sparse_lu_.factorize(compressed_);
-    if (sparse_lu_.info() != Eigen::Success) {
-      why_ = "the step matrix is singular (sparse LU: " + sparse_lu_.lastErrorMessage() + ")";
-      return false;
+    // Only the definite part is symmetric by construction; the exact
+    // Jacobian of a damped spring is not.
+    if (definite_ && factor_symmetric()) {
+      factors_ = Factors::symmetric;
+    } else {
+      if (!factor_lu()) return false;
+      factors_ = Factors::lu;
     }
-    factored_ = true;
   }
+  if (factors_ == Factors::symmetric) {
+    method_ = "sparse LDLT";
+    if (solve_symmetric()) return true;
+    // Not accurate enough on this right-hand side: the LU, for the rest of
+    // this assembly.
+    if (!factor_lu()) return false;
+    factors_ = Factors::lu;
+  }
+  method_ = "sparse LU";
   solution_ = sparse_lu_.solve(rhs_);
   return true;
+}
+
+bool StepMatrix::factor_lu() {
+  if (!sparse_lu_ready_) {
+    sparse_lu_.analyzePattern(compressed_);
+    sparse_lu_ready_ = true;
+  }
+  sparse_lu_.factorize(compressed_);
+  if (sparse_lu_.info() != Eigen::Success) {
+    method_ = "sparse LU";
+    why_ = "the step matrix is singular (sparse LU: " + sparse_lu_.lastErrorMessage() + ")";
+    return false;
+  }
+  return true;
+}
+
+bool StepMatrix::factor_symmetric() {
+  // M J: row i of J times m_i, so that block (i, j) is -(cv D + cx K)_ij
+  // and (j, i) its transpose. A pinned row of J is the identity already;
+  // a pinned column (a free particle's coupling to a pinned one) goes to
+  // the right-hand side (solve_symmetric), as dv = r there.
+  if (!symmetric_ready_) symmetric_ = compressed_;
+  const Real* a = compressed_.valuePtr();
+  Real* b = symmetric_.valuePtr();
+  const auto* outer = compressed_.outerIndexPtr();
+  const auto* inner = compressed_.innerIndexPtr();
+  for (Index col = 0; col < 3 * n_; ++col) {
+    const bool pinned_column = inverse_mass_[col / 3] == 0;
+    for (auto k = outer[col]; k < outer[col + 1]; ++k) {
+      const Real w = inverse_mass_[inner[k] / 3];
+      b[k] = w == 0 ? a[k] : pinned_column ? 0 : a[k] / w;
+    }
+  }
+  if (!symmetric_ready_) {
+    symmetric_ldlt_.analyzePattern(symmetric_);
+    symmetric_ready_ = true;
+  }
+  symmetric_ldlt_.factorize(symmetric_);
+  return symmetric_ldlt_.info() == Eigen::Success;
+}
+
+bool StepMatrix::solve_symmetric() {
+  // M (r - J_pinned-columns r_pinned) on the free rows, r on the pinned.
+  symmetric_rhs_ = rhs_;
+  const Real* a = compressed_.valuePtr();
+  const auto* outer = compressed_.outerIndexPtr();
+  const auto* inner = compressed_.innerIndexPtr();
+  for (Index col = 0; col < 3 * n_; ++col) {
+    if (inverse_mass_[col / 3] != 0) continue;
+    for (auto k = outer[col]; k < outer[col + 1]; ++k) {
+      if (inner[k] != col) symmetric_rhs_[inner[k]] -= a[k] * rhs_[col];
+    }
+  }
+  for (Index row = 0; row < 3 * n_; ++row) {
+    const Real w = inverse_mass_[row / 3];
+    if (w != 0) symmetric_rhs_[row] /= w;
+  }
+  solution_ = symmetric_ldlt_.solve(symmetric_rhs_);
+  // The check: the normwise backward error against J itself, with
+  // |J| <= 1 + coupling() (max norm).
+  sparse_.multiply(solution_, check_);
+  const Real error = (check_ - rhs_).lpNorm<Eigen::Infinity>();
+  const Real scale = (1 + coupling_) * solution_.lpNorm<Eigen::Infinity>() + rhs_.lpNorm<Eigen::Infinity>();
+  return error <= kSymmetricBackwardError * scale;
 }
 
 }  // namespace odeval

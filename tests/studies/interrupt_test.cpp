@@ -134,9 +134,10 @@ TEST(Interrupt, StabilityStopsAtTheNextStepInsideTheBisection) {
   s.bisect_implicit_on_stiff = true;
   EXPECT_THROW((void)run_stability({r.problem}, named({"implicit-euler"}), s, control_of(stop)), Interrupted);
   ASSERT_TRUE(r.force->triggered());
-  // A step's Newton iteration evaluates the force once an iteration (and
-  // once more for the predictor), at most NewtonOptions::max_iterations times.
-  EXPECT_LE(r.force->after_the_request(), NewtonOptions{}.max_iterations + 1);
+  // The step in progress runs its Newton iteration to the end, line-search
+  // trials included: here (measured) the bisection's second step, h = T / 40,
+  // which fails to converge in 50 iterations after 327 evaluations.
+  EXPECT_LE(r.force->after_the_request(), NewtonVelocityStep::max_evaluations_per_step(NewtonOptions{}));
 }
 
 // An interrupted solve leaves nothing in the cache (no entry, no temporary

@@ -73,6 +73,12 @@ class NewtonVelocityStep : public Integrator {
   [[nodiscard]] const NewtonOptions& options() const { return options_; }
   // Newton iterations of the last step.
   [[nodiscard]] int last_iterations() const { return iterations_; }
+  // The most force evaluations one step makes: the predictor's, the
+  // residual's at the start, and one per line-search trial of every
+  // iteration.
+  [[nodiscard]] static constexpr int max_evaluations_per_step(const NewtonOptions& options) {
+    return 2 + options.max_iterations * (kMaxHalvings + 1);
+  }
 
   // The next step evaluates its own Newton matrix.
   void reset() override { kept_.valid = false; }

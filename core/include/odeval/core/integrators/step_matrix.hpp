@@ -8,17 +8,29 @@
 // their dv stays 0). J is not symmetric in general: W scales rows by
 // different masses and the damping part of a spring's df/dx is not
 // symmetric. Under compression the elastic part of K has positive
-// eigenvalues and the exact J can be indefinite. So the solvers are ones that
-// need neither symmetry nor definiteness:
+// eigenvalues and the exact J can be indefinite. So every solver here either
+// needs neither symmetry nor definiteness or checks its result:
 //   - dense partial-pivoting LU for small systems (N-body: K is dense);
 //   - for large sparse systems (spring networks) BiCGSTAB with a diagonal
 //     preconditioner (written here on member work vectors, so that a solve
 //     allocates nothing) while the step couples the velocities weakly (J close
-//     to I, h w up to about 3: a few iterations), sparse LU (partial
-//     pivoting) beyond, or once BiCGSTAB has failed on the matrix. The LU is
-//     factored once per assembly and reused by every solve with it: the
-//     simplified Newton iteration and its line search solve many times with
-//     one matrix.
+//     to I, h w up to about 3: a few iterations), a direct factorisation
+//     beyond, or once BiCGSTAB has failed on the matrix. It is factored once
+//     per assembly and reused by every solve with it: the simplified Newton
+//     iteration and its line search solve many times with one matrix.
+// The direct factorisation is a sparse LDL^T where it can be (next
+// paragraph), a sparse LU (partial pivoting) where not. With the definite
+// part of the Jacobian, a spring network's K and D are symmetric and
+// negative semidefinite (as drag's D), so M J restricted to the free
+// particles, M - cv D - cx K, is symmetric positive definite: a Cholesky-type
+// factorisation without pivoting applies, and costs a third or a quarter of
+// the LU (measured on cloth-like 12 x 12 and 16 x 16 matrices: 0.9 against
+// 3.1 ms, 2.6 against 9.2 ms; linearised backward Euler on the stiff cloth
+// at the frame time, 4 s of motion: 0.15-0.18 s against 0.47-0.68 s). Each
+// such solve is checked against J itself (its normwise backward error), so
+// a force whose Jacobian is not symmetric, or a matrix on which LDL^T is
+// inaccurate, falls back to the LU: the result is always a backward-stable
+// solve of J.
 // By default the implicit steps build J from the definite part of the force
 // Jacobian (use_definite_part), as cloth codes do; the exact one is an option.
 // Either way the residual is exact, so a converged Newton iteration is the
@@ -34,6 +46,7 @@
 #include <odeval/core/particle_system.hpp>
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
@@ -95,7 +108,14 @@ class StepMatrix {
   // couples the velocities (about (h w)^2 + h c for a spring network).
   [[nodiscard]] Real coupling() const { return coupling_; }
 
-  // "dense LU", "BiCGSTAB", "sparse LU": what the last solve used.
+  // The largest normwise backward error |J y - r| / (|J| |y| + |r|) (max
+  // norms) accepted from a sparse LDL^T solve, before falling back to the
+  // LU. A backward-stable solve of a well-scaled system is at a few eps; an
+  // LDL^T of a matrix that is not symmetric is off by the asymmetry.
+  static constexpr Real kSymmetricBackwardError = 1e-13;
+
+  // "dense LU", "BiCGSTAB", "sparse LDLT", "sparse LU": what the last solve
+  // used.
   [[nodiscard]] const char* method() const { return method_; }
 
  private:
@@ -171,9 +191,22 @@ class StepMatrix {
   VectorX r_, r0_, p_, v_, s_, t_, y_, z_;
   Eigen::SparseLU<Sparse> sparse_lu_;
   bool sparse_lu_ready_ = false;  // the pattern is analysed
-  bool direct_ = false;           // this assembly is solved by sparse LU
-  bool factored_ = false;         // sparse_lu_ holds this assembly's factors
+  bool direct_ = false;           // this assembly is solved by a factorisation
+  // Which factors of this assembly are held: none yet, the LDL^T's, or the LU's.
+  enum class Factors { none, symmetric, lu };
+  Factors factors_ = Factors::none;
   [[nodiscard]] bool solve_direct();
+  [[nodiscard]] bool factor_lu();
+  // M J on the free particles (the identity on the pinned ones), the
+  // pattern of compressed_; rows scaled by the masses, the columns of pinned
+  // particles moved to the right-hand side.
+  Sparse symmetric_;
+  Eigen::SimplicialLDLT<Sparse> symmetric_ldlt_;
+  bool symmetric_ready_ = false;  // the pattern is analysed
+  [[nodiscard]] bool factor_symmetric();
+  [[nodiscard]] bool solve_symmetric();
+  VectorX symmetric_rhs_;
+  VectorX check_;  // J y, for the backward error
   VectorX rhs_;
   VectorX solution_;
   std::string why_;
