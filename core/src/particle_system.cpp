@@ -3,6 +3,7 @@
 #include "text.hpp"
 
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +11,11 @@ namespace odeval {
 
 namespace {
 std::vector<bool> none_pinned(Index n) { return std::vector<bool>(static_cast<std::size_t>(n), false); }
+
+// Adds each force's term to f, in order.
+void add_forces(std::span<const std::shared_ptr<const Force>> forces, const ForceInput& in, Points f) {
+  for (const auto& force : forces) force->accumulate(in, f);
+}
 }  // namespace
 
 ParticleSystem::ParticleSystem(VectorX masses) : ParticleSystem(masses, none_pinned(masses.size())) {}
@@ -45,15 +51,14 @@ bool ParticleSystem::velocity_dependent() const {
 
 void ParticleSystem::total_force(Real t, ConstPoints x, ConstPoints v, Points f) const {
   f.setZero();
-  const ForceInput in{t, x, v, mass_};
-  for (const auto& force : forces_) force->accumulate(in, f);
+  add_forces(forces_, {t, x, v, mass_}, f);
 }
 
 void ParticleSystem::accelerations(Real t, ConstPoints x, ConstPoints v, Points a) const {
   a.setZero();
   if (forces_.empty()) return;
   const ForceInput in{t, x, v, mass_};
-  for (std::size_t k = 0; k + 1 < forces_.size(); ++k) forces_[k]->accumulate(in, a);
+  add_forces(std::span(forces_).first(forces_.size() - 1), in, a);
   // The last force scales by 1 / m in its own pass over a where it can.
   forces_.back()->accumulate_then_scale(in, a, inverse_mass_);
 }

@@ -15,17 +15,22 @@ void check(bool ok, std::size_t s, const std::string& what) {
   if (!ok) throw std::invalid_argument("spring " + std::to_string(s) + ": " + what);
 }
 
-// The edge loop on plain pointers into the contiguous 3 x N layout. Through
-// Eigen's Ref (a column addressed by its run-time outer stride) the loop
-// took 5-8% longer than the benchmarks' hand-written one; this one takes the
-// same time. The arithmetic is detail::spring_force's, term by term in
-// Eigen's order, so the forces are the same bits (tested).
-template <bool Damped>
-void add_spring_forces(const std::vector<Spring>& springs, const Real* __restrict x, const Real* __restrict v,
-                       Real* __restrict f) {
+// The edge loop on plain pointers, for any outer strides (columns of x, v
+// and f at x + xs i, ...); Contiguous fixes them at 3, the layout of every
+// State and Matrix3X, so that the index arithmetic folds. Through Eigen's
+// Ref (a column addressed by its run-time outer stride) the loop took 5-8%
+// longer than the benchmarks' hand-written one; this one takes the same
+// time. The arithmetic is detail::spring_force's, term by term in Eigen's
+// order, so the forces are the same bits (tested). Undamped, the elastic
+// term alone without the velocity loads (the same figures: the damping term
+// would add exactly 0); an undamped cloth costs 1.4 times less this way.
+template <bool Damped, bool Contiguous>
+void add_spring_forces(const std::vector<Spring>& springs, const Real* __restrict x, Index xs, const Real* __restrict v,
+                       Index vs, Real* __restrict f, Index fs) {
+  if constexpr (Contiguous) xs = vs = fs = 3;
   for (const Spring& s : springs) {
-    const Real* xi = x + 3 * s.i;
-    const Real* xj = x + 3 * s.j;
+    const Real* xi = x + xs * s.i;
+    const Real* xj = x + xs * s.j;
     const Real d0 = xj[0] - xi[0];
     const Real d1 = xj[1] - xi[1];
     const Real d2 = xj[2] - xi[2];
@@ -33,8 +38,8 @@ void add_spring_forces(const std::vector<Spring>& springs, const Real* __restric
     Real g0, g1, g2;
     if constexpr (Damped) {
       const Real u0 = d0 / r, u1 = d1 / r, u2 = d2 / r;
-      const Real* vi = v + 3 * s.i;
-      const Real* vj = v + 3 * s.j;
+      const Real* vi = v + vs * s.i;
+      const Real* vj = v + vs * s.j;
       const Real rate = (vj[0] - vi[0]) * u0 + (vj[1] - vi[1]) * u1 + (vj[2] - vi[2]) * u2;
       const Real magnitude = s.stiffness * (r - s.rest_length) + s.damping * rate;
       g0 = magnitude * u0, g1 = magnitude * u1, g2 = magnitude * u2;
@@ -42,14 +47,24 @@ void add_spring_forces(const std::vector<Spring>& springs, const Real* __restric
       const Real magnitude = s.stiffness * (r - s.rest_length);
       g0 = magnitude * (d0 / r), g1 = magnitude * (d1 / r), g2 = magnitude * (d2 / r);
     }
-    Real* fi = f + 3 * s.i;
-    Real* fj = f + 3 * s.j;
+    Real* fi = f + fs * s.i;
+    Real* fj = f + fs * s.j;
     fi[0] += g0;
     fi[1] += g1;
     fi[2] += g2;
     fj[0] -= g0;
     fj[1] -= g1;
     fj[2] -= g2;
+  }
+}
+
+template <bool Damped>
+void add_spring_forces(const std::vector<Spring>& springs, const ForceInput& in, Points f) {
+  const Index xs = in.x.outerStride(), vs = in.v.outerStride(), fs = f.outerStride();
+  if (xs == 3 && vs == 3 && fs == 3) {
+    add_spring_forces<Damped, true>(springs, in.x.data(), xs, in.v.data(), vs, f.data(), fs);
+  } else {
+    add_spring_forces<Damped, false>(springs, in.x.data(), xs, in.v.data(), vs, f.data(), fs);
   }
 }
 
@@ -75,33 +90,10 @@ SpringNetwork::SpringNetwork(std::vector<Spring> springs, Index particles) : spr
 std::string SpringNetwork::describe() const { return "damped springs (" + std::to_string(springs_.size()) + " edges)"; }
 
 void SpringNetwork::accumulate(const ForceInput& in, Points f) const {
-  if (in.x.outerStride() == 3 && in.v.outerStride() == 3 && f.outerStride() == 3) {
-    // The layout of every State and Matrix3X. Without a damper anywhere the
-    // elastic loop alone, as below.
-    if (damped_) {
-      add_spring_forces<true>(springs_, in.x.data(), in.v.data(), f.data());
-    } else {
-      add_spring_forces<false>(springs_, in.x.data(), in.v.data(), f.data());
-    }
-    return;
-  }
-  if (!damped_) {
-    // No damper anywhere: the elastic loop alone, without the velocity
-    // loads (the same figures: the damping term would add exactly 0). An
-    // undamped cloth costs 1.4 times less this way (benchmarks/).
-    for (const Spring& s : springs_) {
-      const Vec3 d = in.x.col(s.j) - in.x.col(s.i);
-      const Real r = d.norm();
-      const Vec3 fi = (s.stiffness * (r - s.rest_length)) * (d / r);
-      f.col(s.i) += fi;
-      f.col(s.j) -= fi;
-    }
-    return;
-  }
-  for (const Spring& s : springs_) {
-    const Vec3 fi = detail::spring_force(s, in);
-    f.col(s.i) += fi;
-    f.col(s.j) -= fi;
+  if (damped_) {
+    add_spring_forces<true>(springs_, in, f);
+  } else {
+    add_spring_forces<false>(springs_, in, f);
   }
 }
 
