@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -127,20 +128,145 @@ template <bool Damped, class Output>
   }
 }
 
-// The buffered forces onto the ends: f[c][first + s] += g[c][s] (Sign
-// +1, the bases) or -= (the far ends).
-template <int Sign>
-[[gnu::always_inline]] inline void gather(Real (*__restrict f)[kWidth], Index first, Index m,
+// A same-row family's buffered forces onto both ends of its m springs in
+// one pass over the row: f[c][first + t] += g[c][t] for the bases, then
+// -= g[c][t - di] for the far ends, element by element in that order (the
+// bits of one pass for each end).
+[[gnu::always_inline]] inline void gather(Real (*__restrict f)[kWidth], Index first, Index di, Index m,
                                           const Real (*__restrict g)[kTile]) {
   for (int c = 0; c < 3; ++c) {
     Real* __restrict out = f[c] + first;
-    if constexpr (Sign > 0) {
-      for (Index s = 0; s < m; ++s) out[s] += g[c][s];
-    } else {
-      for (Index s = 0; s < m; ++s) out[s] -= g[c][s];
-    }
+    const Real* __restrict gc = g[c];
+    const Index bases_only = std::min(di, m);
+    for (Index t = 0; t < bases_only; ++t) out[t] += gc[t];
+    for (Index t = di; t < m; ++t) out[t] = (out[t] + gc[t]) - gc[t - di];
+    for (Index t = std::max(di, m); t < m + di; ++t) out[t] -= gc[t - di];
   }
 }
+
+// Between the xyz-interleaved state and a tile row's one array per
+// component, Lanes particles at a time, in GCC/Clang vector types that the
+// inlining kernel compiles to SSE2 or AVX2. Left to vectorise the plain copy
+// loops, GCC made one pass over the row per component, with three loads and
+// four shuffles for every four values; here three loads and six in-lane or
+// 128-bit shuffles split four particles. Only moves and one addition per
+// value: the same bits as the plain loops.
+template <int Lanes>
+struct Interleaved;
+
+// One vector's lanes from or to p, unaligned. By reference, not by value: a
+// 32-byte vector passed by value takes another calling convention with AVX
+// than without (GCC's -Wpsabi).
+template <class Vector>
+[[gnu::always_inline]] inline void load(Vector& v, const Real* p) {
+  std::memcpy(&v, p, sizeof v);
+}
+template <class Vector>
+[[gnu::always_inline]] inline void store(Real* p, const Vector& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+// *p += v.
+template <class Vector>
+[[gnu::always_inline]] inline void add_to(Real* p, const Vector& v) {
+  Vector sum;
+  load(sum, p);
+  sum += v;
+  store(p, sum);
+}
+
+// The particles [from, n) one by one.
+[[gnu::always_inline]] inline void split_tail(const Real* xyz, Index from, Index n, Real* x, Real* y, Real* z) {
+  for (Index i = from; i < n; ++i) {
+    x[i] = xyz[3 * i];
+    y[i] = xyz[3 * i + 1];
+    z[i] = xyz[3 * i + 2];
+  }
+}
+
+[[gnu::always_inline]] inline void add_merged_tail(const Real* x, const Real* y, const Real* z, Index from, Index n,
+                                                   Real* xyz) {
+  for (Index i = from; i < n; ++i) {
+    xyz[3 * i] += x[i];
+    xyz[3 * i + 1] += y[i];
+    xyz[3 * i + 2] += z[i];
+  }
+}
+
+template <>
+struct Interleaved<2> {
+  using Pair = Real __attribute__((vector_size(2 * sizeof(Real))));
+
+  // x[i], y[i], z[i] = xyz[3 i], xyz[3 i + 1], xyz[3 i + 2] for i < n.
+  [[gnu::always_inline]] static void split(const Real* xyz, Index n, Real* x, Real* y, Real* z) {
+    Index i = 0;
+    for (; i + 2 <= n; i += 2) {
+      Pair a, b, c;
+      load(a, xyz + 3 * i);      // x0 y0
+      load(b, xyz + 3 * i + 2);  // z0 x1
+      load(c, xyz + 3 * i + 4);  // y1 z1
+      store(x + i, __builtin_shufflevector(a, b, 0, 3));
+      store(y + i, __builtin_shufflevector(a, c, 1, 2));
+      store(z + i, __builtin_shufflevector(b, c, 0, 3));
+    }
+    split_tail(xyz, i, n, x, y, z);
+  }
+
+  // xyz[3 i], xyz[3 i + 1], xyz[3 i + 2] += x[i], y[i], z[i] for i < n.
+  [[gnu::always_inline]] static void add_merged(const Real* x, const Real* y, const Real* z, Index n, Real* xyz) {
+    Index i = 0;
+    for (; i + 2 <= n; i += 2) {
+      Pair px, py, pz;
+      load(px, x + i);
+      load(py, y + i);
+      load(pz, z + i);
+      Real* out = xyz + 3 * i;
+      add_to(out, __builtin_shufflevector(px, py, 0, 2));      // x0 y0
+      add_to(out + 2, __builtin_shufflevector(pz, px, 0, 3));  // z0 x1
+      add_to(out + 4, __builtin_shufflevector(py, pz, 1, 3));  // y1 z1
+    }
+    add_merged_tail(x, y, z, i, n, xyz);
+  }
+};
+
+template <>
+struct Interleaved<4> {
+  using Quad = Real __attribute__((vector_size(4 * sizeof(Real))));
+
+  [[gnu::always_inline]] static void split(const Real* xyz, Index n, Real* x, Real* y, Real* z) {
+    Index i = 0;
+    for (; i + 4 <= n; i += 4) {
+      Quad a, b, c;
+      load(a, xyz + 3 * i);      // x0 y0 z0 x1
+      load(b, xyz + 3 * i + 4);  // y1 z1 x2 y2
+      load(c, xyz + 3 * i + 8);  // z2 x3 y3 z3
+      const Quad xy02 = __builtin_shufflevector(a, b, 0, 1, 6, 7);
+      const Quad zx13 = __builtin_shufflevector(a, c, 2, 3, 4, 5);
+      const Quad yz13 = __builtin_shufflevector(b, c, 0, 1, 6, 7);
+      store(x + i, __builtin_shufflevector(xy02, zx13, 0, 5, 2, 7));
+      store(y + i, __builtin_shufflevector(xy02, yz13, 1, 4, 3, 6));
+      store(z + i, __builtin_shufflevector(zx13, yz13, 0, 5, 2, 7));
+    }
+    split_tail(xyz, i, n, x, y, z);
+  }
+
+  [[gnu::always_inline]] static void add_merged(const Real* x, const Real* y, const Real* z, Index n, Real* xyz) {
+    Index i = 0;
+    for (; i + 4 <= n; i += 4) {
+      Quad qx, qy, qz;
+      load(qx, x + i);
+      load(qy, y + i);
+      load(qz, z + i);
+      const Quad xy02 = __builtin_shufflevector(qx, qy, 0, 4, 2, 6);
+      const Quad zx13 = __builtin_shufflevector(qz, qx, 0, 5, 2, 7);
+      const Quad yz13 = __builtin_shufflevector(qy, qz, 1, 5, 3, 7);
+      Real* out = xyz + 3 * i;
+      add_to(out, __builtin_shufflevector(xy02, zx13, 0, 1, 4, 5));      // x0 y0 z0 x1
+      add_to(out + 4, __builtin_shufflevector(yz13, xy02, 0, 1, 6, 7));  // y1 z1 x2 y2
+      add_to(out + 8, __builtin_shufflevector(zx13, yz13, 2, 3, 6, 7));  // z2 x3 y3 z3
+    }
+    add_merged_tail(x, y, z, i, n, xyz);
+  }
+};
 
 // One family's springs from one row of a tile.
 template <bool Damped>
@@ -148,8 +274,7 @@ template <bool Damped>
                                               const Real* rest, Real k, Real nu, Real (*__restrict g)[kTile]) {
   if (same_row) {
     spring_forces<Damped>(a, b, base, di, m, rest, k, nu, Buffer{{g[0], g[1], g[2]}});
-    gather<+1>(a.f, base, m, g);
-    gather<-1>(b.f, base + di, m, g);
+    gather(a.f, base, di, m, g);
     return;
   }
   const BothEnds ends{{a.f[0] + base, a.f[1] + base, a.f[2] + base},
@@ -269,6 +394,7 @@ void GridSprings::accumulate(const ForceInput& in, Points f) const {
 // additions, multiplications, divisions and square roots of IEEE doubles,
 // lane by lane in the same order and never fused (-mavx2 does not enable
 // FMA): both give the same bits.
+template <int Lanes>
 [[gnu::always_inline]] inline void GridSprings::accumulate_tiles(const Real* x, const Real* v, Real* f) const {
   const Index ring = reach_ + 1;  // rows a base row's springs touch
   TileRow rows[kRows];
@@ -278,27 +404,20 @@ void GridSprings::accumulate(const ForceInput& in, Points f) const {
     const Index origin = c0 - halo_;  // the grid column of local column 0
     const Index first = std::max<Index>(0, origin);
     const Index last = std::min(nx_, c1 + halo_);
+    const Index count = last - first;
     auto load = [&](Index j) {
       TileRow& row = rows[j % ring];
-      const Real* xj = x + 3 * j * nx_;
-      const Real* vj = v + 3 * j * nx_;
-      for (Index i = first; i < last; ++i) {
-        for (int c = 0; c < 3; ++c) {
-          row.x[c][i - origin] = xj[3 * i + c];
-          row.f[c][i - origin] = 0;
-        }
-      }
-      if (!damped_) return;  // no family reads them
-      for (Index i = first; i < last; ++i) {
-        for (int c = 0; c < 3; ++c) row.v[c][i - origin] = vj[3 * i + c];
-      }
+      const Index at = first - origin;
+      Interleaved<Lanes>::split(x + 3 * (j * nx_ + first), count, row.x[0] + at, row.x[1] + at, row.x[2] + at);
+      for (auto& component : row.f) std::fill(component + at, component + at + count, Real{0});
+      // No family reads them.
+      if (damped_)
+        Interleaved<Lanes>::split(v + 3 * (j * nx_ + first), count, row.v[0] + at, row.v[1] + at, row.v[2] + at);
     };
     auto flush = [&](Index j) {
       const TileRow& row = rows[j % ring];
-      Real* fj = f + 3 * j * nx_;
-      for (Index i = first; i < last; ++i) {
-        for (int c = 0; c < 3; ++c) fj[3 * i + c] += row.f[c][i - origin];
-      }
+      const Index at = first - origin;
+      Interleaved<Lanes>::add_merged(row.f[0] + at, row.f[1] + at, row.f[2] + at, count, f + 3 * (j * nx_ + first));
     };
     for (Index j = 0; j < std::min(ring, ny_); ++j) load(j);
     for (Index j = 0; j < ny_; ++j) {
@@ -326,11 +445,11 @@ void GridSprings::accumulate(const ForceInput& in, Points f) const {
   }
 }
 
-void GridSprings::accumulate_baseline(const Real* x, const Real* v, Real* f) const { accumulate_tiles(x, v, f); }
+void GridSprings::accumulate_baseline(const Real* x, const Real* v, Real* f) const { accumulate_tiles<2>(x, v, f); }
 
 #if ODEVAL_GRID_AVX2
 __attribute__((target("avx2"))) void GridSprings::accumulate_avx2(const Real* x, const Real* v, Real* f) const {
-  accumulate_tiles(x, v, f);
+  accumulate_tiles<4>(x, v, f);
 }
 #endif
 

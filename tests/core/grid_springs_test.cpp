@@ -202,6 +202,35 @@ TEST(GridSprings, BaselineAndAvx2KernelsGiveTheSameBits) {
   }
 }
 
+// Rows of every width from 3 to 13 particles: the kernel copies a row in and
+// out of its tiles 2 (SSE2) or 4 (AVX2) particles at a time, then one by one,
+// so these cover every remainder of both. It adds onto the force it is given.
+TEST(GridSprings, EveryRowWidthAgreesAndAddsOntoTheGivenForce) {
+  std::vector<GridKernel> kernels = {GridKernel::baseline};
+  if (fastest_grid_kernel() == GridKernel::avx2) kernels.push_back(GridKernel::avx2);
+  for (Index nx = 3; nx <= 13; ++nx) {
+    SCOPED_TRACE(nx);
+    const Index ny = 3;
+    const Real h = 1 / static_cast<Real>(nx - 1);
+    const Matrix3X rest = grid_positions(nx, ny, h);
+    const SpringNetwork edges(GridSprings(nx, ny, cloth_families(1, h), rest).edges(), nx * ny);
+    const State s = deformed(rest, h, 5);
+    const VectorX m = VectorX::Constant(nx * ny, 0.01);
+    const Matrix3X f_edges = force_of(edges, s, m);
+    const Matrix3X given = 3 * s.v();
+    for (const GridKernel kernel : kernels) {
+      const GridSprings grid(nx, ny, cloth_families(1, h), rest, kernel);
+      ASSERT_TRUE(grid.stencil());
+      const Matrix3X alone = force_of(grid, s, m);
+      EXPECT_LE(relative_difference(alone, f_edges), kAgreement);
+      Matrix3X f = given;
+      grid.accumulate({0, s.x(), s.v(), m}, f);
+      const Matrix3X expected = given + alone;
+      EXPECT_TRUE(f == expected) << "largest difference " << (f - expected).cwiseAbs().maxCoeff();
+    }
+  }
+}
+
 // Families that reach beyond the tile's halo (8 columns) or ring (3 rows on)
 // take the edge list's loop: then the force is the edge list's bit for bit.
 // Within those reaches, the stencil kernel.

@@ -96,7 +96,9 @@ class GridSprings final : public Force {
   // Calls visit(spring) for every spring in the order of edges().
   template <class Visit>
   void for_each_spring(Visit&& visit) const;
-  // The stencil kernel (grid_springs.cpp), and its two instruction sets.
+  // The stencil kernel (grid_springs.cpp), Lanes doubles to a vector, and
+  // its two instruction sets.
+  template <int Lanes>
   void accumulate_tiles(const Real* x, const Real* v, Real* f) const;
   void accumulate_baseline(const Real* x, const Real* v, Real* f) const;
   void accumulate_avx2(const Real* x, const Real* v, Real* f) const;  // defined and called on x86-64 only
