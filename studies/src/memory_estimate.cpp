@@ -151,7 +151,7 @@ MemoryEstimate reference_memory(const Problem& p, const std::string& reference, 
     e.add(p.name + ": " + name + " stages and work vectors", 20 * state);
   }
   if (cross_check) {
-    MemoryEstimate second = reference_memory(p, second_reference(name), 0, false);
+    MemoryEstimate second = reference_memory(p, second_reference(p, name), 0, false);
     e.add(second);
   }
   return e;

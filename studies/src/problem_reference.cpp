@@ -11,7 +11,7 @@ namespace odeval {
 
 std::string default_reference(const Problem& p) {
   if (p.exact) return "closed-form";
-  return p.stiffness == Stiffness::stiff ? "cvode-bdf" : "gsl-rk8pd";
+  return "gsl-rk8pd";
 }
 
 ReferenceOptions reference_options(const Problem& p) {
@@ -37,8 +37,8 @@ ReferenceOptions cross_check_options(const Problem& p, const ReferenceRequest& r
 }
 
 // The second opinion: a solver of another family than the first.
-std::string second_reference(const std::string& first) {
-  if (first == "gsl-rk8pd") return "cvode-adams";
+std::string second_reference(const Problem& p, const std::string& first) {
+  if (first == "gsl-rk8pd") return p.stiffness == Stiffness::stiff ? "cvode-bdf" : "cvode-adams";
   return "gsl-rk8pd";
 }
 
@@ -92,7 +92,7 @@ ProblemReference solve_problem_reference(const Problem& p, const std::vector<Rea
   }
   out.resolution = out.name == "closed-form" ? Real{1e-14} : std::numeric_limits<Real>::quiet_NaN();
   if (!request.cross_check) return out;
-  out.second_name = second_reference(out.name);
+  out.second_name = second_reference(p, out.name);
   try {
     const ReferenceSolution second = make_named(p, out.second_name, with_stop(cross_check_options(p, request)))
                                          ->solve(p.system, p.initial, p.t0, times);

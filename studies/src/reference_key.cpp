@@ -60,7 +60,7 @@ std::optional<std::string> reference_key_text(const Problem& p, const std::vecto
   key += "reference: " + name + "\n";
   key += "options: " + options_text(reference_options(p, request)) + "\n";
   if (request.cross_check) {
-    const std::string second = second_reference(name);
+    const std::string second = second_reference(p, name);
     key += "cross-check: " + second + ", options: " + options_text(cross_check_options(p, request)) + "\n";
   } else {
     key += "cross-check: none\n";

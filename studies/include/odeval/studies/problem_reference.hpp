@@ -45,8 +45,12 @@ struct ReferenceRequest {
 };
 
 // The reference used when none is named: the closed form where there is one,
-// else GSL rk8pd for non-stiff problems (far more accurate than CVODE BDF on
-// orbits) and CVODE BDF for stiff ones.
+// else GSL rk8pd, stiff problems included. At the studies' tolerances
+// (1e-10 to 1e-14) accuracy, not stability, bounds the steps on every
+// built-in problem, and there rk8pd is both the more accurate (DESIGN.md
+// section 4: 6e-12 on orbits against BDF's 6e-8) and the cheaper: over the
+// drift spans, 0.04 s against CVODE BDF's 4.4 s on the rope, 0.7 against 26
+// on the cloth, 0.8 against 19 on the stiff chain (README, References).
 [[nodiscard]] std::string default_reference(const Problem& p);
 
 // Options for a numerical reference on this problem (tolerances scaled by the
@@ -60,8 +64,10 @@ struct ReferenceRequest {
 // defaults of reference_options(p), with the request's vector.
 [[nodiscard]] ReferenceOptions cross_check_options(const Problem& p, const ReferenceRequest& request);
 
-// The cross-check's solver for a first reference `first`: one of another family.
-[[nodiscard]] std::string second_reference(const std::string& first);
+// The cross-check's solver for a first reference `first` on `p`: one of
+// another family. After rk8pd, CVODE BDF on a stiff problem (Adams'
+// fixed-point iteration would crawl along its fastest modes), else Adams.
+[[nodiscard]] std::string second_reference(const Problem& p, const std::string& first);
 
 // Solves `name` ("closed-form" or a catalog name; empty: default_reference)
 // at `times`; with `cross_check`, also the second reference and the agreement.

@@ -56,12 +56,14 @@ Problem cloth_stiff(const ProblemOptions& /*options*/) {
   // Drift at the frame time (the step the implicit methods are for) over 2
   // swing periods. Not longer: a reference resolves the stiff modes, which
   // the swing keeps exciting, at ~1e5 steps per simulated second (CVODE BDF
-  // at its 1e-14 tolerance, ~50 s of compute per simulated second).
+  // at 1e-14: ~50 s of compute per simulated second; GSL rk8pd at 1e-13,
+  // held there by its stability limit: ~10 s).
   p.run.drift_dt = kFrame;
   p.run.drift_t_end = 2 * p.scales.time;
-  // The position error over the drift span would need CVODE BDF to follow the
-  // 15000 rad/s modes for 4 s (minutes); the drift run reports the energy
-  // budget, and the convergence study the position error over 0.1 s.
+  // The position error over the drift span would need a reference to follow
+  // the 15000 rad/s modes for 4 s (rk8pd: 40 s; CVODE BDF: minutes); the
+  // drift run reports the energy budget, and the convergence study the
+  // position error over 0.1 s.
   p.run.drift_position_error = false;
   return p;
 }

@@ -31,8 +31,8 @@ struct RunSettings {
   Real drift_t_end = 100;    // span of an energy-drift run
   Real drift_dt = 0.01;      // dt of the energy-drift run
   // Whether the drift run also measures the position error against a
-  // reference. Off where that reference costs minutes (a stiff cloth over
-  // seconds: CVODE BDF at 1e-14 must follow its fastest modes throughout).
+  // reference. Off where that reference costs tens of seconds (a stiff cloth
+  // over seconds: any reference must follow its fastest modes throughout).
   bool drift_position_error = true;
 };
 
