@@ -1,5 +1,7 @@
 #include <odeval/core/particle_system.hpp>
 
+#include <algorithm>
+
 #include "text.hpp"
 
 #include <cmath>
@@ -55,7 +57,13 @@ void ParticleSystem::total_force(Real t, ConstPoints x, ConstPoints v, Points f)
 }
 
 void ParticleSystem::accelerations(Real t, ConstPoints x, ConstPoints v, Points a) const {
-  a.setZero();
+  // Contiguous (every State): one fill; Eigen's setZero on a strided view
+  // walks it column by column (2% of an undamped cloth's evaluation).
+  if (a.outerStride() == 3) {
+    std::fill(a.data(), a.data() + 3 * a.cols(), Real{0});
+  } else {
+    a.setZero();
+  }
   if (forces_.empty()) return;
   const ForceInput in{t, x, v, mass_};
   add_forces(std::span(forces_).first(forces_.size() - 1), in, a);

@@ -107,6 +107,42 @@ TEST(Spring, ContiguousAndStridedLayoutsAddTheSameBits) {
   }
 }
 
+// The whole acceleration (springs, then gravity adding m g and dividing by
+// the masses in one pass) on both layouts: the contiguous one takes plain
+// pointer loops, a strided view Eigen's; the same bits, over a buffer that
+// held garbage (accelerations overwrites), with a pinned particle at 0.
+TEST(ParticleSystem, AccelerationsOnContiguousAndStridedLayoutsAreTheSameBits) {
+  std::mt19937_64 rng(12);
+  const Index n = 20;
+  const State s = testing::random_state(rng, n);
+  std::vector<bool> pinned(static_cast<std::size_t>(n), false);
+  pinned[3] = true;
+  ParticleSystem system(testing::random_masses(rng, n), pinned);
+  system.add(std::make_shared<SpringNetwork>(testing::random_springs(rng, n, 60, 0.5), n));
+  system.add(std::make_shared<UniformGravity>());
+  Matrix3X contiguous(3, n);
+  for (Index i = 0; i < n; ++i) contiguous.col(i) = testing::random_vec(rng);
+  Eigen::Matrix<Real, 6, Eigen::Dynamic> xv(6, n);
+  xv.topRows<3>() = s.x();
+  xv.bottomRows<3>() = s.v();
+  Eigen::Matrix<Real, 6, Eigen::Dynamic> a(6, n);
+  a.topRows<3>() = contiguous;
+  a.bottomRows<3>() = contiguous;
+  system.accelerations(0, s.x(), s.v(), contiguous);
+  Points a_view = a.topRows<3>();
+  ASSERT_NE(a_view.outerStride(), 3);
+  system.accelerations(0, xv.topRows<3>(), xv.bottomRows<3>(), a_view);
+  EXPECT_TRUE(contiguous == a.topRows<3>());
+  EXPECT_TRUE(contiguous.col(3).isZero());
+  // What the force sum and the scaling give separately.
+  Matrix3X f = Matrix3X::Zero(3, n);
+  system.total_force(0, s.x(), s.v(), f);
+  for (Index i = 0; i < n; ++i) {
+    const Vec3 expected = f.col(i) * system.inverse_masses()[i];
+    EXPECT_NEAR((contiguous.col(i) - expected).norm(), 0, 1e-12 * (1 + expected.norm())) << i;
+  }
+}
+
 TEST(Spring, RejectsBadParametersNamingTheSpring) {
   auto message = [](std::vector<Spring> springs) {
     try {
