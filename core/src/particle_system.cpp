@@ -1,9 +1,8 @@
 #include <odeval/core/particle_system.hpp>
 
-#include <algorithm>
-
 #include "text.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 #include <stdexcept>
