@@ -144,16 +144,6 @@ template <bool Damped, class Output>
   }
 }
 
-// Between the xyz-interleaved state and a tile row's one array per
-// component, Lanes particles at a time, in GCC/Clang vector types that the
-// inlining kernel compiles to SSE2 or AVX2. Left to vectorise the plain copy
-// loops, GCC made one pass over the row per component, with three loads and
-// four shuffles for every four values; here three loads and six in-lane or
-// 128-bit shuffles split four particles. Only moves and one addition per
-// value: the same bits as the plain loops.
-template <int Lanes>
-struct Interleaved;
-
 // One vector's lanes from or to p, unaligned. By reference, not by value: a
 // 32-byte vector passed by value takes another calling convention with AVX
 // than without (GCC's -Wpsabi).
@@ -174,97 +164,103 @@ template <class Vector>
   store(p, sum);
 }
 
-// The particles [from, n) one by one.
-[[gnu::always_inline]] inline void split_tail(const Real* xyz, Index from, Index n, Real* x, Real* y, Real* z) {
-  for (Index i = from; i < n; ++i) {
-    x[i] = xyz[3 * i];
-    y[i] = xyz[3 * i + 1];
-    z[i] = xyz[3 * i + 2];
-  }
-}
-
-[[gnu::always_inline]] inline void add_merged_tail(const Real* x, const Real* y, const Real* z, Index from, Index n,
-                                                   Real* xyz) {
-  for (Index i = from; i < n; ++i) {
-    xyz[3 * i] += x[i];
-    xyz[3 * i + 1] += y[i];
-    xyz[3 * i + 2] += z[i];
-  }
-}
+// The shuffles between Lanes particles' xyz-interleaved values, in three
+// vectors a, b, c, and their components x, y, z.
+template <int Lanes>
+struct Shuffles;
 
 template <>
-struct Interleaved<2> {
-  using Pair = Real __attribute__((vector_size(2 * sizeof(Real))));
+struct Shuffles<2> {
+  using Vector = Real __attribute__((vector_size(2 * sizeof(Real))));
+  // a = x0 y0, b = z0 x1, c = y1 z1.
+  [[gnu::always_inline]] static void split(const Vector& a, const Vector& b, const Vector& c, Vector& x, Vector& y,
+                                           Vector& z) {
+    x = __builtin_shufflevector(a, b, 0, 3);
+    y = __builtin_shufflevector(a, c, 1, 2);
+    z = __builtin_shufflevector(b, c, 0, 3);
+  }
+  [[gnu::always_inline]] static void merge(const Vector& x, const Vector& y, const Vector& z, Vector& a, Vector& b,
+                                           Vector& c) {
+    a = __builtin_shufflevector(x, y, 0, 2);
+    b = __builtin_shufflevector(z, x, 0, 3);
+    c = __builtin_shufflevector(y, z, 1, 3);
+  }
+};
+
+template <>
+struct Shuffles<4> {
+  using Vector = Real __attribute__((vector_size(4 * sizeof(Real))));
+  // a = x0 y0 z0 x1, b = y1 z1 x2 y2, c = z2 x3 y3 z3; through the pairs
+  // xy02 = x0 y0 x2 y2, zx13 = z0 x1 z2 x3, yz13 = y1 z1 y3 z3.
+  [[gnu::always_inline]] static void split(const Vector& a, const Vector& b, const Vector& c, Vector& x, Vector& y,
+                                           Vector& z) {
+    const Vector xy02 = __builtin_shufflevector(a, b, 0, 1, 6, 7);
+    const Vector zx13 = __builtin_shufflevector(a, c, 2, 3, 4, 5);
+    const Vector yz13 = __builtin_shufflevector(b, c, 0, 1, 6, 7);
+    x = __builtin_shufflevector(xy02, zx13, 0, 5, 2, 7);
+    y = __builtin_shufflevector(xy02, yz13, 1, 4, 3, 6);
+    z = __builtin_shufflevector(zx13, yz13, 0, 5, 2, 7);
+  }
+  [[gnu::always_inline]] static void merge(const Vector& x, const Vector& y, const Vector& z, Vector& a, Vector& b,
+                                           Vector& c) {
+    const Vector xy02 = __builtin_shufflevector(x, y, 0, 4, 2, 6);
+    const Vector zx13 = __builtin_shufflevector(z, x, 0, 5, 2, 7);
+    const Vector yz13 = __builtin_shufflevector(y, z, 1, 5, 3, 7);
+    a = __builtin_shufflevector(xy02, zx13, 0, 1, 4, 5);
+    b = __builtin_shufflevector(yz13, xy02, 0, 1, 6, 7);
+    c = __builtin_shufflevector(zx13, yz13, 2, 3, 6, 7);
+  }
+};
+
+// Between the xyz-interleaved state and a tile row's one array per
+// component, Lanes particles at a time (then one by one), in GCC/Clang vector
+// types that the inlining kernel compiles to SSE2 or AVX2. Left to vectorise
+// the plain copy loops, GCC made one pass over the row per component, with
+// three loads and four shuffles for every four values; with AVX2 three loads
+// and six in-lane or 128-bit shuffles split four particles here. Only moves
+// and one addition per value: the same bits as the plain loops.
+template <int Lanes>
+struct Interleaved {
+  using Vector = typename Shuffles<Lanes>::Vector;
 
   // x[i], y[i], z[i] = xyz[3 i], xyz[3 i + 1], xyz[3 i + 2] for i < n.
   [[gnu::always_inline]] static void split(const Real* xyz, Index n, Real* x, Real* y, Real* z) {
     Index i = 0;
-    for (; i + 2 <= n; i += 2) {
-      Pair a, b, c;
-      load(a, xyz + 3 * i);      // x0 y0
-      load(b, xyz + 3 * i + 2);  // z0 x1
-      load(c, xyz + 3 * i + 4);  // y1 z1
-      store(x + i, __builtin_shufflevector(a, b, 0, 3));
-      store(y + i, __builtin_shufflevector(a, c, 1, 2));
-      store(z + i, __builtin_shufflevector(b, c, 0, 3));
+    for (; i + Lanes <= n; i += Lanes) {
+      Vector a, b, c, vx, vy, vz;
+      load(a, xyz + 3 * i);
+      load(b, xyz + 3 * i + Lanes);
+      load(c, xyz + 3 * i + 2 * Lanes);
+      Shuffles<Lanes>::split(a, b, c, vx, vy, vz);
+      store(x + i, vx);
+      store(y + i, vy);
+      store(z + i, vz);
     }
-    split_tail(xyz, i, n, x, y, z);
+    for (; i < n; ++i) {
+      x[i] = xyz[3 * i];
+      y[i] = xyz[3 * i + 1];
+      z[i] = xyz[3 * i + 2];
+    }
   }
 
   // xyz[3 i], xyz[3 i + 1], xyz[3 i + 2] += x[i], y[i], z[i] for i < n.
   [[gnu::always_inline]] static void add_merged(const Real* x, const Real* y, const Real* z, Index n, Real* xyz) {
     Index i = 0;
-    for (; i + 2 <= n; i += 2) {
-      Pair px, py, pz;
-      load(px, x + i);
-      load(py, y + i);
-      load(pz, z + i);
-      Real* out = xyz + 3 * i;
-      add_to(out, __builtin_shufflevector(px, py, 0, 2));      // x0 y0
-      add_to(out + 2, __builtin_shufflevector(pz, px, 0, 3));  // z0 x1
-      add_to(out + 4, __builtin_shufflevector(py, pz, 1, 3));  // y1 z1
+    for (; i + Lanes <= n; i += Lanes) {
+      Vector vx, vy, vz, a, b, c;
+      load(vx, x + i);
+      load(vy, y + i);
+      load(vz, z + i);
+      Shuffles<Lanes>::merge(vx, vy, vz, a, b, c);
+      add_to(xyz + 3 * i, a);
+      add_to(xyz + 3 * i + Lanes, b);
+      add_to(xyz + 3 * i + 2 * Lanes, c);
     }
-    add_merged_tail(x, y, z, i, n, xyz);
-  }
-};
-
-template <>
-struct Interleaved<4> {
-  using Quad = Real __attribute__((vector_size(4 * sizeof(Real))));
-
-  [[gnu::always_inline]] static void split(const Real* xyz, Index n, Real* x, Real* y, Real* z) {
-    Index i = 0;
-    for (; i + 4 <= n; i += 4) {
-      Quad a, b, c;
-      load(a, xyz + 3 * i);      // x0 y0 z0 x1
-      load(b, xyz + 3 * i + 4);  // y1 z1 x2 y2
-      load(c, xyz + 3 * i + 8);  // z2 x3 y3 z3
-      const Quad xy02 = __builtin_shufflevector(a, b, 0, 1, 6, 7);
-      const Quad zx13 = __builtin_shufflevector(a, c, 2, 3, 4, 5);
-      const Quad yz13 = __builtin_shufflevector(b, c, 0, 1, 6, 7);
-      store(x + i, __builtin_shufflevector(xy02, zx13, 0, 5, 2, 7));
-      store(y + i, __builtin_shufflevector(xy02, yz13, 1, 4, 3, 6));
-      store(z + i, __builtin_shufflevector(zx13, yz13, 0, 5, 2, 7));
+    for (; i < n; ++i) {
+      xyz[3 * i] += x[i];
+      xyz[3 * i + 1] += y[i];
+      xyz[3 * i + 2] += z[i];
     }
-    split_tail(xyz, i, n, x, y, z);
-  }
-
-  [[gnu::always_inline]] static void add_merged(const Real* x, const Real* y, const Real* z, Index n, Real* xyz) {
-    Index i = 0;
-    for (; i + 4 <= n; i += 4) {
-      Quad qx, qy, qz;
-      load(qx, x + i);
-      load(qy, y + i);
-      load(qz, z + i);
-      const Quad xy02 = __builtin_shufflevector(qx, qy, 0, 4, 2, 6);
-      const Quad zx13 = __builtin_shufflevector(qz, qx, 0, 5, 2, 7);
-      const Quad yz13 = __builtin_shufflevector(qy, qz, 1, 5, 3, 7);
-      Real* out = xyz + 3 * i;
-      add_to(out, __builtin_shufflevector(xy02, zx13, 0, 1, 4, 5));      // x0 y0 z0 x1
-      add_to(out + 4, __builtin_shufflevector(yz13, xy02, 0, 1, 6, 7));  // y1 z1 x2 y2
-      add_to(out + 8, __builtin_shufflevector(zx13, yz13, 2, 3, 6, 7));  // z2 x3 y3 z3
-    }
-    add_merged_tail(x, y, z, i, n, xyz);
   }
 };
 

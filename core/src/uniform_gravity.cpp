@@ -17,22 +17,32 @@ std::string UniformGravity::describe() const {
 
 void UniformGravity::accumulate(const ForceInput& in, Points f) const { f.noalias() += g_ * in.mass.transpose(); }
 
-void UniformGravity::accumulate_then_scale(const ForceInput& in, Points f, const VectorX& inverse_mass) const {
-  // (f + m g) / m as accumulate and the scaling compute it, in one pass; on
-  // plain pointers where f is contiguous (every State), as Eigen addresses a
-  // strided view's columns by their run-time stride.
-  if (f.outerStride() != 3) {
-    for (Index i = 0; i < f.cols(); ++i) f.col(i) = (f.col(i) + g_ * in.mass[i]) * inverse_mass[i];
-    return;
-  }
-  Real* __restrict p = f.data();
-  const Real* m = in.mass.data();
+namespace {
+
+// (f + m g) / m column by column on plain pointers, the columns of f at
+// stride fs; Contiguous fixes it at 3 (every State), so the index arithmetic
+// folds. Eigen addresses a strided view's columns by their run-time stride.
+template <bool Contiguous>
+void add_and_scale(const Vec3& g, const VectorX& mass, const VectorX& inverse_mass, Real* __restrict f, Index fs) {
+  if constexpr (Contiguous) fs = 3;
+  const Real* m = mass.data();
   const Real* w = inverse_mass.data();
-  const Real g0 = g_.x(), g1 = g_.y(), g2 = g_.z();
-  for (Index i = 0; i < f.cols(); ++i, p += 3) {
-    p[0] = (p[0] + g0 * m[i]) * w[i];
-    p[1] = (p[1] + g1 * m[i]) * w[i];
-    p[2] = (p[2] + g2 * m[i]) * w[i];
+  for (Index i = 0; i < mass.size(); ++i) {
+    Real* p = f + fs * i;
+    p[0] = (p[0] + g.x() * m[i]) * w[i];
+    p[1] = (p[1] + g.y() * m[i]) * w[i];
+    p[2] = (p[2] + g.z() * m[i]) * w[i];
+  }
+}
+
+}  // namespace
+
+void UniformGravity::accumulate_then_scale(const ForceInput& in, Points f, const VectorX& inverse_mass) const {
+  // (f + m g) / m as accumulate and the scaling compute it, in one pass.
+  if (f.outerStride() == 3) {
+    add_and_scale<true>(g_, in.mass, inverse_mass, f.data(), 3);
+  } else {
+    add_and_scale<false>(g_, in.mass, inverse_mass, f.data(), f.outerStride());
   }
 }
 
