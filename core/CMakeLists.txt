@@ -10,7 +10,8 @@ add_library(odeval_core
   src/integrator_catalog.cpp
   src/step_matrix.cpp
   src/block_sparse_matrix.cpp
-  src/jacobian_product.cpp)
+  src/jacobian_product.cpp
+  src/scalar_cast.cpp)
 add_library(odeval::core ALIAS odeval_core)
 target_include_directories(odeval_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -12,26 +12,30 @@
 namespace odeval::detail {
 
 // The force on end i (f_j is its opposite): the edge loop's formula.
-inline Vec3 spring_force(const Spring& s, const ForceInput& in) {
+template <class S>
+typename Shapes<S>::Vec3 spring_force(const BasicSpring<S>& s, const BasicForceInput<S>& in) {
+  using Vec3 = typename Shapes<S>::Vec3;
   const Vec3 d = in.x.col(s.j) - in.x.col(s.i);
-  const Real r = d.norm();
+  const S r = d.norm();
   const Vec3 u = d / r;
   // Elongation rate (v_j - v_i) . u: positive while the spring stretches.
-  const Real rate = (in.v.col(s.j) - in.v.col(s.i)).dot(u);
+  const S rate = (in.v.col(s.j) - in.v.col(s.i)).dot(u);
   return (s.stiffness * (r - s.rest_length) + s.damping * rate) * u;
 }
 
 // k/2 (r - l)^2.
-inline Real spring_potential(const Spring& s, const ForceInput& in) {
-  const Real stretch = (in.x.col(s.j) - in.x.col(s.i)).norm() - s.rest_length;
-  return Real{0.5} * s.stiffness * stretch * stretch;
+template <class S>
+S spring_potential(const BasicSpring<S>& s, const BasicForceInput<S>& in) {
+  const S stretch = (in.x.col(s.j) - in.x.col(s.i)).norm() - s.rest_length;
+  return S{0.5} * s.stiffness * stretch * stretch;
 }
 
 // nu ((v_j - v_i) . u)^2; exactly 0 without a damper.
-inline Real spring_power(const Spring& s, const ForceInput& in) {
+template <class S>
+S spring_power(const BasicSpring<S>& s, const BasicForceInput<S>& in) {
   if (s.damping == 0) return 0;
-  const Vec3 d = in.x.col(s.j) - in.x.col(s.i);
-  const Real rate = (in.v.col(s.j) - in.v.col(s.i)).dot(d) / d.norm();
+  const typename Shapes<S>::Vec3 d = in.x.col(s.j) - in.x.col(s.i);
+  const S rate = (in.v.col(s.j) - in.v.col(s.i)).dot(d) / d.norm();
   return s.damping * rate * rate;
 }
 
@@ -40,9 +44,12 @@ inline Real spring_power(const Spring& s, const ForceInput& in) {
 //   dg/dd = k [(1 - l/r) I + (l/r) u u^T] + (nu / r) [u w^T P + (w . u) P]
 //   dg/dw = nu u u^T
 // and d/dx_i = -d/dd, d/dx_j = +d/dd; f_j = -f_i.
-inline void add_spring_jacobian(const Spring& s, const ForceInput& in, JacobianSink& sink) {
+template <class S>
+void add_spring_jacobian(const BasicSpring<S>& s, const BasicForceInput<S>& in, BasicJacobianSink<S>& sink) {
+  using Vec3 = typename Shapes<S>::Vec3;
+  using Mat3 = typename Shapes<S>::Mat3;
   const Vec3 d = in.x.col(s.j) - in.x.col(s.i);
-  const Real r = d.norm();
+  const S r = d.norm();
   const Vec3 u = d / r;
   const Mat3 uu = u * u.transpose();
   const Mat3 I = Mat3::Identity();
@@ -50,7 +57,7 @@ inline void add_spring_jacobian(const Spring& s, const ForceInput& in, JacobianS
   // the definite part clamps it at zero and leaves out the damper's
   // position derivative, as cloth codes do.
   const bool definite = sink.definite_part();
-  const Real transverse = definite ? std::max(Real{0}, 1 - s.rest_length / r) : 1 - s.rest_length / r;
+  const S transverse = definite ? std::max(S{0}, 1 - s.rest_length / r) : 1 - s.rest_length / r;
   Mat3 K = s.stiffness * (transverse * I + (1 - transverse) * uu);
   if (s.damping != 0) {
     const Vec3 w = in.v.col(s.j) - in.v.col(s.i);

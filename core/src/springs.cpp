@@ -24,31 +24,31 @@ void check(bool ok, std::size_t s, const std::string& what) {
 // order, so the forces are the same bits (tested). Undamped, the elastic
 // term alone without the velocity loads (the same figures: the damping term
 // would add exactly 0); an undamped cloth costs 1.4 times less this way.
-template <bool Damped, bool Contiguous>
-void add_spring_forces(const std::vector<Spring>& springs, const Real* __restrict x, Index xs, const Real* __restrict v,
-                       Index vs, Real* __restrict f, Index fs) {
+template <bool Damped, bool Contiguous, class S>
+void add_spring_forces(const std::vector<BasicSpring<S>>& springs, const S* __restrict x, Index xs,
+                       const S* __restrict v, Index vs, S* __restrict f, Index fs) {
   if constexpr (Contiguous) xs = vs = fs = 3;
-  for (const Spring& s : springs) {
-    const Real* xi = x + xs * s.i;
-    const Real* xj = x + xs * s.j;
-    const Real d0 = xj[0] - xi[0];
-    const Real d1 = xj[1] - xi[1];
-    const Real d2 = xj[2] - xi[2];
-    const Real r = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-    Real g0, g1, g2;
+  for (const BasicSpring<S>& s : springs) {
+    const S* xi = x + xs * s.i;
+    const S* xj = x + xs * s.j;
+    const S d0 = xj[0] - xi[0];
+    const S d1 = xj[1] - xi[1];
+    const S d2 = xj[2] - xi[2];
+    const S r = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    S g0, g1, g2;
     if constexpr (Damped) {
-      const Real u0 = d0 / r, u1 = d1 / r, u2 = d2 / r;
-      const Real* vi = v + vs * s.i;
-      const Real* vj = v + vs * s.j;
-      const Real rate = (vj[0] - vi[0]) * u0 + (vj[1] - vi[1]) * u1 + (vj[2] - vi[2]) * u2;
-      const Real magnitude = s.stiffness * (r - s.rest_length) + s.damping * rate;
+      const S u0 = d0 / r, u1 = d1 / r, u2 = d2 / r;
+      const S* vi = v + vs * s.i;
+      const S* vj = v + vs * s.j;
+      const S rate = (vj[0] - vi[0]) * u0 + (vj[1] - vi[1]) * u1 + (vj[2] - vi[2]) * u2;
+      const S magnitude = s.stiffness * (r - s.rest_length) + s.damping * rate;
       g0 = magnitude * u0, g1 = magnitude * u1, g2 = magnitude * u2;
     } else {
-      const Real magnitude = s.stiffness * (r - s.rest_length);
+      const S magnitude = s.stiffness * (r - s.rest_length);
       g0 = magnitude * (d0 / r), g1 = magnitude * (d1 / r), g2 = magnitude * (d2 / r);
     }
-    Real* fi = f + fs * s.i;
-    Real* fj = f + fs * s.j;
+    S* fi = f + fs * s.i;
+    S* fj = f + fs * s.j;
     fi[0] += g0;
     fi[1] += g1;
     fi[2] += g2;
@@ -58,19 +58,21 @@ void add_spring_forces(const std::vector<Spring>& springs, const Real* __restric
   }
 }
 
-template <bool Damped>
-void add_spring_forces(const std::vector<Spring>& springs, const ForceInput& in, Points f) {
+template <bool Damped, class S>
+void add_spring_forces(const std::vector<BasicSpring<S>>& springs, const BasicForceInput<S>& in,
+                       typename Shapes<S>::Points f) {
   const Index xs = in.x.outerStride(), vs = in.v.outerStride(), fs = f.outerStride();
   if (xs == 3 && vs == 3 && fs == 3) {
-    add_spring_forces<Damped, true>(springs, in.x.data(), xs, in.v.data(), vs, f.data(), fs);
+    add_spring_forces<Damped, true, S>(springs, in.x.data(), xs, in.v.data(), vs, f.data(), fs);
   } else {
-    add_spring_forces<Damped, false>(springs, in.x.data(), xs, in.v.data(), vs, f.data(), fs);
+    add_spring_forces<Damped, false, S>(springs, in.x.data(), xs, in.v.data(), vs, f.data(), fs);
   }
 }
 
 }  // namespace
 
-SpringNetwork::SpringNetwork(std::vector<Spring> springs, Index particles) : springs_(std::move(springs)) {
+template <class S>
+BasicSpringNetwork<S>::BasicSpringNetwork(std::vector<Spring> springs, Index particles) : springs_(std::move(springs)) {
   for (std::size_t s = 0; s < springs_.size(); ++s) {
     const Spring& sp = springs_[s];
     check(sp.i >= 0 && sp.i < particles && sp.j >= 0 && sp.j < particles, s,
@@ -87,30 +89,41 @@ SpringNetwork::SpringNetwork(std::vector<Spring> springs, Index particles) : spr
   }
 }
 
-std::string SpringNetwork::describe() const { return "damped springs (" + std::to_string(springs_.size()) + " edges)"; }
+template <class S>
+std::string BasicSpringNetwork<S>::describe() const {
+  return "damped springs (" + std::to_string(springs_.size()) + " edges)";
+}
 
-void SpringNetwork::accumulate(const ForceInput& in, Points f) const {
+template <class S>
+void BasicSpringNetwork<S>::accumulate(const ForceInput& in, Points f) const {
   if (damped_) {
-    add_spring_forces<true>(springs_, in, f);
+    add_spring_forces<true, S>(springs_, in, f);
   } else {
-    add_spring_forces<false>(springs_, in, f);
+    add_spring_forces<false, S>(springs_, in, f);
   }
 }
 
-Real SpringNetwork::potential_energy(const ForceInput& in) const {
-  Real u = 0;
+template <class S>
+S BasicSpringNetwork<S>::potential_energy(const ForceInput& in) const {
+  S u = 0;
   for (const Spring& s : springs_) u += detail::spring_potential(s, in);
   return u;
 }
 
-Real SpringNetwork::dissipated_power(const ForceInput& in) const {
-  Real p = 0;
+template <class S>
+S BasicSpringNetwork<S>::dissipated_power(const ForceInput& in) const {
+  S p = 0;
   for (const Spring& s : springs_) p += detail::spring_power(s, in);
   return p;
 }
 
-void SpringNetwork::add_jacobian(const ForceInput& in, JacobianSink& sink) const {
+template <class S>
+void BasicSpringNetwork<S>::add_jacobian(const ForceInput& in, JacobianSink& sink) const {
   for (const Spring& s : springs_) detail::add_spring_jacobian(s, in, sink);
 }
+
+template class BasicSpringNetwork<float>;
+template class BasicSpringNetwork<double>;
+template class BasicSpringNetwork<long double>;
 
 }  // namespace odeval

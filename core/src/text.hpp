@@ -8,10 +8,12 @@
 
 namespace odeval::detail {
 
-inline std::string number(Real value) {
+// Every scalar is shown as the double nearest it: enough for a message.
+template <class S>
+std::string number(S value) {
   std::ostringstream out;
   out.precision(17);
-  out << value;
+  out << static_cast<double>(value);
   return out.str();
 }
 

@@ -6,29 +6,35 @@
 
 namespace odeval {
 
-UniformGravity::UniformGravity(const Vec3& g) : g_(g) {
+template <class S>
+BasicUniformGravity<S>::BasicUniformGravity(const Vec3& g) : g_(g) {
   if (!g.allFinite()) throw std::invalid_argument("uniform gravity g: expected finite components");
 }
 
-std::string UniformGravity::describe() const {
+template <class S>
+std::string BasicUniformGravity<S>::describe() const {
   return "uniform gravity g = (" + detail::number(g_.x()) + ", " + detail::number(g_.y()) + ", " +
          detail::number(g_.z()) + ")";
 }
 
-void UniformGravity::accumulate(const ForceInput& in, Points f) const { f.noalias() += g_ * in.mass.transpose(); }
+template <class S>
+void BasicUniformGravity<S>::accumulate(const ForceInput& in, Points f) const {
+  f.noalias() += g_ * in.mass.transpose();
+}
 
 namespace {
 
 // (f + m g) / m column by column on plain pointers, the columns of f at
 // stride fs; Contiguous fixes it at 3 (every State), so the index arithmetic
 // folds. Eigen addresses a strided view's columns by their run-time stride.
-template <bool Contiguous>
-void add_and_scale(const Vec3& g, const VectorX& mass, const VectorX& inverse_mass, Real* __restrict f, Index fs) {
+template <bool Contiguous, class S>
+void add_and_scale(const typename Shapes<S>::Vec3& g, const typename Shapes<S>::VectorX& mass,
+                   const typename Shapes<S>::VectorX& inverse_mass, S* __restrict f, Index fs) {
   if constexpr (Contiguous) fs = 3;
-  const Real* m = mass.data();
-  const Real* w = inverse_mass.data();
+  const S* m = mass.data();
+  const S* w = inverse_mass.data();
   for (Index i = 0; i < mass.size(); ++i) {
-    Real* p = f + fs * i;
+    S* p = f + fs * i;
     p[0] = (p[0] + g.x() * m[i]) * w[i];
     p[1] = (p[1] + g.y() * m[i]) * w[i];
     p[2] = (p[2] + g.z() * m[i]) * w[i];
@@ -37,15 +43,23 @@ void add_and_scale(const Vec3& g, const VectorX& mass, const VectorX& inverse_ma
 
 }  // namespace
 
-void UniformGravity::accumulate_then_scale(const ForceInput& in, Points f, const VectorX& inverse_mass) const {
+template <class S>
+void BasicUniformGravity<S>::accumulate_then_scale(const ForceInput& in, Points f, const VectorX& inverse_mass) const {
   // (f + m g) / m as accumulate and the scaling compute it, in one pass.
   if (f.outerStride() == 3) {
-    add_and_scale<true>(g_, in.mass, inverse_mass, f.data(), 3);
+    add_and_scale<true, S>(g_, in.mass, inverse_mass, f.data(), 3);
   } else {
-    add_and_scale<false>(g_, in.mass, inverse_mass, f.data(), f.outerStride());
+    add_and_scale<false, S>(g_, in.mass, inverse_mass, f.data(), f.outerStride());
   }
 }
 
-Real UniformGravity::potential_energy(const ForceInput& in) const { return -(g_.transpose() * in.x * in.mass)(0); }
+template <class S>
+S BasicUniformGravity<S>::potential_energy(const ForceInput& in) const {
+  return -(g_.transpose() * in.x * in.mass)(0);
+}
+
+template class BasicUniformGravity<float>;
+template class BasicUniformGravity<double>;
+template class BasicUniformGravity<long double>;
 
 }  // namespace odeval

@@ -16,6 +16,7 @@ namespace {
 // A pair law that records which pairs it saw. Particle k has mass k + 1, so
 // the masses name the pair.
 struct CountingPair {
+  using Scalar = Real;
   std::multiset<std::pair<int, int>>* seen;
   void record(Real mi, Real mj) const { seen->insert({static_cast<int>(mi) - 1, static_cast<int>(mj) - 1}); }
   [[nodiscard]] Vec3 force(const Vec3& d, Real mi, Real mj) const {

@@ -1,5 +1,6 @@
 #pragma once
-// A force model: one term of the total force f(x, v, t) on every particle.
+// A force model: one term of the total force f(x, v, t) on every particle,
+// evaluated in scalar S.
 //
 // Forces are immutable once built and shared between copies of a system, so a
 // ParticleSystem stays a cheap value type and may be read from several threads.
@@ -13,9 +14,12 @@ namespace odeval {
 // Receives the 3 x 3 blocks of the force Jacobian: d f_row / d x_col and
 // d f_row / d v_col. Blocks for the same (row, col) pair may arrive several
 // times and are summed by the receiver.
-class JacobianSink {
+template <class S>
+class BasicJacobianSink {
  public:
-  virtual ~JacobianSink() = default;
+  using Mat3 = typename Shapes<S>::Mat3;
+
+  virtual ~BasicJacobianSink() = default;
   virtual void add_position_block(Index row, Index col, const Mat3& dfdx) = 0;
   virtual void add_velocity_block(Index row, Index col, const Mat3& dfdv) = 0;
   // Both blocks of one (row, col) at once: what a damped spring has, and a
@@ -53,16 +57,24 @@ class JacobianSink {
 };
 
 // What a force sees of the system at one instant.
-struct ForceInput {
-  Real t;
-  ConstPoints x;
-  ConstPoints v;
-  const VectorX& mass;
+template <class S>
+struct BasicForceInput {
+  S t;
+  typename Shapes<S>::ConstPoints x;
+  typename Shapes<S>::ConstPoints v;
+  const typename Shapes<S>::VectorX& mass;
 };
 
-class Force {
+template <class S>
+class BasicForce {
  public:
-  virtual ~Force() = default;
+  using Scalar = S;
+  using ForceInput = BasicForceInput<S>;
+  using JacobianSink = BasicJacobianSink<S>;
+  using Points = typename Shapes<S>::Points;
+  using VectorX = typename Shapes<S>::VectorX;
+
+  virtual ~BasicForce() = default;
 
   // Short description for manifests and messages, e.g. "uniform gravity".
   [[nodiscard]] virtual std::string describe() const = 0;
@@ -80,13 +92,13 @@ class Force {
   }
 
   // Potential energy of this force; zero for non-conservative terms.
-  [[nodiscard]] virtual Real potential_energy(const ForceInput& in) const = 0;
+  [[nodiscard]] virtual S potential_energy(const ForceInput& in) const = 0;
 
   // Power this force removes from the system (>= 0); zero for conservative terms.
-  [[nodiscard]] virtual Real dissipated_power(const ForceInput& /*in*/) const { return 0; }
+  [[nodiscard]] virtual S dissipated_power(const ForceInput& /*in*/) const { return 0; }
 
   // True when f depends on v: explicit kicks then see the velocity in hand and
-  // the splitting methods lose their order (DESIGN.md section 3).
+  // the splitting methods lose their order (docs/integrators.md).
   [[nodiscard]] virtual bool velocity_dependent() const { return false; }
 
   // Adds the analytic Jacobian blocks of this force.
@@ -96,5 +108,9 @@ class Force {
   // reserve sparse storage without a dense N^2 matrix).
   [[nodiscard]] virtual Index jacobian_blocks(Index particles) const = 0;
 };
+
+using JacobianSink = BasicJacobianSink<Real>;
+using ForceInput = BasicForceInput<Real>;
+using Force = BasicForce<Real>;
 
 }  // namespace odeval

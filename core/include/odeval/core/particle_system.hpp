@@ -1,5 +1,6 @@
 #pragma once
-// N particles (masses, pinned flags) and the forces acting on them.
+// N particles (masses, pinned flags) and the forces acting on them, in
+// scalar S (compiled for float, double and long double).
 //
 // A pinned particle has infinite inertia: its inverse mass is 0, so every
 // integrator leaves it exactly where it is (its velocity is held at zero).
@@ -13,13 +14,23 @@
 
 namespace odeval {
 
-class ParticleSystem {
+template <class S>
+class BasicParticleSystem {
  public:
-  ParticleSystem() = default;
+  using Scalar = S;
+  using Force = BasicForce<S>;
+  using State = BasicState<S>;
+  using JacobianSink = BasicJacobianSink<S>;
+  using Vec3 = typename Shapes<S>::Vec3;
+  using VectorX = typename Shapes<S>::VectorX;
+  using Points = typename Shapes<S>::Points;
+  using ConstPoints = typename Shapes<S>::ConstPoints;
+
+  BasicParticleSystem() = default;
   // Throws std::invalid_argument on a non-positive or non-finite mass, or when
   // `pinned` does not have one entry per particle.
-  ParticleSystem(VectorX masses, std::vector<bool> pinned);
-  explicit ParticleSystem(VectorX masses);
+  BasicParticleSystem(VectorX masses, std::vector<bool> pinned);
+  explicit BasicParticleSystem(VectorX masses);
 
   [[nodiscard]] Index size() const { return mass_.size(); }
   [[nodiscard]] const VectorX& masses() const { return mass_; }
@@ -32,17 +43,17 @@ class ParticleSystem {
   [[nodiscard]] bool velocity_dependent() const;
 
   // f = sum of all forces (overwrites f).
-  void total_force(Real t, ConstPoints x, ConstPoints v, Points f) const;
+  void total_force(S t, ConstPoints x, ConstPoints v, Points f) const;
   // a = f / m, zero on pinned particles (overwrites a).
-  void accelerations(Real t, ConstPoints x, ConstPoints v, Points a) const;
+  void accelerations(S t, ConstPoints x, ConstPoints v, Points a) const;
   // The first-order right-hand side dX/dt = (v, a) on the 6N layout of State.
-  void derivative(Real t, const State& s, State& dsdt) const;
-  void add_jacobian(Real t, const State& s, JacobianSink& sink) const;
+  void derivative(S t, const State& s, State& dsdt) const;
+  void add_jacobian(S t, const State& s, JacobianSink& sink) const;
 
-  [[nodiscard]] Real kinetic_energy(const State& s) const;
-  [[nodiscard]] Real potential_energy(const State& s, Real t = 0) const;
-  [[nodiscard]] Real energy(const State& s, Real t = 0) const;
-  [[nodiscard]] Real dissipated_power(const State& s, Real t = 0) const;
+  [[nodiscard]] S kinetic_energy(const State& s) const;
+  [[nodiscard]] S potential_energy(const State& s, S t = 0) const;
+  [[nodiscard]] S energy(const State& s, S t = 0) const;
+  [[nodiscard]] S dissipated_power(const State& s, S t = 0) const;
   [[nodiscard]] Vec3 momentum(const State& s) const;
   // About the origin.
   [[nodiscard]] Vec3 angular_momentum(const State& s) const;
@@ -55,5 +66,11 @@ class ParticleSystem {
   VectorX inverse_mass_;
   std::vector<std::shared_ptr<const Force>> forces_;
 };
+
+extern template class BasicParticleSystem<float>;
+extern template class BasicParticleSystem<double>;
+extern template class BasicParticleSystem<long double>;
+
+using ParticleSystem = BasicParticleSystem<Real>;
 
 }  // namespace odeval

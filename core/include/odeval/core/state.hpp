@@ -1,19 +1,25 @@
 #pragma once
-// Phase-space state X = (x, v) of N particles in 3-D.
+// Phase-space state X = (x, v) of N particles in 3-D, in scalar S.
 //
-// Stored as one contiguous buffer of 6N reals: all positions (3 x N, column
-// per particle), then all velocities. The layout lets a reference solver wrap
-// the state as its own vector without copying, and keeps every integrator
-// update a pair of dense vector operations.
+// Stored as one contiguous buffer of 6N scalars: all positions (3 x N,
+// column per particle), then all velocities. The layout lets a reference
+// solver wrap the state as its own vector without copying, and keeps every
+// integrator update a pair of dense vector operations.
 
 #include <odeval/core/real.hpp>
 
 namespace odeval {
 
-class State {
+template <class S>
+class BasicState {
  public:
-  State() = default;
-  explicit State(Index particles) : n_(particles), data_(VectorX::Zero(6 * particles)) {}
+  using Scalar = S;
+  using PointsMap = typename Shapes<S>::PointsMap;
+  using ConstPointsMap = typename Shapes<S>::ConstPointsMap;
+  using VectorX = typename Shapes<S>::VectorX;
+
+  BasicState() = default;
+  explicit BasicState(Index particles) : n_(particles), data_(VectorX::Zero(6 * particles)) {}
 
   [[nodiscard]] Index size() const { return n_; }
 
@@ -37,11 +43,13 @@ class State {
 
   [[nodiscard]] bool all_finite() const { return data_.allFinite(); }
 
-  friend bool operator==(const State& a, const State& b) { return a.n_ == b.n_ && a.data_ == b.data_; }
+  friend bool operator==(const BasicState& a, const BasicState& b) { return a.n_ == b.n_ && a.data_ == b.data_; }
 
  private:
   Index n_ = 0;
   VectorX data_;
 };
+
+using State = BasicState<Real>;
 
 }  // namespace odeval

@@ -11,25 +11,36 @@
 
 namespace odeval {
 
-class Gravitation final : public Force {
+template <class S>
+class BasicGravitation final : public BasicForce<S> {
  public:
-  static constexpr Real kSI = 6.67e-11;  // G in m^3 kg^-1 s^-2
+  using typename BasicForce<S>::ForceInput;
+  using typename BasicForce<S>::JacobianSink;
+  using typename BasicForce<S>::Points;
+
+  static constexpr S kSI = S(6.67e-11);  // G in m^3 kg^-1 s^-2
 
   // Throws std::invalid_argument when G <= 0 or softening < 0 (or non-finite).
-  explicit Gravitation(Real G = kSI, Real softening = 0);
+  explicit BasicGravitation(S G = kSI, S softening = 0);
 
-  [[nodiscard]] Real G() const { return G_; }
-  [[nodiscard]] Real softening() const { return eps_; }
+  [[nodiscard]] S G() const { return G_; }
+  [[nodiscard]] S softening() const { return eps_; }
 
   [[nodiscard]] std::string describe() const override;
   void accumulate(const ForceInput& in, Points f) const override;
-  [[nodiscard]] Real potential_energy(const ForceInput& in) const override;
+  [[nodiscard]] S potential_energy(const ForceInput& in) const override;
   void add_jacobian(const ForceInput& in, JacobianSink& sink) const override;
   [[nodiscard]] Index jacobian_blocks(Index particles) const override { return particles * particles; }
 
  private:
-  Real G_;
-  Real eps_;
+  S G_;
+  S eps_;
 };
+
+extern template class BasicGravitation<float>;
+extern template class BasicGravitation<double>;
+extern template class BasicGravitation<long double>;
+
+using Gravitation = BasicGravitation<Real>;
 
 }  // namespace odeval

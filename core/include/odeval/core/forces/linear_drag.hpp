@@ -5,23 +5,34 @@
 
 namespace odeval {
 
-class LinearDrag final : public Force {
+template <class S>
+class BasicLinearDrag final : public BasicForce<S> {
  public:
-  // Throws std::invalid_argument when c < 0 or non-finite.
-  explicit LinearDrag(Real c);
+  using typename BasicForce<S>::ForceInput;
+  using typename BasicForce<S>::JacobianSink;
+  using typename BasicForce<S>::Points;
 
-  [[nodiscard]] Real coefficient() const { return c_; }
+  // Throws std::invalid_argument when c < 0 or non-finite.
+  explicit BasicLinearDrag(S c);
+
+  [[nodiscard]] S coefficient() const { return c_; }
 
   [[nodiscard]] std::string describe() const override;
   void accumulate(const ForceInput& in, Points f) const override;
-  [[nodiscard]] Real potential_energy(const ForceInput& /*in*/) const override { return 0; }
-  [[nodiscard]] Real dissipated_power(const ForceInput& in) const override;
+  [[nodiscard]] S potential_energy(const ForceInput& /*in*/) const override { return 0; }
+  [[nodiscard]] S dissipated_power(const ForceInput& in) const override;
   [[nodiscard]] bool velocity_dependent() const override { return c_ != 0; }
   void add_jacobian(const ForceInput& in, JacobianSink& sink) const override;
   [[nodiscard]] Index jacobian_blocks(Index particles) const override { return particles; }
 
  private:
-  Real c_;
+  S c_;
 };
+
+extern template class BasicLinearDrag<float>;
+extern template class BasicLinearDrag<double>;
+extern template class BasicLinearDrag<long double>;
+
+using LinearDrag = BasicLinearDrag<Real>;
 
 }  // namespace odeval

@@ -4,10 +4,11 @@
 // third law): N (N - 1) / 2 evaluations of the pair law per force
 // evaluation, and total momentum conserved to roundoff.
 //
-// A pair law is a small value type with, for d = x_j - x_i and the masses:
-//   Vec3 force(const Vec3& d, Real mi, Real mj)      the force on i (on j: minus it)
-//   Real potential(const Vec3& d, Real mi, Real mj)  the pair's potential energy
-//   Mat3 stiffness(const Vec3& d, Real mi, Real mj)  d force / d d
+// A pair law is a small value type with its scalar `Scalar` (S) and, for
+// d = x_j - x_i and the masses:
+//   Vec3 force(const Vec3& d, S mi, S mj)      the force on i (on j: minus it)
+//   S    potential(const Vec3& d, S mi, S mj)  the pair's potential energy
+//   Mat3 stiffness(const Vec3& d, S mi, S mj)  d force / d d
 // The loops here are the only ones a pairwise force runs, so a test that
 // counts a law's calls counts the force's pair evaluations.
 
@@ -16,7 +17,9 @@
 namespace odeval {
 
 template <class Law>
-void accumulate_pairs(const Law& law, const ForceInput& in, Points f) {
+void accumulate_pairs(const Law& law, const BasicForceInput<typename Law::Scalar>& in,
+                      typename Shapes<typename Law::Scalar>::Points f) {
+  using Vec3 = typename Shapes<typename Law::Scalar>::Vec3;
   const Index n = in.x.cols();
   for (Index i = 0; i < n; ++i) {
     const Vec3 xi = in.x.col(i);
@@ -31,9 +34,9 @@ void accumulate_pairs(const Law& law, const ForceInput& in, Points f) {
 }
 
 template <class Law>
-Real pair_potential(const Law& law, const ForceInput& in) {
+typename Law::Scalar pair_potential(const Law& law, const BasicForceInput<typename Law::Scalar>& in) {
   const Index n = in.x.cols();
-  Real u = 0;
+  typename Law::Scalar u = 0;
   for (Index i = 0; i < n; ++i) {
     for (Index j = i + 1; j < n; ++j) u += law.potential(in.x.col(j) - in.x.col(i), in.mass[i], in.mass[j]);
   }
@@ -42,11 +45,13 @@ Real pair_potential(const Law& law, const ForceInput& in) {
 
 // With K = d force_i / d d: d f_i / d x_j = K, d f_i / d x_i = -K, and f_j = -f_i.
 template <class Law>
-void add_pair_jacobian(const Law& law, const ForceInput& in, JacobianSink& sink) {
+void add_pair_jacobian(const Law& law, const BasicForceInput<typename Law::Scalar>& in,
+                       BasicJacobianSink<typename Law::Scalar>& sink) {
   const Index n = in.x.cols();
   for (Index i = 0; i < n; ++i) {
     for (Index j = i + 1; j < n; ++j) {
-      const Mat3 K = law.stiffness(in.x.col(j) - in.x.col(i), in.mass[i], in.mass[j]);
+      const typename Shapes<typename Law::Scalar>::Mat3 K =
+          law.stiffness(in.x.col(j) - in.x.col(i), in.mass[i], in.mass[j]);
       sink.add_pair_blocks(i, j, K, nullptr);
     }
   }

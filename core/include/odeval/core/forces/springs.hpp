@@ -5,7 +5,7 @@
 //   damping on i:  f =  nu ((v_j - v_i) . u) u    (resists the rate of elongation)
 //   on j: the opposite of both, so the network's total force is zero.
 // The course prints the damping term with the opposite sign; taken literally
-// that injects energy (DESIGN.md section 2), so the physical sign is used.
+// that injects energy (docs/physics.md), so the physical sign is used.
 //   U = sum k/2 (r - l)^2,   dissipated power = sum nu ((v_j - v_i) . u)^2.
 
 #include <odeval/core/force.hpp>
@@ -14,26 +14,33 @@
 
 namespace odeval {
 
-struct Spring {
+template <class S>
+struct BasicSpring {
   Index i;
   Index j;
-  Real stiffness;
-  Real rest_length;
-  Real damping = 0;
+  S stiffness;
+  S rest_length;
+  S damping = 0;
 };
 
-class SpringNetwork final : public Force {
+template <class S>
+class BasicSpringNetwork final : public BasicForce<S> {
  public:
+  using typename BasicForce<S>::ForceInput;
+  using typename BasicForce<S>::JacobianSink;
+  using typename BasicForce<S>::Points;
+  using Spring = BasicSpring<S>;
+
   // Throws std::invalid_argument naming the spring on a bad index, i == j, a
   // negative or non-finite k, l or nu.  `particles` bounds the indices.
-  SpringNetwork(std::vector<Spring> springs, Index particles);
+  BasicSpringNetwork(std::vector<Spring> springs, Index particles);
 
   [[nodiscard]] const std::vector<Spring>& springs() const { return springs_; }
 
   [[nodiscard]] std::string describe() const override;
   void accumulate(const ForceInput& in, Points f) const override;
-  [[nodiscard]] Real potential_energy(const ForceInput& in) const override;
-  [[nodiscard]] Real dissipated_power(const ForceInput& in) const override;
+  [[nodiscard]] S potential_energy(const ForceInput& in) const override;
+  [[nodiscard]] S dissipated_power(const ForceInput& in) const override;
   [[nodiscard]] bool velocity_dependent() const override { return damped_; }
   void add_jacobian(const ForceInput& in, JacobianSink& sink) const override;
   [[nodiscard]] Index jacobian_blocks(Index /*particles*/) const override {
@@ -44,5 +51,12 @@ class SpringNetwork final : public Force {
   std::vector<Spring> springs_;
   bool damped_ = false;
 };
+
+extern template class BasicSpringNetwork<float>;
+extern template class BasicSpringNetwork<double>;
+extern template class BasicSpringNetwork<long double>;
+
+using Spring = BasicSpring<Real>;
+using SpringNetwork = BasicSpringNetwork<Real>;
 
 }  // namespace odeval
