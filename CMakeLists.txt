@@ -28,6 +28,8 @@ find_package(SUNDIALS 6 REQUIRED)
 find_package(GSL 2.7 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2 REQUIRED)
+# Boost.Odeint (headers only): the extended-precision reference.
+find_package(Boost 1.74 REQUIRED)
 
 # Benchmarks: on by default when their dependencies are found.
 include(OdevalBenchmarkDependencies)

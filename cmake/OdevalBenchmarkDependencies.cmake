@@ -1,5 +1,6 @@
 # Finds what benchmarks/ needs: Google Benchmark (libbenchmark-dev) and the
-# Boost headers for Odeint (libboost-dev; headers only, benchmarks only).
+# Boost headers for Odeint (libboost-dev; headers only, which the reference
+# library requires too).
 # Sets ODEVAL_BENCHMARKS_AVAILABLE and ODEVAL_BENCHMARKS_MISSING (what is not
 # found, as Debian package names).
 find_package(benchmark QUIET)

@@ -11,6 +11,7 @@ add_library(odeval_reference
   src/closed_form_reference.cpp
   src/cvode_reference.cpp
   src/gsl_reference.cpp
+  src/odeint_reference.cpp
   src/catalog.cpp)
 add_library(odeval::reference ALIAS odeval_reference)
 target_include_directories(odeval_reference PUBLIC
@@ -28,5 +29,6 @@ target_link_libraries(odeval_reference
     SUNDIALS::sunlinsolspgmr_shared
     SUNDIALS::sunnonlinsolfixedpoint_shared
     SUNDIALS::sunnonlinsolnewton_shared
-    GSL::gsl)
+    GSL::gsl
+    Boost::headers)
 odeval_target_options(odeval_reference)

@@ -24,6 +24,8 @@ add_library(odeval_studies
   src/progress.cpp
   src/study_inputs.cpp
   src/problem_reference.cpp
+  src/reference_error.cpp
+  src/crosscheck.cpp
   src/sha256.cpp
   src/reference_key.cpp
   src/reference_cache.cpp

@@ -16,9 +16,19 @@ namespace odeval {
 
 namespace {
 
+// A method in double only.
 template <class T>
 IntegratorEntry entry(std::string_view summary) {
   return {T{}.traits().name, summary, [] { return std::make_unique<T>(); }};
+}
+
+// A method written for any scalar: double, float and long double.
+template <template <class> class T>
+IntegratorEntry any_scalar(std::string_view summary) {
+  IntegratorEntry e = entry<T<Real>>(summary);
+  e.make_float = [] { return std::make_unique<T<float>>(); };
+  e.make_long_double = [] { return std::make_unique<T<long double>>(); };
+  return e;
 }
 
 }  // namespace
@@ -26,12 +36,12 @@ IntegratorEntry entry(std::string_view summary) {
 std::span<const IntegratorEntry> integrator_catalog() {
   // One line per integrator.
   static const std::vector<IntegratorEntry> catalog = {
-      entry<ExplicitEuler>("x += h v; v += h a(x, v) (order 1)"),
-      entry<SymplecticEuler>("v += h a(x, v); x += h v, the course's loop (order 1, symplectic)"),
-      entry<SymplecticEulerX>("x += h v; v += h a(x, v) with the new x (order 1, symplectic)"),
-      entry<VelocityVerlet>("kick h/2, drift h, kick h/2 (order 2, symplectic)"),
-      entry<RungeKutta4>("classical Runge-Kutta on (x, v) (order 4)"),
-      entry<ForestRuth>("Forest-Ruth triple-jump composition of Verlet (order 4, symplectic)"),
+      any_scalar<BasicExplicitEuler>("x += h v; v += h a(x, v) (order 1)"),
+      any_scalar<BasicSymplecticEuler>("v += h a(x, v); x += h v, the course's loop (order 1, symplectic)"),
+      any_scalar<BasicSymplecticEulerX>("x += h v; v += h a(x, v) with the new x (order 1, symplectic)"),
+      any_scalar<BasicVelocityVerlet>("kick h/2, drift h, kick h/2 (order 2, symplectic)"),
+      any_scalar<BasicRungeKutta4>("classical Runge-Kutta on (x, v) (order 4)"),
+      any_scalar<BasicForestRuth>("Forest-Ruth triple-jump composition of Verlet (order 4, symplectic)"),
       entry<ImplicitEuler>("backward Euler by Newton's method (order 1, L-stable, damps)"),
       entry<ImplicitMidpoint>("implicit midpoint rule by Newton's method (order 2, symplectic, A-stable)"),
       entry<ImplicitEulerLinear>("Baraff-Witkin linearised backward Euler, one solve a step (order 1)"),

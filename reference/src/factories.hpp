@@ -14,5 +14,6 @@ namespace odeval::detail {
 [[nodiscard]] std::unique_ptr<Reference> make_gsl_rk8pd(const ReferenceOptions& options);
 [[nodiscard]] std::unique_ptr<Reference> make_gsl_rkf45(const ReferenceOptions& options);
 [[nodiscard]] std::unique_ptr<Reference> make_gsl_msbdf(const ReferenceOptions& options);
+[[nodiscard]] std::unique_ptr<Reference> make_rkf78_long_double(const ReferenceOptions& options);
 
 }  // namespace odeval::detail

@@ -34,6 +34,9 @@ void add_list(CLI::App& app, Invocation& inv) {
         for (const auto& e : reference_catalog()) {
           std::cout << "  " << std::left << std::setw(24) << e.name << e.summary << "\n";
         }
+        std::cout << "Extended precision: long double only (no __float128 reference: in software it costs 45 "
+                     "times\nlong double's time a spring evaluation, and rkf78-long-double's error, measured in every "
+                     "study,\nis 1e-16 to 1e-14 of L on the built-in problems: docs/references.md).\n";
       }
       return 0;
     };

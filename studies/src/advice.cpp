@@ -5,6 +5,7 @@
 #include <odeval/studies/drift.hpp>
 #include <odeval/studies/fit.hpp>
 #include <odeval/studies/interrupt.hpp>
+#include <odeval/studies/metrics.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
 #include <odeval/studies/reference_source.hpp>
@@ -76,6 +77,7 @@ class CaseAdvisor {
     c_.integrator = choice.name;
     c_.span = span_end(p, s) - p.t0;
     c_.target = s.target.scaled(p);
+    if (ref) c_.reference_error = s.target.is_velocity() ? ref->error.velocity : ref->error.position;
     c_.grid = s.target.is_energy() ? c_.span : p.run.output_interval;
     // The steps of a run at grid / n: n a grid interval.
     intervals_ = s.target.is_energy() ? 1 : static_cast<std::int64_t>(std::llround(c_.span / c_.grid));
@@ -232,19 +234,19 @@ class CaseAdvisor {
 
   // C h^p over the asymptotic range of the ladder (fit_order's rule).
   void fit() {
-    std::vector<Real> dts, errors;
-    std::vector<bool> valid;
+    std::vector<LadderPoint> ladder;
     std::vector<std::size_t> which;
+    const Real magnitude = coordinate_magnitude(p_);
     for (auto it = index_.begin(); it != index_.end(); ++it) {  // coarse to fine
       const AdvicePoint& pt = c_.points[it->second];
-      dts.push_back(pt.dt);
-      errors.push_back(pt.error);
-      valid.push_back(!pt.diverged);
+      // No rerun in long double here: an error within 100 times the
+      // rounding level is taken as rounding (fit.hpp).
+      ladder.push_back({pt.dt, pt.error, !pt.diverged, pt.error < 100 * rounding_level(pt.steps, magnitude)});
       which.push_back(it->second);
     }
     OrderFitRule rule;
-    rule.floor = floor_;
-    const OrderFit f = fit_order(dts, errors, valid, rule);
+    rule.reference_floor = floor_;
+    const OrderFit f = fit_order(ladder, rule);
     c_.fit_why = f.why;
     if (!f.ok || !(f.order > Real{0.2})) {
       if (f.ok) c_.fit_why = "the error does not fall with dt (order " + message_number(f.order) + ")";
@@ -252,10 +254,10 @@ class CaseAdvisor {
     }
     Real sum = 0;
     int used = 0;
-    for (std::size_t k = 0; k < dts.size(); ++k) {
+    for (std::size_t k = 0; k < ladder.size(); ++k) {
       if (!f.used[k]) continue;
       c_.points[which[k]].in_fit = true;
-      sum += std::log(errors[k]) - f.order * std::log(dts[k]);
+      sum += std::log(ladder[k].error) - f.order * std::log(ladder[k].dt);
       ++used;
     }
     c_.fit_ok = true;
@@ -371,17 +373,21 @@ AdviceResult run_advice(const std::vector<Problem>& problems, const std::vector<
     parallel_for(problems.size(), control.jobs, control.stop, [&](std::size_t i) {
       const Problem& p = problems[i];
       refs[i] = solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
-                                ReferenceRequest{"", true, 0, 0});
+                                ReferenceRequest{.measure_error = true});
     });
   }
-  std::vector<Real> floors(problems.size(), OrderFitRule{}.floor);
+  // Errors within 100 times the reference's measured error are out of the
+  // fits, and no target may ask for one.
+  std::vector<Real> floors(problems.size(), 0);
   for (std::size_t i = 0; i < problems.size(); ++i) {
     if (energy) continue;
     if (!refs[i].ok()) {
       result.reference_failures.push_back(problems[i].name + ": " + refs[i].failure);
       continue;
     }
-    if (std::isfinite(refs[i].resolution)) floors[i] = std::max(floors[i], 100 * refs[i].resolution);
+    if (refs[i].error.measured()) {
+      floors[i] = 100 * (settings.target.is_velocity() ? refs[i].error.velocity : refs[i].error.position);
+    }
     if (!(settings.target.scaled(problems[i]) > floors[i])) {
       throw std::invalid_argument("--target " + settings.target.text() + ": below what " + problems[i].name +
                                   "'s reference resolves (errors under " + message_number(floors[i]) +
@@ -438,7 +444,8 @@ Table AdviceResult::table() const {
   t.title = "dt advice: the largest dt that meets " + target.text();
   t.columns = {"problem",        "integrator",      "target",   "order", "constant",
                "fit_dt",         "stable_dt",       "dt",       "steps", "force_evaluations",
-               "achieved_error", "predicted_error", "cheapest", "runs",  "status"};
+               "achieved_error", "predicted_error", "cheapest", "runs",  "status",
+               "reference_error"};
   const auto best = cheapest(cases);
   for (const auto& c : cases) {
     const AdvicePoint* r = c.recommendation();
@@ -449,7 +456,8 @@ Table AdviceResult::table() const {
              r ? Cell{r->dt} : Cell{}, r ? Cell{r->steps} : Cell{},
              r ? Cell{static_cast<std::int64_t>(r->force_evaluations)} : Cell{}, r ? Cell{r->error} : Cell{},
              r && c.fit_ok ? Cell{c.constant * std::pow(r->dt, c.order)} : Cell{},
-             b != best.end() && b->second == c.integrator, static_cast<std::int64_t>(c.points.size()), c.status});
+             b != best.end() && b->second == c.integrator, static_cast<std::int64_t>(c.points.size()), c.status,
+             std::isfinite(c.reference_error) ? Cell{c.reference_error} : Cell{}});
   }
   for (const auto& f : reference_failures) t.notes.push_back("Not measured: the reference failed on " + f + ".");
   t.notes.push_back(
@@ -462,7 +470,8 @@ Table AdviceResult::table() const {
       "target (a margin for the fit's own error); predicted_error: the fit at dt, beside the achieved_error. "
       "dt: the recommendation, the largest dt run that met the target (achieved_error), never above stable_dt, the "
       "largest stable dt over the span (stability study). force_evaluations: its cost over the span; cheapest: the "
-      "fewest on the problem (implicit methods also solve linear systems, not counted).");
+      "fewest on the problem (implicit methods also solve linear systems, not counted). reference_error: the "
+      "reference's measured error in the target's metric; no target may lie within 100 times it.");
   t.notes.push_back(
       "status: \"fit held\" when the run at the fit's dt met the target; \"at the stability limit\" when the fit's dt "
       "lies beyond it and the run at the limit met the target; \"FIT DID NOT HOLD\" or \"no fit\" when the run "

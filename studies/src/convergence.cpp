@@ -1,5 +1,6 @@
 #include "message_number.hpp"
 
+#include <odeval/core/scalar_cast.hpp>
 #include <odeval/studies/convergence.hpp>
 #include <odeval/studies/interrupt.hpp>
 #include <odeval/studies/metrics.hpp>
@@ -7,10 +8,12 @@
 #include <odeval/studies/progress.hpp>
 #include <odeval/studies/reference_source.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 namespace odeval {
 
@@ -29,21 +32,91 @@ std::int64_t steps_in(Real interval, Real dt) {
   return (n >= 1 && std::abs(ratio - n) <= 1e-9 * n) ? static_cast<std::int64_t>(n) : 0;
 }
 
-OrderFit fit_of(const ConvergenceCase& c, bool velocity, const OrderFitRule& rule) {
-  std::vector<Real> dts, errors;
-  std::vector<bool> valid;
+// The case's ladder as the fit sees it: a point is left out for the
+// reference below 100 times the reference's measured error (position or
+// velocity, as fitted).
+OrderFit fit_of(const ConvergenceCase& c, bool velocity, OrderFitRule rule) {
+  std::vector<LadderPoint> ladder;
   for (const auto& pt : c.points) {
-    dts.push_back(pt.dt);
-    errors.push_back(velocity ? pt.error_velocity : pt.error_position);
-    valid.push_back(!pt.diverged);
+    ladder.push_back({pt.dt, velocity ? pt.error_velocity : pt.error_position, !pt.diverged,
+                      velocity ? pt.rounding_velocity : pt.rounding_position});
   }
-  return fit_order(dts, errors, valid, rule);
+  const Real e = velocity ? c.reference_error.velocity : c.reference_error.position;
+  if (std::isfinite(e)) rule.reference_floor = std::max(rule.reference_floor, 100 * e);
+  return fit_order(ladder, rule);
 }
 
-// The floor the fit used for this case (see run_convergence).
-Real rule_floor(const ConvergenceCase& c) {
-  const Real base = OrderFitRule{}.floor;
-  return std::isfinite(c.reference_resolution) ? std::max(base, 100 * c.reference_resolution) : base;
+}  // namespace
+
+namespace {
+
+struct RunErrors {
+  std::int64_t steps = 0;
+  std::uint64_t force_evaluations = 0;
+  Real position = 0;
+  Real velocity = 0;
+  bool diverged = false;
+  Real diverged_at = 0;
+  std::string failure;
+};
+
+// One run of `integrator` in scalar S at dt, its errors against ref's
+// states (the maximum over ref's times, taken in double). A blow-up or a
+// non-finite state is reported as diverged at the step it happens.
+template <class S>
+RunErrors run_against(const Problem& p, const BasicParticleSystem<S>& system, BasicIntegrator<S>& integrator, Real dt,
+                      const ProblemReference& ref, const std::stop_token& stop) {
+  RunErrors r;
+  const std::int64_t every = steps_in(p.run.output_interval, dt);
+  const std::int64_t steps = every * static_cast<std::int64_t>(ref.times.size());
+  BasicState<S> s = scalar_cast<S>(p.initial);
+  bool blown = false;
+  State here(p.initial.size());
+  const IntegrationOutcome out = integrate_interruptibly(
+      stop, system, integrator, s, p.t0, dt, steps, [&](std::int64_t k, Real, const BasicState<S>& st) {
+        if constexpr (std::is_same_v<S, Real>) {
+          // Every step, not only at output times: a blow-up is reported at
+          // the step it happens.
+          if (excursion(p, st) > kBlowUpExcursion) {
+            blown = true;
+            return false;
+          }
+          if (k == 0 || k % every != 0) return true;
+          const State& at = st;
+          const State& truth = ref.states[static_cast<std::size_t>(k / every - 1)];
+          r.position = std::max(r.position, position_error(at, truth, p.scales));
+          r.velocity = std::max(r.velocity, velocity_error(at, truth, p.scales));
+        } else {
+          if (k == 0 || k % every != 0) return true;
+          here.data() = st.data().template cast<Real>();
+          if (excursion(p, here) > kBlowUpExcursion) {
+            blown = true;
+            return false;
+          }
+          const State& truth = ref.states[static_cast<std::size_t>(k / every - 1)];
+          r.position = std::max(r.position, position_error(here, truth, p.scales));
+          r.velocity = std::max(r.velocity, velocity_error(here, truth, p.scales));
+        }
+        return true;
+      });
+  r.steps = out.steps;
+  r.force_evaluations = integrator.force_evaluations();
+  if (out.diverged || blown) {
+    r.diverged = true;
+    r.diverged_at = out.time;
+    r.failure = out.failure;
+    r.position = kNaN;
+    r.velocity = kNaN;
+  }
+  return r;
+}
+
+// Whether double's rounding limits a double error `e`, given the same run's
+// error in long double (NaN: not rerun) and its rounding level.
+bool rounding_limits(Real e, Real e_long_double, Real level) {
+  if (!(e < 100 * level)) return false;
+  if (std::isnan(e_long_double)) return true;  // no long double run: the level decides
+  return std::abs(e - e_long_double) > e / 10;
 }
 
 }  // namespace
@@ -52,40 +125,35 @@ ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice&
                                        const ProblemReference& ref, const std::stop_token& stop) {
   ConvergencePoint pt;
   pt.dt = dt;
-  const std::int64_t every = steps_in(p.run.output_interval, dt);
-  const std::int64_t steps = every * static_cast<std::int64_t>(ref.times.size());
   auto integrator = choice.make();
-  State s = p.initial;
   const auto start = std::chrono::steady_clock::now();
-  Real ep = 0, ev = 0;
-  bool blown = false;
-  const IntegrationOutcome out = integrate_interruptibly(
-      stop, p.system, *integrator, s, p.t0, dt, steps, [&](std::int64_t k, Real, const State& st) {
-        // Every step, not only at output times: a blow-up is reported at the
-        // step it happens.
-        if (excursion(p, st) > kBlowUpExcursion) {
-          blown = true;
-          return false;
-        }
-        if (k == 0 || k % every != 0) return true;
-        const State& r = ref.states[static_cast<std::size_t>(k / every - 1)];
-        ep = std::max(ep, position_error(st, r, p.scales));
-        ev = std::max(ev, velocity_error(st, r, p.scales));
-        return true;
-      });
+  const RunErrors r = run_against<Real>(p, p.system, *integrator, dt, ref, stop);
   pt.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
-  pt.steps = out.steps;
-  pt.force_evaluations = integrator->force_evaluations();
-  if (out.diverged || blown) {
-    pt.diverged = true;
-    pt.diverged_at = out.time;
-    pt.failure = out.failure;
-    pt.error_position = kNaN;
-    pt.error_velocity = kNaN;
-  } else {
-    pt.error_position = ep;
-    pt.error_velocity = ev;
+  pt.steps = r.steps;
+  pt.force_evaluations = r.force_evaluations;
+  pt.diverged = r.diverged;
+  pt.diverged_at = r.diverged_at;
+  pt.failure = r.failure;
+  pt.error_position = r.position;
+  pt.error_velocity = r.velocity;
+  if (pt.diverged) return pt;
+  const Real level = rounding_level(pt.steps, coordinate_magnitude(p));
+  const bool suspect = pt.error_position < 100 * level || pt.error_velocity < 100 * level;
+  if (suspect && choice.make_long_double) {
+    try {
+      const BasicParticleSystem<long double> system = scalar_cast<long double>(p.system);
+      auto extended = choice.make_long_double();
+      const RunErrors e = run_against<long double>(p, system, *extended, dt, ref, stop);
+      if (!e.diverged) {
+        pt.error_position_long_double = e.position;
+        pt.error_velocity_long_double = e.velocity;
+      }
+    } catch (const std::invalid_argument&) {
+      // Forces with no long double evaluation: the level alone decides.
+    }
   }
+  pt.rounding_position = rounding_limits(pt.error_position, pt.error_position_long_double, level);
+  pt.rounding_velocity = rounding_limits(pt.error_velocity, pt.error_velocity_long_double, level);
   return pt;
 }
 
@@ -151,8 +219,9 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   result.references.resize(problems.size());
   const auto solve = [&](std::size_t i) {
     const Problem& p = problems[i];
-    result.references[i] = solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
-                                           ReferenceRequest{settings.reference, true, settings.reference_max_steps, 0});
+    result.references[i] = solve_reference(
+        control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
+        ReferenceRequest{.name = settings.reference, .measure_error = true, .max_steps = settings.reference_max_steps});
   };
   const auto problem_of = [&](std::size_t n) { return jobs[n].problem; };
   parallel_for_after(problems.size(), jobs.size(), control.jobs, control.stop, solve, problem_of, [&](std::size_t n) {
@@ -165,19 +234,14 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
     c.integrator = choice.name;
     c.expected_order = choice.make()->order_on(p.system);
     c.reference = ref.name + (ref.settings.empty() ? "" : " (" + ref.settings + ")");
-    c.second_reference = ref.second_name;
-    c.reference_agreement = ref.agreement;
-    c.reference_resolution = ref.resolution;
+    c.reference_error = ref.error;
     if (!ref.ok()) {
       c.reference_failure = ref.failure;
     } else {
       for (Real dt : ladders[jobs[n].problem])
         c.points.push_back(run_convergence_point(p, choice, dt, ref, control.stop));
-      OrderFitRule rule = settings.fit;
-      // The fit never reaches below what the reference can resolve.
-      if (std::isfinite(ref.resolution)) rule.floor = std::max(rule.floor, 100 * ref.resolution);
-      c.fit_position = fit_of(c, false, rule);
-      c.fit_velocity = fit_of(c, true, rule);
+      c.fit_position = fit_of(c, false, settings.fit);
+      c.fit_velocity = fit_of(c, true, settings.fit);
     }
     progress.advance();
   });
@@ -195,14 +259,38 @@ Table ConvergenceResult::points_table() const {
   Table t;
   t.name = "convergence";
   t.title = "Convergence: global error against dt";
-  t.columns = {"problem",        "integrator",  "dt",     "steps",  "force_evaluations", "error_position",
-               "error_velocity", "local_order", "in_fit", "status", "wall_seconds"};
+  t.columns = {"problem",
+               "integrator",
+               "dt",
+               "steps",
+               "force_evaluations",
+               "error_position",
+               "error_velocity",
+               "local_order",
+               "in_fit",
+               "status",
+               "wall_seconds",
+               "reference_error",
+               "error_position_long_double"};
   for (const auto& c : cases) {
     if (!c.reference_failure.empty()) {
       add_row(t, c.case_index,
-              {c.problem, c.integrator, {}, {}, {}, {}, {}, {}, false, "reference failed: " + c.reference_failure, {}});
+              {c.problem,
+               c.integrator,
+               {},
+               {},
+               {},
+               {},
+               {},
+               {},
+               false,
+               "reference failed: " + c.reference_failure,
+               {},
+               {},
+               {}});
       continue;
     }
+    const Cell reference_error = c.reference_error.measured() ? Cell{c.reference_error.position} : Cell{};
     for (std::size_t k = 0; k < c.points.size(); ++k) {
       const auto& pt = c.points[k];
       Cell local;
@@ -216,11 +304,19 @@ Table ConvergenceResult::points_table() const {
       add_row(t, c.case_index,
               {c.problem, c.integrator, pt.dt, pt.steps, static_cast<std::int64_t>(pt.force_evaluations),
                pt.diverged ? Cell{} : Cell{pt.error_position}, pt.diverged ? Cell{} : Cell{pt.error_velocity}, local,
-               static_cast<bool>(c.fit_position.used[k]), status, pt.wall_seconds});
+               static_cast<bool>(c.fit_position.used[k]), status, pt.wall_seconds, reference_error,
+               std::isnan(pt.error_position_long_double) ? Cell{} : Cell{pt.error_position_long_double}});
     }
   }
   t.notes.push_back("Errors are the maximum over the output times of max_i |x_i - x_ref,i| / L (and |v - v_ref| / V).");
   t.notes.push_back("local_order: log(e[k-1] / e[k]) / log(dt[k-1] / dt[k]) between successive dt.");
+  t.notes.push_back(
+      "reference_error: the reference's own position error, measured (convergence_fits says how); an error within "
+      "100 times it is not the integrator's alone.");
+  t.notes.push_back(
+      "error_position_long_double: the same run in long double, where the double error is within 100 times the "
+      "run's rounding level eps sqrt(n) |x| / L; a double error that differs from it by more than a tenth is left "
+      "out of the fit as the integrator's rounding.");
   return t;
 }
 
@@ -228,10 +324,11 @@ Table ConvergenceResult::fits_table() const {
   Table t;
   t.name = "convergence_fits";
   t.title = "Convergence: fitted orders";
-  t.columns = {"problem",          "integrator",          "order",    "expected_order",
-               "order_velocity",   "points_used",         "left_out", "reference",
-               "second_reference", "reference_agreement", "adequacy", "verdict"};
+  t.columns = {"problem",  "integrator", "order",           "expected_order",         "order_velocity", "points_used",
+               "left_out", "reference",  "reference_error", "reference_error_method", "adequacy",       "verdict"};
   for (const auto& c : cases) {
+    const ReferenceError& re = c.reference_error;
+    const Cell error = re.measured() ? Cell{re.position} : Cell{};
     if (!c.reference_failure.empty()) {
       add_row(t, c.case_index,
               {c.problem,
@@ -242,61 +339,53 @@ Table ConvergenceResult::fits_table() const {
                {},
                {},
                c.reference,
-               c.second_reference,
                {},
+               re.method,
                "reference failed: " + c.reference_failure,
                "not measured"});
       continue;
     }
     const OrderFit& f = c.fit_position;
-    std::int64_t used = 0;
-    Real smallest = std::numeric_limits<Real>::infinity();
-    for (std::size_t k = 0; k < c.points.size(); ++k) {
-      if (f.used[k]) {
-        ++used;
-        smallest = std::min(smallest, c.points[k].error_position);
-      }
-    }
+    const auto used = static_cast<std::int64_t>(std::count(f.used.begin(), f.used.end(), true));
+    const std::size_t for_reference = f.count(LeftOut::reference);
+    const std::size_t valid = c.points.size() - f.count(LeftOut::diverged);
     std::string adequacy;
-    if (!std::isfinite(c.reference_resolution)) {
-      adequacy = "unverified: no second reference";
-    } else if (used == 0) {
-      adequacy = "-";
-    } else if (100 * c.reference_resolution <= smallest) {
-      adequacy = "adequate: resolves " + message_number(c.reference_resolution) + ", smallest error fitted " +
-                 message_number(smallest);
+    if (!re.measured()) {
+      adequacy = "unmeasured: the reference's error is unknown (" + re.method + ")";
+    } else if (for_reference == 0) {
+      adequacy = "adequate: every error is above 100 x the reference's";
     } else {
-      adequacy = "INADEQUATE: reference resolves only " + message_number(c.reference_resolution) +
-                 ", smallest error fitted " + message_number(smallest);
+      adequacy = "INADEQUATE: " + std::to_string(for_reference) + " of " + std::to_string(valid) +
+                 " errors are within 100 x the reference's " + message_number(re.position);
     }
     std::string verdict;
-    std::size_t at_floor = 0;
-    for (const auto& pt : c.points) at_floor += !pt.diverged && pt.error_position < rule_floor(c);
-    const bool exact_reference = c.reference_resolution <= 1e-13;
-    if (!f.ok && at_floor == c.points.size() && exact_reference) {
-      verdict = "exact to roundoff at every dt";
-    } else if (!f.ok && at_floor > 0 && !exact_reference) {
-      verdict = "below what the reference resolves at " + std::to_string(at_floor) + " of " +
+    if (f.ok) {
+      verdict = std::abs(f.order - c.expected_order) <= 0.3 ? "as theory" : "DIFFERS from theory";
+    } else if (valid > 0 && f.count(LeftOut::rounding) + for_reference == valid && for_reference < valid) {
+      verdict = "exact to rounding at every dt";
+    } else if (for_reference > 0) {
+      verdict = "below what the reference resolves at " + std::to_string(for_reference) + " of " +
                 std::to_string(c.points.size()) + " dt";
-    } else if (!f.ok) {
-      verdict = "no asymptotic range";
-    } else if (std::abs(f.order - c.expected_order) <= 0.3) {
-      verdict = "as theory";
     } else {
-      verdict = "DIFFERS from theory";
+      verdict = "no asymptotic range";
     }
     add_row(t, c.case_index,
             {c.problem, c.integrator, f.ok ? Cell{f.order} : Cell{}, static_cast<std::int64_t>(c.expected_order),
-             c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used, f.why, c.reference, c.second_reference,
-             c.reference_agreement, adequacy, verdict});
+             c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used, f.why, c.reference, error, re.method,
+             adequacy, verdict});
   }
   t.notes.push_back(
-      "order: least-squares slope of log error_position against log dt over the asymptotic range. Left out: diverged "
-      "runs; points below the roundoff floor (max(1e-11, 100 x the reference's resolution)); points with an error "
-      "above 0.05 of the scale; then the coarsest while its local order differs by more than 0.5 from the finest's; "
+      "order: least-squares slope of log error_position against log dt over the asymptotic range (docs/studies.md). "
+      "Left out: diverged runs; errors at the integrator's own rounding (within 100 x the rounding level eps sqrt(n) "
+      "|x| / L, and off the same run in long double by more than a tenth, or at that level where the method has "
+      "no long double form); errors within 100 x the reference's measured error; errors above 0.05 of the scale; then "
+      "the coarsest while its local order differs by more than 0.5 from the finest's; "
       "then at most the 4 finest are fitted (the others are listed as coarser than the 4 finest).");
   t.notes.push_back(
-      "expected_order: the theory of the scheme as implemented (DESIGN.md section 3): with "
+      "reference_error: the reference's own global position error at the output times, measured as "
+      "reference_error_method says (docs/references.md).");
+  t.notes.push_back(
+      "expected_order: the theory of the scheme as implemented (docs/integrators.md): with "
       "velocity-dependent forces the explicit kicks of the splitting methods make them first order.");
   return t;
 }

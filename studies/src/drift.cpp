@@ -227,8 +227,9 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
   if (!c.samples.empty()) c.final_energy_error = c.samples.back().energy_error;
   if (!ref || !ref->ok()) c.max_position_error = kNaN;
   if (ref && !ref->ok()) c.reference_failure = ref->failure;
-  if (ref && ref->ok() && ref->name != "closed-form" && std::isfinite(c.max_position_error)) {
-    c.position_error_unresolved = c.max_position_error < 100 * s.reference_tolerance;
+  if (ref && ref->ok() && !c.diverged && std::isfinite(c.max_position_error)) {
+    c.reference_error = ref->error.position;
+    c.position_error_unresolved = !(c.max_position_error >= 100 * ref->error.position);
   }
   std::vector<Real> t, e;
   for (const auto& smp : c.samples) {
@@ -288,8 +289,9 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
     const std::int64_t steps = plan_steps(p.t0, p.t0 + span_of(p, settings), dt).steps;
     std::vector<Real> times;
     for (std::int64_t k : sample_steps(steps, settings.samples)) times.push_back(p.t0 + static_cast<Real>(k) * dt);
-    refs.at(keys[n]) = solve_reference(control, p, times,
-                                       ReferenceRequest{settings.reference, false, 0, settings.reference_tolerance});
+    refs.at(keys[n]) = solve_reference(
+        control, p, times,
+        ReferenceRequest{.name = settings.reference, .measure_error = true, .tolerance = settings.reference_tolerance});
   };
   // A case waits for its own reference only (none where the problem's
   // position error is not measured); keys are sorted, as the map is.
@@ -300,7 +302,6 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
     return static_cast<std::size_t>(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin());
   };
   DriftResult result;
-  result.reference_tolerance = settings.reference_tolerance;
   result.cases.resize(jobs.size());
   Progress progress("drift", jobs.size(), control.progress);
   parallel_for_after(keys.size(), jobs.size(), control.jobs, control.stop, solve, reference_of, [&](std::size_t n) {
@@ -362,7 +363,8 @@ Table DriftResult::summary_table() const {
                "max_angular_momentum_drift",
                "status",
                "wall_seconds",
-               "energy_trend"};
+               "energy_trend",
+               "reference_error"};
   for (const auto& c : cases) {
     const bool d = c.diverged;
     std::string status = !c.failure.empty() ? c.failure : d ? "diverged at t = " + message_number(c.diverged_at) : "ok";
@@ -372,22 +374,27 @@ Table DriftResult::summary_table() const {
       if (g->kind == DriftClass::exponential) status += " (rate " + message_number(g->rate) + ")";
     }
     if (!c.reference_failure.empty()) status += "; reference failed: " + c.reference_failure;
-    if (c.position_error_unresolved) status += "; position error within 100x the reference's tolerance";
+    if (c.position_error_unresolved) {
+      status += std::isfinite(c.reference_error)
+                    ? "; position error within 100x the reference's error " + message_number(c.reference_error)
+                    : "; position error unresolved: the reference's error is unknown";
+    }
     add_row(t, c.case_index,
             {c.problem, c.integrator, c.dt, c.t_end, c.budget ? "budget |E+W-E0|/Es" : "|E-E0|/Es",
              d ? Cell{} : Cell{c.max_energy_error}, d ? Cell{} : Cell{c.final_energy_error}, to_string(c.fit.kind),
              d ? Cell{} : Cell{c.fit.exponent}, d ? Cell{} : Cell{c.fit.rate}, d ? Cell{} : Cell{c.max_position_error},
              d ? Cell{} : Cell{c.max_momentum_drift}, d ? Cell{} : Cell{c.max_angular_momentum_drift}, status,
-             c.wall_seconds, d ? Cell{} : Cell{std::string(energy_trend(c.samples))}});
+             c.wall_seconds, d ? Cell{} : Cell{std::string(energy_trend(c.samples))},
+             std::isfinite(c.reference_error) ? Cell{c.reference_error} : Cell{}});
   }
   t.notes.push_back(
       "class: bounded (envelope exponent < 0.3), secular (power law t^p, p = growth_exponent), "
       "exponential (exp(r t), r = growth_rate) or diverged; fitted on the maxima of 8 windows, the "
       "first left out.");
   t.notes.push_back(
-      "max_position_error: against the problem's closed form, or its numerical reference at rtol = "
-      "atol = " +
-      message_number(reference_tolerance) + " (scaled by L and V).");
+      "max_position_error: against the problem's reference (the closed form, rkf78-long-double or gsl-rk8pd: "
+      "docs/references.md), whose own position error over the run's samples is reference_error, measured; a "
+      "position error within 100 times it is flagged in the status.");
   t.notes.push_back(
       "With damping or drag the energy budget |E(t) + W(t) - E(0)| / E_s is measured, W by Simpson's rule.");
   if (const std::string misses = end_misses(cases); !misses.empty()) t.notes.push_back(misses);

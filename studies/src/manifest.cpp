@@ -53,8 +53,11 @@ nlohmann::json describe_references(const std::vector<ProblemReference>& referenc
     out.push_back({{"problem", problems[i].name},
                    {"reference", r.name},
                    {"settings", r.settings},
-                   {"second_reference", r.second_name},
-                   {"agreement", std::isfinite(r.agreement) ? nlohmann::json(r.agreement) : nlohmann::json()},
+                   {"error_position", r.error.measured() ? nlohmann::json(r.error.position) : nlohmann::json()},
+                   {"error_velocity", r.error.measured() ? nlohmann::json(r.error.velocity) : nlohmann::json()},
+                   {"error_method", r.error.method},
+                   {"solve_seconds", r.solve_seconds},
+                   {"error_seconds", r.error.seconds},
                    {"failure", r.failure}});
   }
   return out;

@@ -113,13 +113,14 @@ MemoryEstimate integration_memory(const Problem& p, const std::string& integrato
   return e;
 }
 
-MemoryEstimate reference_memory(const Problem& p, const std::string& reference, std::size_t outputs, bool cross_check) {
+MemoryEstimate reference_memory(const Problem& p, const std::string& reference, std::size_t outputs,
+                                bool measure_error) {
   MemoryEstimate e;
   const std::string name = reference_name(p, reference);
   const Index n = p.system.size();
   const double state = state_bytes(n);
   // The solution at every output time, and a second copy while it is
-  // cross-checked (the second solution) or serialised into the cache.
+  // measured (the measuring solution) or serialised into the cache.
   e.add(p.name + ": " + name + " reference, " + count_text(static_cast<double>(outputs)) + " states of " +
             particles_text(p),
         2 * static_cast<double>(outputs) * (state + kReal));
@@ -146,13 +147,17 @@ MemoryEstimate reference_memory(const Problem& p, const std::string& reference, 
     // The Jacobian, the Newton matrix and its LU, dense.
     e.add(p.name + ": gsl-msbdf dense Jacobian and Newton matrices (" + count_text(dim) + " x " + count_text(dim) + ")",
           4 * dim * dim * kReal);
+  } else if (name == "rkf78-long-double") {
+    // 13 stages, the error estimate, y and its copies, in 16-byte long doubles,
+    // and the system's forces in long double.
+    e.add(p.name + ": rkf78-long-double stages and work vectors", 2 * 20 * state);
   } else {
     // gsl-rk8pd's 13 stages (rkf45 fewer), the error estimate, y and its copies.
     e.add(p.name + ": " + name + " stages and work vectors", 20 * state);
   }
-  if (cross_check) {
-    MemoryEstimate second = reference_memory(p, second_reference(p, name), 0, false);
-    e.add(second);
+  if (measure_error && name != "closed-form") {
+    // The measuring solver's work vectors (its solution is the copy counted above).
+    e.add(reference_memory(p, "rkf78-long-double", 0, false));
   }
   return e;
 }

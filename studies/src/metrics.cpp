@@ -1,5 +1,6 @@
 #include <odeval/studies/metrics.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace odeval {
@@ -26,6 +27,12 @@ Real excursion(const Problem& p, const State& s) {
   const Real dx = std::sqrt((s.x() - p.initial.x()).colwise().squaredNorm().maxCoeff()) / p.scales.length;
   const Real v = std::sqrt(s.v().colwise().squaredNorm().maxCoeff()) / p.scales.velocity;
   return std::max(dx, v);
+}
+
+Real coordinate_magnitude(const Problem& p) {
+  const Real x = p.initial.x().size() ? p.initial.x().cwiseAbs().maxCoeff() / p.scales.length : 0;
+  const Real v = p.initial.v().size() ? p.initial.v().cwiseAbs().maxCoeff() / p.scales.velocity : 0;
+  return std::max({Real{1}, x, v});
 }
 
 }  // namespace odeval

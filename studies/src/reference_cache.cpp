@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the layout below changes: an old file is then a miss.
-constexpr std::string_view kMagic = "odeval reference cache entry, format 1\n";
+constexpr std::string_view kMagic = "odeval reference cache entry, format 2\n";
 
 // Little-endian fields, whatever the host's byte order.
 class Writer {
@@ -98,9 +98,11 @@ std::string payload_of(const std::string& key_text, const ProblemReference& ref)
   w.text(ref.name);
   w.text(ref.settings);
   w.text(ref.failure);
-  w.text(ref.second_name);
-  w.f64(ref.agreement);
-  w.f64(ref.resolution);
+  w.f64(ref.tolerance);
+  w.f64(ref.error.position);
+  w.f64(ref.error.velocity);
+  w.text(ref.error.method);
+  w.f64(ref.error.seconds);
   w.f64(ref.solve_seconds);
   write_statistics(w, ref.statistics);
   w.u64(ref.times.size());
@@ -121,9 +123,11 @@ ProblemReference parse_payload(std::string_view payload, const std::string& key_
   ref.name = r.text();
   ref.settings = r.text();
   ref.failure = r.text();
-  ref.second_name = r.text();
-  ref.agreement = r.f64();
-  ref.resolution = r.f64();
+  ref.tolerance = r.f64();
+  ref.error.position = r.f64();
+  ref.error.velocity = r.f64();
+  ref.error.method = r.text();
+  ref.error.seconds = r.f64();
   ref.solve_seconds = r.f64();
   ref.statistics = read_statistics(r);
   ref.times.resize(r.count(8));

@@ -1,5 +1,6 @@
 #include <odeval/problems/scene.hpp>
 #include <odeval/studies/manifest.hpp>
+#include <odeval/studies/reference_error.hpp>
 #include <odeval/studies/reference_key.hpp>
 
 #include "odeval_git_revision.hpp"
@@ -52,19 +53,19 @@ std::optional<std::string> reference_key_text(const Problem& p, const std::vecto
     return std::nullopt;
   }
   const std::string name = request.name.empty() ? default_reference(p) : request.name;
-  std::string key = "odeval reference cache key, format 1\n";
+  std::string key = "odeval reference cache key, format 2\n";
   key += "revision: " + build.revision + "\n";
   key += "uncommitted change: " + (build.tree_hash.empty() ? std::string("none") : build.tree_hash) + "\n";
   key += "libraries: " + build.libraries + "\n";
   key += "compiler: " + build.compiler + "\n";
   key += "reference: " + name + "\n";
+  // The precision is the reference's own (rkf78-long-double: long double;
+  // the closed form is measured in long double too): named, so that two
+  // precisions of one method never share an entry.
+  key += "precision: " + std::string(name == "rkf78-long-double" ? "long double" : "double") + "\n";
   key += "options: " + options_text(reference_options(p, request)) + "\n";
-  if (request.cross_check) {
-    const std::string second = second_reference(p, name);
-    key += "cross-check: " + second + ", options: " + options_text(cross_check_options(p, request)) + "\n";
-  } else {
-    key += "cross-check: none\n";
-  }
+  key +=
+      "error measured: " + (request.measure_error ? reference_error_plan(p, name, request) : std::string("no")) + "\n";
   key += "t0: " + hex(p.t0) + "\n";
   key += "output times: " + std::to_string(times.size()) + "\n";
   for (Real t : times) key += hex(t) + "\n";

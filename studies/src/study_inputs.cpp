@@ -4,7 +4,7 @@ namespace odeval {
 
 IntegratorChoice builtin_integrator(const std::string& name) {
   for (const auto& e : integrator_catalog()) {
-    if (e.name == name) return {name, e.make};
+    if (e.name == name) return {name, e.make, e.make_long_double};
   }
   (void)make_integrator(name);  // throws with the list of valid names
   return {};
@@ -12,7 +12,7 @@ IntegratorChoice builtin_integrator(const std::string& name) {
 
 std::vector<IntegratorChoice> all_builtin_integrators() {
   std::vector<IntegratorChoice> out;
-  for (const auto& e : integrator_catalog()) out.push_back({std::string(e.name), e.make});
+  for (const auto& e : integrator_catalog()) out.push_back({std::string(e.name), e.make, e.make_long_double});
   return out;
 }
 

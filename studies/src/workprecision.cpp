@@ -14,8 +14,10 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   Table& t = result.table;
   t.name = "workprecision";
   t.title = "Work-precision: error against cost";
-  t.columns = {"problem",           "method",         "kind",         "dt",    "tolerance",
-               "force_evaluations", "error_position", "wall_seconds", "status"};
+  t.columns = {"problem",           "method",         "kind",         "dt",     "tolerance",
+               "force_evaluations", "error_position", "wall_seconds", "status", "reference_error"};
+  // The error of the reference every row is judged against (measured).
+  const auto judged_by = [](const ReferenceError& e) { return e.measured() ? Cell{e.position} : Cell{}; };
   for (const auto& c : convergence.cases) {
     for (const auto& pt : c.points) {
       add_row(t, c.case_index,
@@ -27,7 +29,8 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
                static_cast<std::int64_t>(pt.force_evaluations),
                pt.diverged ? Cell{} : Cell{pt.error_position},
                pt.wall_seconds,
-               pt.diverged ? "diverged" : "ok"});
+               pt.diverged ? "diverged" : "ok",
+               judged_by(c.reference_error)});
     }
   }
   struct Job {
@@ -73,7 +76,7 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
       // Solved once per problem, solver and tolerance, like every reference
       // (and served from the cache with the wall time it took when solved).
       const ProblemReference sol =
-          solve_reference(control, p, truth.times, ReferenceRequest{job.reference, false, 0, job.tolerance});
+          solve_reference(control, p, truth.times, ReferenceRequest{.name = job.reference, .tolerance = job.tolerance});
       if (sol.ok()) {
         Real worst = 0;
         for (std::size_t k = 0; k < truth.times.size(); ++k) {
@@ -86,6 +89,7 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
         row.insert(row.end(), {Cell{}, Cell{}, Cell{}, "failed: " + sol.failure});
       }
     }
+    row.push_back(judged_by(truth.error));
     rows[n] = std::move(row);
     progress.advance();
   });
@@ -95,7 +99,8 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   }
   t.notes.push_back(
       "Integrators: the convergence ladder. References: rtol = atol (scaled by L and V) = tolerance; "
-      "errors against the problem's convergence reference; force_evaluations = RHS evaluations "
+      "errors against the problem's convergence reference, whose own measured error is reference_error; "
+      "force_evaluations = RHS evaluations "
       "(difference-quotient Jacobian evaluations, if any, excluded); a reference's wall_seconds is its solve's, as "
       "measured when it was solved (a cached reference keeps it). On stiff problems only CVODE BDF is "
       "swept: the explicit references would take steps below the explicit integrators' stability limit.");

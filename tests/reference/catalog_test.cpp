@@ -10,15 +10,16 @@
 namespace odeval::testing {
 namespace {
 
-TEST(Catalog, ListsTheFiveNumericalReferences) {
+TEST(Catalog, ListsTheSixNumericalReferences) {
   std::set<std::string> names;
   for (const auto& entry : reference_catalog()) {
     names.insert(std::string(entry.name));
     EXPECT_FALSE(entry.summary.empty());
     EXPECT_EQ(entry.make({})->name(), entry.name);
   }
-  EXPECT_EQ(names, (std::set<std::string>{"cvode-adams", "cvode-bdf", "gsl-rk8pd", "gsl-rkf45", "gsl-msbdf"}));
-  EXPECT_EQ(reference_names(), "cvode-adams, cvode-bdf, gsl-rk8pd, gsl-rkf45, gsl-msbdf");
+  EXPECT_EQ(names, (std::set<std::string>{"cvode-adams", "cvode-bdf", "gsl-rk8pd", "gsl-rkf45", "gsl-msbdf",
+                                          "rkf78-long-double"}));
+  EXPECT_EQ(reference_names(), "cvode-adams, cvode-bdf, gsl-rk8pd, gsl-rkf45, gsl-msbdf, rkf78-long-double");
 }
 
 TEST(Catalog, UnknownNameListsTheValidOnes) {

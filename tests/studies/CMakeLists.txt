@@ -126,17 +126,24 @@ set_tests_properties(cli.reproducible.convergence cli.reproducible.drift cli.rep
 # are measured and the command exits 3 (incomplete).
 set(_incomplete ${CMAKE_CURRENT_SOURCE_DIR}/incomplete_study.sh)
 set(_collision ${CMAKE_CURRENT_SOURCE_DIR}/data/head-on-collision.json)
+add_test(NAME cli.reference_failure.extended
+         COMMAND ${_incomplete} ${_out}/reference_failure_extended convergence
+                 "rkf78-long-double failed with step_adjustment at t = 0.785" --
+                 $<TARGET_FILE:odeval> convergence --scene ${_collision} -p spring -i velocity-verlet --no-cache -q)
 add_test(NAME cli.reference_failure.gsl
          COMMAND ${_incomplete} ${_out}/reference_failure_gsl convergence "gsl-rk8pd failed with GSL_[A-Z]+ at t = 0.785" --
-                 $<TARGET_FILE:odeval> convergence --scene ${_collision} -p spring -i velocity-verlet --no-cache -q)
+                 $<TARGET_FILE:odeval> convergence --scene ${_collision} -p spring -i velocity-verlet --reference gsl-rk8pd
+                 --no-cache -q)
 add_test(NAME cli.reference_failure.cvode
          COMMAND ${_incomplete} ${_out}/reference_failure_cvode convergence "cvode-adams failed with CV_[A-Z_]+ at t = 0.785" --
                  $<TARGET_FILE:odeval> convergence --scene ${_collision} -p spring -i velocity-verlet --reference cvode-adams
                  --no-cache -q)
 add_test(NAME cli.reference_failure.study
-         COMMAND ${_incomplete} ${_out}/reference_failure_study drift "reference failed: gsl-rk8pd failed with GSL_" --
+         COMMAND ${_incomplete} ${_out}/reference_failure_study drift
+                 "reference failed: rkf78-long-double failed with step_adjustment" --
                  $<TARGET_FILE:odeval> study --scene ${_collision} -p spring -i velocity-verlet --no-report --no-cache -q)
-set_tests_properties(cli.reference_failure.gsl cli.reference_failure.cvode cli.reference_failure.study
+set_tests_properties(cli.reference_failure.extended cli.reference_failure.gsl cli.reference_failure.cvode
+                     cli.reference_failure.study
                      PROPERTIES LABELS cli TIMEOUT 120)
 
 # A dt that does not divide the span: the run says where its last step ends.

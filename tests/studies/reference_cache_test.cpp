@@ -60,9 +60,11 @@ void expect_identical(const ProblemReference& a, const ProblemReference& b) {
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.settings, b.settings);
   EXPECT_EQ(a.failure, b.failure);
-  EXPECT_EQ(a.second_name, b.second_name);
-  EXPECT_TRUE(same_bits(a.agreement, b.agreement)) << a.agreement << " vs " << b.agreement;
-  EXPECT_TRUE(same_bits(a.resolution, b.resolution));
+  EXPECT_TRUE(same_bits(a.tolerance, b.tolerance));
+  EXPECT_TRUE(same_bits(a.error.position, b.error.position)) << a.error.position << " vs " << b.error.position;
+  EXPECT_TRUE(same_bits(a.error.velocity, b.error.velocity));
+  EXPECT_EQ(a.error.method, b.error.method);
+  EXPECT_TRUE(same_bits(a.error.seconds, b.error.seconds));
   EXPECT_TRUE(same_bits(a.solve_seconds, b.solve_seconds));
   EXPECT_EQ(a.statistics.steps, b.statistics.steps);
   EXPECT_EQ(a.statistics.rhs_evaluations, b.statistics.rhs_evaluations);
@@ -182,7 +184,7 @@ TEST(ReferenceCache, RoundTripIsBitForBit) {
   const ReferenceRequest request{"gsl-rk8pd", true};
   const ProblemReference solved = solve_problem_reference(p, times, request);
   ASSERT_TRUE(solved.ok()) << solved.failure;
-  ASSERT_TRUE(std::isfinite(solved.agreement));
+  ASSERT_TRUE(solved.error.measured()) << solved.error.method;
   const ReferenceCache cache(dir.path());
   std::ostringstream warnings;
   const std::string key = key_of(p, times, request);

@@ -46,21 +46,23 @@ struct IntegrationOutcome {
 };
 
 // Calls observer(k, t_k, state) after every step k = 1..steps (and once with
-// k = 0 before the first); the observer returns false to stop early.
-template <class Observer>
-IntegrationOutcome integrate(const ParticleSystem& system, Integrator& integrator, State& state, Real t0, Real h,
-                             std::int64_t steps, Observer&& observer) {
+// k = 0 before the first); the observer returns false to stop early. The
+// time is kept in double whatever the integrator's scalar S, and handed to
+// each step rounded to S.
+template <class S, class Observer>
+IntegrationOutcome integrate(const BasicParticleSystem<S>& system, BasicIntegrator<S>& integrator, BasicState<S>& state,
+                             Real t0, Real h, std::int64_t steps, Observer&& observer) {
   integrator.reset();
   IntegrationOutcome out;
   out.time = t0;
-  if (!observer(std::int64_t{0}, t0, static_cast<const State&>(state))) {
+  if (!observer(std::int64_t{0}, t0, static_cast<const BasicState<S>&>(state))) {
     out.stopped = true;
     return out;
   }
   for (std::int64_t k = 0; k < steps; ++k) {
     const Real t = t0 + static_cast<Real>(k) * h;
     try {
-      integrator.step(system, state, t, h);
+      integrator.step(system, state, static_cast<S>(t), static_cast<S>(h));
     } catch (const StepFailure& e) {
       out.diverged = true;
       out.failure = e.what();
@@ -73,7 +75,7 @@ IntegrationOutcome integrate(const ParticleSystem& system, Integrator& integrato
       out.diverged = true;
       return out;
     }
-    if (!observer(k + 1, out.time, static_cast<const State&>(state))) {
+    if (!observer(k + 1, out.time, static_cast<const BasicState<S>&>(state))) {
       out.stopped = true;
       return out;
     }
@@ -81,9 +83,11 @@ IntegrationOutcome integrate(const ParticleSystem& system, Integrator& integrato
   return out;
 }
 
-inline IntegrationOutcome integrate(const ParticleSystem& system, Integrator& integrator, State& state, Real t0, Real h,
-                                    std::int64_t steps) {
-  return integrate(system, integrator, state, t0, h, steps, [](std::int64_t, Real, const State&) { return true; });
+template <class S>
+IntegrationOutcome integrate(const BasicParticleSystem<S>& system, BasicIntegrator<S>& integrator, BasicState<S>& state,
+                             Real t0, Real h, std::int64_t steps) {
+  return integrate(system, integrator, state, t0, h, steps,
+                   [](std::int64_t, Real, const BasicState<S>&) { return true; });
 }
 
 }  // namespace odeval

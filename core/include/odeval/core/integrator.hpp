@@ -38,14 +38,24 @@ struct IntegratorTraits {
   bool symplectic;  // for position-only forces
 };
 
-class Integrator {
+// An integrator in scalar S: it steps a BasicState<S> of a
+// BasicParticleSystem<S>. The explicit methods exist for float, double and
+// long double (integrator_catalog.hpp); the implicit ones in double only.
+template <class S>
+class BasicIntegrator {
  public:
-  virtual ~Integrator() = default;
+  using Scalar = S;
+  using ParticleSystem = BasicParticleSystem<S>;
+  using State = BasicState<S>;
+  using Points = typename Shapes<S>::Points;
+  using ConstPoints = typename Shapes<S>::ConstPoints;
+
+  virtual ~BasicIntegrator() = default;
 
   [[nodiscard]] virtual IntegratorTraits traits() const = 0;
 
   // Advances s from time t to t + h.
-  virtual void step(const ParticleSystem& system, State& s, Real t, Real h) = 0;
+  virtual void step(const ParticleSystem& system, State& s, S t, S h) = 0;
 
   // Forgets anything carried over from the previous step.
   virtual void reset() {}
@@ -62,7 +72,7 @@ class Integrator {
   }
 
  protected:
-  void accelerations(const ParticleSystem& system, Real t, ConstPoints x, ConstPoints v, Points a) {
+  void accelerations(const ParticleSystem& system, S t, ConstPoints x, ConstPoints v, Points a) {
     ++evaluations_;
     system.accelerations(t, x, v, a);
   }
@@ -72,5 +82,7 @@ class Integrator {
   std::uint64_t evaluations_ = 0;
   std::uint64_t jacobian_evaluations_ = 0;
 };
+
+using Integrator = BasicIntegrator<Real>;
 
 }  // namespace odeval

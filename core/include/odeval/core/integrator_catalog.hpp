@@ -13,12 +13,18 @@
 
 namespace odeval {
 
-using IntegratorFactory = std::function<std::unique_ptr<Integrator>()>;
+template <class S>
+using BasicIntegratorFactory = std::function<std::unique_ptr<BasicIntegrator<S>>()>;
+using IntegratorFactory = BasicIntegratorFactory<Real>;
 
 struct IntegratorEntry {
   std::string_view name;
   std::string_view summary;
   IntegratorFactory make;
+  // The same method in float and in long double; empty for the implicit
+  // methods, whose Newton tolerances and linear algebra are double's.
+  BasicIntegratorFactory<float> make_float{};
+  BasicIntegratorFactory<long double> make_long_double{};
 };
 
 [[nodiscard]] std::span<const IntegratorEntry> integrator_catalog();

@@ -20,9 +20,7 @@ template <class T>
 
 template <class T, class S>
 [[nodiscard]] BasicState<T> scalar_cast(const BasicState<S>& state) {
-  BasicState<T> out(state.size());
-  out.data() = state.data().template cast<T>();
-  return out;
+  return BasicState<T>(typename Shapes<T>::VectorX(state.data().template cast<T>()));
 }
 
 // "float", "double", "long double".

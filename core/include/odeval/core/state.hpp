@@ -8,6 +8,8 @@
 
 #include <odeval/core/real.hpp>
 
+#include <utility>
+
 namespace odeval {
 
 template <class S>
@@ -20,6 +22,9 @@ class BasicState {
 
   BasicState() = default;
   explicit BasicState(Index particles) : n_(particles), data_(VectorX::Zero(6 * particles)) {}
+  // From a whole 6N buffer (positions, then velocities); its size must be a
+  // multiple of 6.
+  explicit BasicState(VectorX data) : n_(data.size() / 6), data_(std::move(data)) {}
 
   [[nodiscard]] Index size() const { return n_; }
 

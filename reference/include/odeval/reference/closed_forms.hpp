@@ -1,8 +1,10 @@
 #pragma once
-// Closed-form solutions of the model problems (DESIGN.md section 4), exact to
+// Closed-form solutions of the model problems (docs/references.md), exact to
 // roundoff. Each is a plain parameter struct with `at(t)`, the state at time t
-// when the initial data are given at t = 0. The constructors of the problem
-// catalog turn them into ExactSolution functions of a whole State.
+// when the initial data are given at t = 0, in scalar S: double (what the
+// studies compare with) and long double (which measures the double
+// evaluation's own rounding error). The constructors of the problem catalog
+// turn them into ExactSolution functions of a whole State.
 //
 // Every `at` throws std::invalid_argument on parameters outside the stated
 // domain (a non-positive mass, a negative damping, non-finite data, Kepler data
@@ -26,10 +28,11 @@ namespace odeval::closed_form {
 //   e^{-gamma t} cosh(s t) = e^{-(gamma - s) t} (1 + e^{-2 s t}) / 2,
 //   e^{-gamma t} sinh(s t) = -e^{-(gamma - s) t} expm1(-2 s t) / 2,
 // with gamma - s = w0^2 / (gamma + s): no overflow, no cancellation.
-struct Oscillator1D {
-  Real k, m, c, xi0, v0;
+template <class S>
+struct BasicOscillator1D {
+  S k, m, c, xi0, v0;
   // (xi, v) at time t from t = 0.
-  [[nodiscard]] std::pair<Real, Real> at(Real t) const;
+  [[nodiscard]] std::pair<S, S> at(S t) const;
 };
 
 // Free fall and projectile with optional linear drag:  m x'' = m g - c x',
@@ -39,12 +42,14 @@ struct Oscillator1D {
 //   phi1(z) = (1 - e^{-z}) / z = -expm1(-z) / z,
 //   phi2(z) = (e^{-z} - 1 + z) / z^2 (a Taylor series for |z| < 1),
 // so that small c t (and c = 0: phi1 = 1, phi2 = 1/2) lose no digits.
-struct Projectile {
+template <class S>
+struct BasicProjectile {
+  using Vec3 = typename Shapes<S>::Vec3;
   Vec3 g;
-  Real m, c;
+  S m, c;
   Vec3 x0, v0;
   // (x, v) at time t from t = 0.
-  [[nodiscard]] std::pair<Vec3, Vec3> at(Real t) const;
+  [[nodiscard]] std::pair<Vec3, Vec3> at(S t) const;
 };
 
 // Relative two-body Kepler orbit  q'' = -mu q / |q|^3  (mu = G (m1 + m2)),
@@ -57,11 +62,38 @@ struct Projectile {
 // safeguarded Newton iteration to machine precision after reducing n t modulo
 // 2 pi; then the Lagrange f and g functions give
 //   q = f q0 + g v0,  v = f' q0 + g' v0.
-struct KeplerOrbit {
-  Real mu;
+template <class S>
+struct BasicKeplerOrbit {
+  using Vec3 = typename Shapes<S>::Vec3;
+  S mu;
   Vec3 q0, v0;
   // (q, v) at time t from t = 0.
-  [[nodiscard]] std::pair<Vec3, Vec3> at(Real t) const;
+  [[nodiscard]] std::pair<Vec3, Vec3> at(S t) const;
 };
+
+extern template struct BasicOscillator1D<double>;
+extern template struct BasicOscillator1D<long double>;
+extern template struct BasicProjectile<double>;
+extern template struct BasicProjectile<long double>;
+extern template struct BasicKeplerOrbit<double>;
+extern template struct BasicKeplerOrbit<long double>;
+
+using Oscillator1D = BasicOscillator1D<Real>;
+using Projectile = BasicProjectile<Real>;
+using KeplerOrbit = BasicKeplerOrbit<Real>;
+
+// The same closed form in scalar T, every parameter converted from its double.
+template <class T>
+[[nodiscard]] BasicOscillator1D<T> scalar_cast(const Oscillator1D& o) {
+  return {T(o.k), T(o.m), T(o.c), T(o.xi0), T(o.v0)};
+}
+template <class T>
+[[nodiscard]] BasicProjectile<T> scalar_cast(const Projectile& p) {
+  return {p.g.template cast<T>(), T(p.m), T(p.c), p.x0.template cast<T>(), p.v0.template cast<T>()};
+}
+template <class T>
+[[nodiscard]] BasicKeplerOrbit<T> scalar_cast(const KeplerOrbit& k) {
+  return {T(k.mu), k.q0.template cast<T>(), k.v0.template cast<T>()};
+}
 
 }  // namespace odeval::closed_form

@@ -113,6 +113,7 @@ using ExactSolution = std::function<State(Real t)>;
 struct ReferenceEntry {
   std::string_view name;
   std::string_view summary;
+  Real default_tolerance;  // rtol = atol (x the scales) when ReferenceOptions leaves them 0
   std::function<std::unique_ptr<Reference>(const ReferenceOptions&)> make;
 };
 
@@ -122,6 +123,10 @@ struct ReferenceEntry {
 [[nodiscard]] std::unique_ptr<Reference> make_reference(std::string_view name, const ReferenceOptions& options = {});
 
 [[nodiscard]] std::string reference_names(std::string_view separator = ", ");
+
+// The catalog entry `name`; throws std::invalid_argument listing the valid
+// names when it is unknown.
+[[nodiscard]] const ReferenceEntry& reference_entry(std::string_view name);
 
 // "SUNDIALS 6.4.1, GSL 2.7.1": for manifests.
 [[nodiscard]] std::string reference_library_versions();

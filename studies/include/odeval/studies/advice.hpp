@@ -23,6 +23,7 @@
 #include <odeval/studies/study_inputs.hpp>
 #include <odeval/studies/table.hpp>
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,7 +79,10 @@ struct AdviceCase {
   std::string problem;
   std::string integrator;
   Real span = 0;
-  Real target = 0;                  // scaled
+  Real target = 0;  // scaled
+  // The reference's measured error in the target's metric (NaN for an
+  // energy target, which needs no reference, or when unmeasured).
+  Real reference_error = std::numeric_limits<Real>::quiet_NaN();
   Real grid = 0;                    // G: every dt tried is G / n
   std::vector<AdvicePoint> points;  // in the order they were run
   bool fit_ok = false;

@@ -1,14 +1,16 @@
 #pragma once
-// The convergence study (DESIGN.md section 6): for each problem and
-// integrator, a dt ladder, the global error of section 5 against a reference
-// (the maximum over output times common to the whole ladder), the observed
-// order between successive dt and the order fitted over the asymptotic range.
+// The convergence study (docs/studies.md): for each problem and integrator,
+// a dt ladder, the global error (docs/metrics.md) against a reference whose
+// own error is measured (the maximum over output times common to the whole
+// ladder), the observed order between successive dt and the order fitted
+// over the asymptotic range (fit.hpp).
 
 #include <odeval/studies/fit.hpp>
 #include <odeval/studies/problem_reference.hpp>
 #include <odeval/studies/study_inputs.hpp>
 #include <odeval/studies/table.hpp>
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -30,6 +32,15 @@ struct ConvergencePoint {
   std::uint64_t force_evaluations = 0;
   Real error_position = 0;
   Real error_velocity = 0;
+  // The same run in long double (NaN when not run: only a point whose error
+  // is within 100 times its rounding level is rerun, and only an integrator
+  // that exists in long double). Where it differs from the double run's by
+  // more than a tenth, double's rounding limits the point (a tenth of the
+  // finest error moves a 4-point fit's order by about 0.04).
+  Real error_position_long_double = std::numeric_limits<Real>::quiet_NaN();
+  Real error_velocity_long_double = std::numeric_limits<Real>::quiet_NaN();
+  bool rounding_position = false;  // the point is left out of the position fit for rounding
+  bool rounding_velocity = false;
   bool diverged = false;
   Real diverged_at = 0;
   std::string failure;  // a failed step's message (an implicit method's Newton iteration)
@@ -44,11 +55,9 @@ struct ConvergenceCase {
   std::vector<ConvergencePoint> points;
   OrderFit fit_position;
   OrderFit fit_velocity;
-  std::string reference_failure;  // non-empty: the case could not be measured
-  std::string reference;          // its name and settings
-  std::string second_reference;
-  Real reference_agreement = 0;   // scaled position error between the two references
-  Real reference_resolution = 0;  // error level the reference cannot resolve
+  std::string reference_failure;   // non-empty: the case could not be measured
+  std::string reference;           // its name and settings
+  ReferenceError reference_error;  // measured (reference_error.hpp)
 };
 
 struct ConvergenceResult {

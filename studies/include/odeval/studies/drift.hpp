@@ -1,5 +1,5 @@
 #pragma once
-// The energy-drift study (DESIGN.md section 6): long runs, the relative
+// The energy-drift study (docs/studies.md): long runs, the relative
 // energy error (or, with damping or drag, the energy budget
 // |E(t) + W(t) - E(0)| / E_s) sampled at times that cannot alias with a
 // period, its maximum and final value, the growth of its envelope and a
@@ -10,6 +10,7 @@
 #include <odeval/studies/study_inputs.hpp>
 #include <odeval/studies/table.hpp>
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -23,11 +24,10 @@ struct DriftSettings {
   bool position_error = true;   // against the problem's reference (where its run settings allow)
   std::string reference;        // empty: default_reference
   // rtol = atol (scaled by L and V) of a numerical reference for the
-  // position errors. Looser than the convergence study's (1e-13, 1e-14):
-  // long runs at the drift dt err by 1e-4 L or more on every built-in
-  // problem, and at 1e-14 the references of the cloth and the stiff chain
-  // cost a minute. An error within 100 times it is flagged in the status.
-  Real reference_tolerance = 1e-10;
+  // position errors; 0: the reference's default. The reference's error is
+  // measured (reference_error.hpp), and a position error within 100 times
+  // it is flagged in the status.
+  Real reference_tolerance = 0;
 };
 
 enum class DriftClass { bounded, secular, exponential, diverged };
@@ -88,13 +88,15 @@ struct DriftCase {
   std::string reference_failure;
   std::int64_t steps = 0;  // taken (up to the divergence)
   std::uint64_t force_evaluations = 0;
-  bool position_error_unresolved = false;  // within 100 x the reference's tolerance
+  // The reference's measured position error over the run's samples (NaN
+  // where no position error is measured, or the reference's is unknown).
+  Real reference_error = std::numeric_limits<Real>::quiet_NaN();
+  bool position_error_unresolved = false;  // within 100 x the reference's error, or that error unknown
   Real wall_seconds = 0;
 };
 
 struct DriftResult {
   std::vector<DriftCase> cases;
-  Real reference_tolerance = 0;  // of the numerical references (DriftSettings)
   [[nodiscard]] Table summary_table() const;
   [[nodiscard]] Table series_table() const;  // every sample, for the plots
   [[nodiscard]] bool complete() const;

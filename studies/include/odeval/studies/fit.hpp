@@ -11,34 +11,57 @@ namespace odeval {
 // Slope of the least-squares line through (log x, log y).
 [[nodiscard]] Real log_log_slope(const std::vector<Real>& x, const std::vector<Real>& y);
 
-// The rule that picks the asymptotic range of an error-vs-dt ladder.
-//   1. Points that diverged or have a non-finite error are out.
-//   2. Points at the roundoff floor (error < floor) are out.
-//   3. Pre-asymptotic points (error > ceiling, a sizeable fraction of the
-//      problem's scale) are out.
-//   4. While at least three points remain, the coarsest is dropped when the
-//      order between the two coarsest points differs from the order between
-//      the two finest by more than `order_tolerance`.
-//   5. Of what remains, the `max_points` finest are kept: the asymptotic
-//      range is the small-dt end, where higher-order terms have died out
-//      (rk4 on an eccentric orbit approaches 4 from above: 4.4, 4.25, 4.14 ...).
+// One point of an error-vs-dt ladder.
+struct LadderPoint {
+  Real dt = 0;
+  Real error = 0;
+  bool valid = true;      // false for a diverged run
+  bool rounding = false;  // the integrator's own rounding limits it (the caller's finding)
+};
+
+// The rule that picks the asymptotic range of an error-vs-dt ladder
+// (coarse to fine). Each point left out is left out for one reason:
+//   1. diverged: the run diverged or its error is not finite;
+//   2. rounding (step 3 below) before the reference: a point the
+//      integrator's rounding limits is its own, whatever the reference;
+//      then reference: its error is below `reference_floor` (100 x the
+//      reference's measured error: the reference cannot vouch for it);
+//   3. rounding: the integrator's own rounding limits it, as the caller
+//      found (the convergence study reruns the point in long double:
+//      convergence.hpp);
+//   4. pre-asymptotic: its error is above `ceiling` (a sizeable fraction of
+//      the problem's scale), or, while at least three points remain, it is
+//      the coarsest and the order between the two coarsest differs from the
+//      order between the two finest by more than `order_tolerance`;
+//   5. coarser than the `max_points` finest: the asymptotic range is the
+//      small-dt end, where higher-order terms have died out (rk4 on an
+//      eccentric orbit approaches 4 from above: 4.4, 4.25, 4.14 ...).
 // The order is the least-squares slope over what remains (two points at least).
 struct OrderFitRule {
-  Real floor = 1e-11;
+  Real reference_floor = 0;
   Real ceiling = 0.05;
   Real order_tolerance = 0.5;
   std::size_t max_points = 4;
 };
 
+enum class LeftOut { kept, diverged, reference, rounding, pre_asymptotic, coarse };
+
 struct OrderFit {
-  bool ok = false;         // at least two points in the asymptotic range
-  Real order = 0;          // fitted slope (NaN when !ok)
-  std::vector<bool> used;  // per ladder point
-  std::string why;         // which points were left out and why
+  bool ok = false;             // at least two points in the asymptotic range
+  Real order = 0;              // fitted slope (NaN when !ok)
+  std::vector<bool> used;      // per ladder point
+  std::vector<LeftOut> why_k;  // per ladder point: why it was left out (kept when used)
+  std::string why;             // which points were left out and why, as text
+  [[nodiscard]] std::size_t count(LeftOut reason) const;
 };
 
-// dts from coarse to fine; errors[k] at dts[k]; valid[k] false for a diverged run.
-[[nodiscard]] OrderFit fit_order(const std::vector<Real>& dts, const std::vector<Real>& errors,
-                                 const std::vector<bool>& valid, const OrderFitRule& rule = {});
+// The level of a run's accumulated rounding: n steps each rounding the
+// coordinates (of `magnitude` scales) by about eps |x|, with random signs,
+// walk to eps sqrt(n) |x| / L (eps: double's epsilon). Measured floors of
+// the built-in problems' fine ladders lie at 1 to 10 times it; an error
+// below 100 times it may be limited by rounding (docs/studies.md).
+[[nodiscard]] Real rounding_level(std::int64_t steps, Real magnitude);
+
+[[nodiscard]] OrderFit fit_order(const std::vector<LadderPoint>& ladder, const OrderFitRule& rule = {});
 
 }  // namespace odeval

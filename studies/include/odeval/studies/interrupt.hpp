@@ -20,13 +20,13 @@ inline void throw_if_interrupted(const std::stop_token& stop) {
 // read at every step: one atomic load, against at least one force
 // evaluation, and the longest steps (an implicit method's Newton iteration
 // on a large cloth) last milliseconds, so the run stops within one.
-template <class Observer>
-IntegrationOutcome integrate_interruptibly(const std::stop_token& stop, const ParticleSystem& system,
-                                           Integrator& integrator, State& state, Real t0, Real h, std::int64_t steps,
-                                           Observer&& observer) {
+template <class S, class Observer>
+IntegrationOutcome integrate_interruptibly(const std::stop_token& stop, const BasicParticleSystem<S>& system,
+                                           BasicIntegrator<S>& integrator, BasicState<S>& state, Real t0, Real h,
+                                           std::int64_t steps, Observer&& observer) {
   bool interrupted = false;
   const IntegrationOutcome out =
-      integrate(system, integrator, state, t0, h, steps, [&](std::int64_t k, Real t, const State& s) {
+      integrate(system, integrator, state, t0, h, steps, [&](std::int64_t k, Real t, const BasicState<S>& s) {
         if (stop.stop_requested()) {
           interrupted = true;
           return false;

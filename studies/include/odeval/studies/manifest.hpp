@@ -19,7 +19,8 @@ namespace odeval {
                                            const std::string& command_line);
 
 // The references a study used, per problem, with their settings (method,
-// tolerances) and their agreement with the second reference.
+// tolerances), their measured errors, how they were measured, and the
+// seconds each solve and measurement took.
 [[nodiscard]] nlohmann::json describe_references(const std::vector<ProblemReference>& references,
                                                  const std::vector<Problem>& problems);
 

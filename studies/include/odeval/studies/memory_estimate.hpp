@@ -46,9 +46,9 @@ struct MemoryEstimate {
 // The bytes of a reference solution at `outputs` output times: the states
 // kept (twice while it is cross-checked or cached), the solver's work vectors
 // and Jacobian (CVODE BDF dense up to 100 particles, else sparse; GSL msbdf
-// dense); with `cross_check`, the second reference's too.
+// dense); with `measure_error`, the measuring solver's too.
 [[nodiscard]] MemoryEstimate reference_memory(const Problem& p, const std::string& reference, std::size_t outputs,
-                                              bool cross_check);
+                                              bool measure_error);
 
 // The bytes of the studies' runs on `jobs` threads: every reference the
 // study keeps, plus its `jobs` largest cases at once.

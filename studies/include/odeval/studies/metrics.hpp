@@ -1,5 +1,5 @@
 #pragma once
-// The error metrics of DESIGN.md section 5, defined once and used by every
+// The error metrics (docs/metrics.md), defined once and used by every
 // study, table and gate.
 
 #include <odeval/problems/problem.hpp>
@@ -21,6 +21,12 @@ namespace odeval {
 // are judged on it. Cheap (one pass, one square root per coordinate set),
 // so the studies check it after every step.
 [[nodiscard]] Real excursion(const Problem& p, const State& s);
+
+// The size of the problem's coordinates in its scales, at least 1:
+// max(1, max |x_i(0)| / L, max |v_i(0)| / V), componentwise. Rounding errors
+// are relative to the coordinates, not to the scales (a spring whose rest
+// length is 10 and whose amplitude is 0.5 rounds at 10 eps, not eps).
+[[nodiscard]] Real coordinate_magnitude(const Problem& p);
 
 // An excursion beyond this many scales is a blow-up: the run is stopped and
 // reported as diverged at that step's time. A linear instability passes it

@@ -4,7 +4,7 @@
 // One file per key (reference_key.hpp) in DIR/references/, named by the
 // key's SHA-256. A file holds the full key text, the reference exactly as
 // solved (output times and states as IEEE-754 doubles, bit for bit; the
-// solver's statistics and settings; the cross-check's solver and agreement;
+// solver's statistics, settings and tolerance; its measured error and how;
 // or the failure) and a SHA-256 of all that. Loading compares the stored key
 // with the requested one and checks the checksum, so a hash collision, a
 // truncated or a corrupt file is a miss (with a warning), never a wrong

@@ -7,8 +7,8 @@
 // The key holds: the running code (git revision, and for a "-dirty" build
 // the hash of its uncommitted change; the compiler and build type; SUNDIALS,
 // GSL and Eigen versions), the reference's name and the options its solver
-// gets (tolerances, scales, max steps, linear solver, max order), the
-// cross-check's solver and options, t0 and the output times as hex floats,
+// gets (tolerances, scales, max steps, linear solver, max order), its
+// precision, how its error is measured, t0 and the output times as hex floats,
 // and the problem as its scene text (write_scene: masses, states, forces and
 // the closed form, every number in round-trip form).
 

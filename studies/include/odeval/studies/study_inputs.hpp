@@ -18,6 +18,10 @@ class ReferenceSource;  // reference_source.hpp
 struct IntegratorChoice {
   std::string name;
   IntegratorFactory make;
+  // The same method in long double, where it exists (the explicit built-in
+  // methods): the convergence study reruns its finest points with it to see
+  // whether double's rounding limits them.
+  BasicIntegratorFactory<long double> make_long_double{};
 };
 
 // Throws std::invalid_argument listing the valid names for an unknown name.

@@ -69,6 +69,14 @@ Problem cloth(const ProblemOptions& options) {
   // particles, about a thousand springs).
   const Index count = p.system.size();
   set_swinging_network_scales(p, p.system.masses()[0] * static_cast<Real>(count - 2), kClothSide, 5, 0.25, 5);
+  // No position error over the drift span (two swings, 4 s): the swinging
+  // cloth amplifies a difference of 1e-13 to O(1) by then, so no reference
+  // vouches for it (gsl-rk8pd at 1e-13 and rkf78-long-double at 1e-16 part
+  // by 0.25 L at 4 s, and rk8pd's error measured against rkf78-long-double
+  // is 0.13 L, which flags every position error of the drift study).
+  // The drift run reports the energy budget; the convergence study, over
+  // the first eighth of the fall, the position error.
+  p.run.drift_position_error = false;
   return p;
 }
 

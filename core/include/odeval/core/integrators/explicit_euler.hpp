@@ -8,19 +8,27 @@
 
 namespace odeval {
 
-class ExplicitEuler final : public Integrator {
+template <class S>
+class BasicExplicitEuler final : public BasicIntegrator<S> {
  public:
+  using typename BasicIntegrator<S>::ParticleSystem;
+  using typename BasicIntegrator<S>::State;
+  using typename BasicIntegrator<S>::Points;
+  using typename BasicIntegrator<S>::ConstPoints;
+
   [[nodiscard]] IntegratorTraits traits() const override { return {"explicit-euler", 1, 1, false}; }
 
-  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+  void step(const ParticleSystem& system, State& s, S t, S h) override {
     a_.resize(3, s.size());
-    accelerations(system, t, s.x(), s.v(), a_);
+    this->accelerations(system, t, s.x(), s.v(), a_);
     s.x() += h * s.v();
     s.v() += h * a_;
   }
 
  private:
-  Matrix3X a_;
+  typename Shapes<S>::Matrix3X a_;
 };
+
+using ExplicitEuler = BasicExplicitEuler<Real>;
 
 }  // namespace odeval

@@ -11,17 +11,23 @@
 
 namespace odeval {
 
-class ForestRuth final : public Integrator {
+template <class S>
+class BasicForestRuth final : public BasicIntegrator<S> {
  public:
-  // 2^{1/3} to 17 digits: std::cbrt is not constexpr.
-  static constexpr Real kCbrt2 = 1.2599210498948731648;
-  static constexpr Real kW1 = 1 / (2 - kCbrt2);
-  static constexpr Real kW0 = -kCbrt2 / (2 - kCbrt2);
+  using typename BasicIntegrator<S>::ParticleSystem;
+  using typename BasicIntegrator<S>::State;
+  using typename BasicIntegrator<S>::Points;
+  using typename BasicIntegrator<S>::ConstPoints;
+
+  // 2^{1/3} to 20 digits (std::cbrt is not constexpr), rounded once to S.
+  static constexpr S kCbrt2 = S(1.2599210498948731648L);
+  static constexpr S kW1 = 1 / (2 - kCbrt2);
+  static constexpr S kW0 = -kCbrt2 / (2 - kCbrt2);
 
   [[nodiscard]] IntegratorTraits traits() const override { return {"forest-ruth", 4, 1, true}; }
 
-  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
-    auto evaluate = [&](Real ti, ConstPoints x, ConstPoints v, Points a) { accelerations(system, ti, x, v, a); };
+  void step(const ParticleSystem& system, State& s, S t, S h) override {
+    auto evaluate = [&](S ti, ConstPoints x, ConstPoints v, Points a) { this->accelerations(system, ti, x, v, a); };
     kernel_.step(system, s, t, kW1 * h, evaluate);
     kernel_.step(system, s, t + kW1 * h, kW0 * h, evaluate);
     kernel_.step(system, s, t + (kW1 + kW0) * h, kW1 * h, evaluate);
@@ -30,7 +36,9 @@ class ForestRuth final : public Integrator {
   void reset() override { kernel_.reset(); }
 
  private:
-  VerletKernel kernel_;
+  BasicVerletKernel<S> kernel_;
 };
+
+using ForestRuth = BasicForestRuth<Real>;
 
 }  // namespace odeval

@@ -10,11 +10,17 @@
 
 namespace odeval {
 
-class RungeKutta4 final : public Integrator {
+template <class S>
+class BasicRungeKutta4 final : public BasicIntegrator<S> {
  public:
+  using typename BasicIntegrator<S>::ParticleSystem;
+  using typename BasicIntegrator<S>::State;
+  using typename BasicIntegrator<S>::Points;
+  using typename BasicIntegrator<S>::ConstPoints;
+
   [[nodiscard]] IntegratorTraits traits() const override { return {"rk4", 4, 4, false}; }
 
-  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+  void step(const ParticleSystem& system, State& s, S t, S h) override {
     const Index n = s.size();
     stage_.resize(n);
     sum_.resize(n);
@@ -26,38 +32,38 @@ class RungeKutta4 final : public Integrator {
     const Index m = 3 * n;
     // Seven distinct buffers: __restrict lets the compiler vectorise the
     // loops without run-time alias checks.
-    Real* __restrict x = s.data().data();
-    Real* __restrict v = x + m;
-    Real* __restrict xs = stage_.data().data();
-    Real* __restrict vs = xs + m;
-    Real* __restrict sx = sum_.data().data();  // k1 + 2 k2 + 2 k3 + k4, position part
-    Real* __restrict sv = sx + m;              // the same, velocity part
-    const Real* __restrict a = a_.data();
-    const Real h2 = h / 2;
+    S* __restrict x = s.data().data();
+    S* __restrict v = x + m;
+    S* __restrict xs = stage_.data().data();
+    S* __restrict vs = xs + m;
+    S* __restrict sx = sum_.data().data();  // k1 + 2 k2 + 2 k3 + k4, position part
+    S* __restrict sv = sx + m;              // the same, velocity part
+    const S* __restrict a = a_.data();
+    const S h2 = h / 2;
 
-    accelerations(system, t, s.x(), s.v(), a_);  // k1 = (v, a)
+    this->accelerations(system, t, s.x(), s.v(), a_);  // k1 = (v, a)
     for (Index k = 0; k < m; ++k) {
       sx[k] = v[k];
       sv[k] = a[k];
       xs[k] = x[k] + h2 * v[k];
       vs[k] = v[k] + h2 * a[k];
     }
-    accelerations(system, t + h2, stage_.x(), stage_.v(), a_);  // k2 = (vs, a)
+    this->accelerations(system, t + h2, stage_.x(), stage_.v(), a_);  // k2 = (vs, a)
     for (Index k = 0; k < m; ++k) {
       sx[k] += 2 * vs[k];
       sv[k] += 2 * a[k];
       xs[k] = x[k] + h2 * vs[k];  // k2's velocity, before vs is overwritten
       vs[k] = v[k] + h2 * a[k];
     }
-    accelerations(system, t + h2, stage_.x(), stage_.v(), a_);  // k3
+    this->accelerations(system, t + h2, stage_.x(), stage_.v(), a_);  // k3
     for (Index k = 0; k < m; ++k) {
       sx[k] += 2 * vs[k];
       sv[k] += 2 * a[k];
       xs[k] = x[k] + h * vs[k];
       vs[k] = v[k] + h * a[k];
     }
-    accelerations(system, t + h, stage_.x(), stage_.v(), a_);  // k4
-    const Real h6 = h / 6;
+    this->accelerations(system, t + h, stage_.x(), stage_.v(), a_);  // k4
+    const S h6 = h / 6;
     for (Index k = 0; k < m; ++k) {
       x[k] += h6 * (sx[k] + vs[k]);
       v[k] += h6 * (sv[k] + a[k]);
@@ -67,7 +73,9 @@ class RungeKutta4 final : public Integrator {
  private:
   State stage_;
   State sum_;
-  Matrix3X a_;
+  typename Shapes<S>::Matrix3X a_;
 };
+
+using RungeKutta4 = BasicRungeKutta4<Real>;
 
 }  // namespace odeval

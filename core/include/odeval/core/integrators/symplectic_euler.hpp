@@ -9,19 +9,25 @@
 
 namespace odeval {
 
-class SymplecticEuler final : public Integrator {
+template <class S>
+class BasicSymplecticEuler final : public BasicIntegrator<S> {
  public:
+  using typename BasicIntegrator<S>::ParticleSystem;
+  using typename BasicIntegrator<S>::State;
+  using typename BasicIntegrator<S>::Points;
+  using typename BasicIntegrator<S>::ConstPoints;
+
   [[nodiscard]] IntegratorTraits traits() const override { return {"symplectic-euler", 1, 1, true}; }
 
-  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+  void step(const ParticleSystem& system, State& s, S t, S h) override {
     a_.resize(3, s.size());
-    accelerations(system, t, s.x(), s.v(), a_);
+    this->accelerations(system, t, s.x(), s.v(), a_);
     // Both updates in one pass over the 3N components (a State is x then v,
     // contiguous); the same arithmetic as s.v() += h a; s.x() += h s.v().
     const Index m = 3 * s.size();
-    Real* __restrict x = s.data().data();
-    Real* __restrict v = x + m;
-    const Real* __restrict a = a_.data();
+    S* __restrict x = s.data().data();
+    S* __restrict v = x + m;
+    const S* __restrict a = a_.data();
     for (Index k = 0; k < m; ++k) {
       v[k] += h * a[k];
       x[k] += h * v[k];
@@ -29,7 +35,9 @@ class SymplecticEuler final : public Integrator {
   }
 
  private:
-  Matrix3X a_;
+  typename Shapes<S>::Matrix3X a_;
 };
+
+using SymplecticEuler = BasicSymplecticEuler<Real>;
 
 }  // namespace odeval

@@ -10,19 +10,27 @@
 
 namespace odeval {
 
-class SymplecticEulerX final : public Integrator {
+template <class S>
+class BasicSymplecticEulerX final : public BasicIntegrator<S> {
  public:
+  using typename BasicIntegrator<S>::ParticleSystem;
+  using typename BasicIntegrator<S>::State;
+  using typename BasicIntegrator<S>::Points;
+  using typename BasicIntegrator<S>::ConstPoints;
+
   [[nodiscard]] IntegratorTraits traits() const override { return {"symplectic-euler-x", 1, 1, true}; }
 
-  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+  void step(const ParticleSystem& system, State& s, S t, S h) override {
     a_.resize(3, s.size());
     s.x() += h * s.v();
-    accelerations(system, t + h, s.x(), s.v(), a_);
+    this->accelerations(system, t + h, s.x(), s.v(), a_);
     s.v() += h * a_;
   }
 
  private:
-  Matrix3X a_;
+  typename Shapes<S>::Matrix3X a_;
 };
+
+using SymplecticEulerX = BasicSymplecticEulerX<Real>;
 
 }  // namespace odeval

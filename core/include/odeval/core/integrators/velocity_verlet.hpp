@@ -8,19 +8,27 @@
 
 namespace odeval {
 
-class VelocityVerlet final : public Integrator {
+template <class S>
+class BasicVelocityVerlet final : public BasicIntegrator<S> {
  public:
+  using typename BasicIntegrator<S>::ParticleSystem;
+  using typename BasicIntegrator<S>::State;
+  using typename BasicIntegrator<S>::Points;
+  using typename BasicIntegrator<S>::ConstPoints;
+
   [[nodiscard]] IntegratorTraits traits() const override { return {"velocity-verlet", 2, 1, true}; }
 
-  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+  void step(const ParticleSystem& system, State& s, S t, S h) override {
     kernel_.step(system, s, t, h,
-                 [&](Real ti, ConstPoints x, ConstPoints v, Points a) { accelerations(system, ti, x, v, a); });
+                 [&](S ti, ConstPoints x, ConstPoints v, Points a) { this->accelerations(system, ti, x, v, a); });
   }
 
   void reset() override { kernel_.reset(); }
 
  private:
-  VerletKernel kernel_;
+  BasicVerletKernel<S> kernel_;
 };
+
+using VelocityVerlet = BasicVelocityVerlet<Real>;
 
 }  // namespace odeval

@@ -13,10 +13,11 @@
 
 namespace odeval {
 
-class VerletKernel {
+template <class S>
+class BasicVerletKernel {
  public:
   template <class Evaluate>
-  void step(const ParticleSystem& system, State& s, Real t, Real h, Evaluate&& evaluate) {
+  void step(const BasicParticleSystem<S>& system, BasicState<S>& s, S t, S h, Evaluate&& evaluate) {
     if (a_.cols() != s.size()) {
       a_.resize(3, s.size());
       valid_ = false;
@@ -32,7 +33,7 @@ class VerletKernel {
   void reset() { valid_ = false; }
 
  private:
-  Matrix3X a_;
+  typename Shapes<S>::Matrix3X a_;
   bool valid_ = false;
 };
 

@@ -8,6 +8,7 @@
 #include <odeval/reference/closed_forms.hpp>
 #include <odeval/reference/reference.hpp>
 
+#include <functional>
 #include <string_view>
 #include <variant>
 
@@ -48,7 +49,13 @@ using ClosedForm = std::variant<OscillatorMapping, ProjectileMapping, KeplerMapp
 // The exact state at t: the closed form at t - t0 for the particles it
 // covers; every other particle keeps its initial state (they are pinned).
 // The masses come from `system`; `initial` is copied into the callable.
-[[nodiscard]] ExactSolution make_exact_solution(const ClosedForm& form, const ParticleSystem& system,
-                                                const State& initial, Real t0);
+// In scalar S (double or long double), every parameter, mass and initial
+// coordinate converted from its double.
+template <class S>
+using BasicExactSolution = std::function<BasicState<S>(S t)>;
+
+template <class S = Real>
+[[nodiscard]] BasicExactSolution<S> make_exact_solution(const ClosedForm& form, const ParticleSystem& system,
+                                                        const State& initial, Real t0);
 
 }  // namespace odeval

@@ -1,0 +1,135 @@
+#include <odeval/core/scalar_cast.hpp>
+#include <odeval/problems/closed_form.hpp>
+#include <odeval/studies/metrics.hpp>
+#include <odeval/studies/reference_error.hpp>
+
+#include "message_number.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace odeval {
+
+using detail::message_number;
+
+namespace {
+
+constexpr const char* kExtended = "rkf78-long-double";
+
+Real extended_default_tolerance() { return reference_entry(kExtended).default_tolerance; }
+
+// The tolerance `name` runs at for `request`.
+Real tolerance_for(const std::string& name, const ReferenceRequest& request) {
+  return request.tolerance > 0 ? request.tolerance : reference_entry(name).default_tolerance;
+}
+
+// The extended reference's self-convergence tolerance: tau / 1000, not
+// below long double's reach; on a stiff problem tau / 10, where its fastest
+// modes hold every tolerance's steps near the controller's limit and a
+// thousandth would cost minutes (the stiff cloth: 2.6 s at 1e-16, 4.4 s at
+// 1e-17, 38 s at 1e-18).
+Real finest_extended(const Problem& p, Real tau) {
+  return std::max(p.stiffness == Stiffness::stiff ? tau / 10 : tau / 1000, kExtendedFinestTolerance);
+}
+
+ReferenceError difference(const ProblemReference& ref, const std::vector<State>& other, const Scales& scales,
+                          std::string method) {
+  ReferenceError e;
+  e.position = 0;
+  e.velocity = 0;
+  for (std::size_t k = 0; k < ref.states.size(); ++k) {
+    e.position = std::max(e.position, position_error(ref.states[k], other[k], scales));
+    e.velocity = std::max(e.velocity, velocity_error(ref.states[k], other[k], scales));
+  }
+  e.method = std::move(method);
+  return e;
+}
+
+// The closed form in double against its long double evaluation, the
+// difference taken in long double.
+ReferenceError closed_form_error(const Problem& p, const ProblemReference& ref) {
+  ReferenceError e;
+  if (!p.closed_form) {
+    e.method = "not measured: the closed form is given as code only, with no long double evaluation";
+    return e;
+  }
+  const auto exact = make_exact_solution<long double>(*p.closed_form, p.system, p.initial, p.t0);
+  long double ep = 0, ev = 0;
+  for (std::size_t k = 0; k < ref.times.size(); ++k) {
+    const BasicState<long double> truth = exact(ref.times[k]);
+    const BasicState<long double> here = scalar_cast<long double>(ref.states[k]);
+    ep = std::max(ep, (here.x() - truth.x()).colwise().norm().maxCoeff());
+    ev = std::max(ev, (here.v() - truth.v()).colwise().norm().maxCoeff());
+  }
+  e.position = static_cast<Real>(ep / p.scales.length);
+  e.velocity = static_cast<Real>(ev / p.scales.velocity);
+  e.method = "closed form in double against long double";
+  return e;
+}
+
+bool has_long_double_forces(const Problem& p) {
+  try {
+    (void)scalar_cast<long double>(p.system);
+    return true;
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+std::string reference_error_plan(const Problem& p, const std::string& name, const ReferenceRequest& request) {
+  if (name == "closed-form") return "closed form in double against long double";
+  const Real tau = tolerance_for(name, request);
+  if (name == kExtended) return "self-convergence at " + message_number(finest_extended(p, tau));
+  if (has_long_double_forces(p))
+    return std::string("against ") + kExtended + " at " + message_number(extended_default_tolerance());
+  if (tau >= kDoubleSelfConvergenceTolerance) return "self-convergence at " + message_number(tau / 1000);
+  return "none";
+}
+
+ReferenceError measure_reference_error(const Problem& p, const ProblemReference& ref, const ReferenceRequest& request,
+                                       std::stop_token stop) {
+  const auto start = std::chrono::steady_clock::now();
+  ReferenceError e;
+  const auto other = [&](const std::string& name, Real tolerance) {
+    ReferenceRequest r{name, false, request.max_steps, tolerance, request.vector};
+    return solve_problem_reference(p, ref.times, r, stop);
+  };
+  const auto compared = [&](const ProblemReference& o, std::string method) {
+    if (!o.ok()) {
+      ReferenceError failed;
+      failed.method = "not measured: " + o.failure;
+      return failed;
+    }
+    return difference(ref, o.states, p.scales, std::move(method));
+  };
+  if (ref.name == "closed-form") {
+    e = closed_form_error(p, ref);
+  } else if (ref.name == kExtended) {
+    const Real tau = tolerance_for(kExtended, request);
+    const Real fine = finest_extended(p, tau);
+    e = compared(other(kExtended, fine), "self-convergence: " + std::string(kExtended) + " at " + message_number(tau) +
+                                             " against " + message_number(fine));
+  } else if (has_long_double_forces(p)) {
+    e = compared(other(kExtended, 0),
+                 std::string("against ") + kExtended + " at " + message_number(extended_default_tolerance()));
+  } else {
+    const Real tau = tolerance_for(ref.name, request);
+    if (!(tau >= kDoubleSelfConvergenceTolerance)) {
+      e.method =
+          "not measured: the forces have no long double evaluation, and a double solver's "
+          "self-convergence needs a tolerance of " +
+          message_number(kDoubleSelfConvergenceTolerance) + " or looser (this one: " + message_number(tau) + ")";
+    } else {
+      e = compared(other(ref.name, tau / 1000), "self-convergence: " + ref.name + " at " + message_number(tau) +
+                                                    " against " + message_number(tau / 1000));
+    }
+  }
+  e.seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
+  return e;
+}
+
+}  // namespace odeval
