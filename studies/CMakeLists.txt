@@ -35,6 +35,7 @@ add_library(odeval_studies
   src/advice.cpp
   src/trajectories.cpp
   src/merge.cpp
+  src/publication.cpp
   src/manifest.cpp
   src/gate_file.cpp
   src/claimed_gates.cpp

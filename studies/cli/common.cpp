@@ -185,7 +185,9 @@ void publish(const Control& control, const std::vector<const Table*>& tables, co
     manifest["wall_seconds"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - control.started).count();
   }
-  for (const Table* t : tables) write_table(control.out, *t, manifest);
+  Publication publication(control.out, std::cerr);
+  add_tables(publication, tables, std::vector<nlohmann::json>(tables.size(), manifest));
+  publication.commit();
   if (control.format == "csv") {
     std::cout << to_csv(shown);
   } else if (control.format == "json") {

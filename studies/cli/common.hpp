@@ -21,10 +21,13 @@ namespace odeval::cli {
 
 // Exit codes: 0 success; 1 a run-time failure; 2 bad usage or input;
 // 3 the study finished but is incomplete (a reference failed somewhere);
-// 128 + N stopped by signal N (130 SIGINT, 143 SIGTERM; main.cpp).
+// 4 the outputs could not be written (an --out folder that cannot be
+// created or written to, or a failed publication: OutputError); 128 + N
+// stopped by signal N (130 SIGINT, 143 SIGTERM; main.cpp).
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitUsage = 2;
 inline constexpr int kExitIncomplete = 3;
+inline constexpr int kExitOutput = 4;
 
 // An error in what the user asked for: reported with exit code 2.
 struct UsageError : std::runtime_error {
@@ -128,12 +131,13 @@ void add_gate(CLI::App& app, Invocation& inv);
 // triggered `stop` ends the script (and its workers) and throws Interrupted.
 bool build_report(const std::string& dir, const std::stop_token& stop);
 
-// Writes the tables to the output folder and prints `shown` to stdout in the
-// requested format (Markdown by default). The manifest gains the wall time
-// since the command started, unless it has one. Throws Interrupted, writing
-// nothing, when a stop was requested: an interrupted run publishes no table
-// (a stop requested while the tables are written lets them all be written:
-// the folder never holds a mixture of two runs' tables).
+// Publishes the tables to the output folder as one publication, all or none
+// (publication.hpp; OutputError on failure), and prints `shown` to stdout in
+// the requested format (Markdown by default). The manifest gains the wall
+// time since the command started, unless it has one. Throws Interrupted,
+// writing nothing, when a stop was requested: an interrupted run publishes
+// no table (a stop requested while the tables are written lets them all be
+// written).
 void publish(const Control& control, const std::vector<const Table*>& tables, const Table& shown,
              const nlohmann::json& manifest);
 

@@ -86,6 +86,9 @@ int main(int argc, char** argv) {
   } catch (const odeval::GateFileError& e) {
     std::cerr << "odeval: " << e.what() << "\n";
     return kExitUsage;
+  } catch (const odeval::OutputError& e) {
+    std::cerr << "odeval: error: " << e.what() << "\n";
+    return kExitOutput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "odeval: " << e.what() << "\n";
     return kExitUsage;
@@ -94,7 +97,7 @@ int main(int argc, char** argv) {
     return kExitFailure;
   }
   // A signal that came as the command finished: its outputs were written
-  // whole (publish() writes every table or none), but the caller asked it to
+  // whole (publish() publishes every table or none), but the caller asked it to
   // stop and is told so.
   if (signals.received() != 0) {
     return interrupted(signals, command, started, "the command had finished: its outputs are complete");

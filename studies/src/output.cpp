@@ -1,8 +1,13 @@
 #include <odeval/studies/output.hpp>
 
+#include <odeval/studies/sha256.hpp>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
-#include <fstream>
-#include <random>
+#include <iostream>
 #include <stdexcept>
 #include <system_error>
 
@@ -11,33 +16,9 @@ namespace odeval {
 namespace fs = std::filesystem;
 
 void write_atomically(const fs::path& path, const std::string& content) {
-  // A unique temporary name beside the target: rename() is atomic only within
-  // one file system, and concurrent writers must not share a temporary.
-  std::random_device rd;
-  std::string name = ".";
-  name += path.filename().string();
-  name += '.';
-  name += std::to_string(rd());
-  name += ".tmp";
-  const fs::path tmp = path.parent_path() / name;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + path.string() + ": cannot create " + tmp.string());
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw std::runtime_error("cannot write " + path.string() + ": write failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
-  }
+  Publication publication(path.parent_path(), std::cerr);
+  publication.add(path.filename().string(), content);
+  publication.commit();
 }
 
 nlohmann::json to_json(const Table& t, const nlohmann::json& manifest) {
@@ -74,24 +55,43 @@ nlohmann::json to_json(const Table& t, const nlohmann::json& manifest) {
           {"manifest", manifest}};
 }
 
+void add_tables(Publication& publication, const std::vector<const Table*>& tables,
+                const std::vector<nlohmann::json>& manifests) {
+  if (manifests.size() != tables.size()) throw std::logic_error("add_tables: one manifest per table");
+  std::vector<nlohmann::json> files;
+  for (const Table* t : tables) {
+    std::string csv = to_csv(*t), md = to_markdown(*t);
+    files.push_back({{t->name + ".csv", sha256_hex(csv)}, {t->name + ".md", sha256_hex(md)}});
+    publication.add(t->name + ".csv", std::move(csv));
+    publication.add(t->name + ".md", std::move(md));
+  }
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    nlohmann::json j = to_json(*tables[i], manifests[i]);
+    j["files"] = std::move(files[i]);
+    publication.add(tables[i]->name + ".json", j.dump(2) + "\n");
+  }
+}
+
 void write_table(const fs::path& dir, const Table& t, const nlohmann::json& manifest) {
-  write_atomically(dir / (t.name + ".csv"), to_csv(t));
-  write_atomically(dir / (t.name + ".md"), to_markdown(t));
-  write_atomically(dir / (t.name + ".json"), to_json(t, manifest).dump(2) + "\n");
+  Publication publication(dir, std::cerr);
+  add_tables(publication, {&t}, {manifest});
+  publication.commit();
 }
 
 void prepare_output_dir(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
-    throw std::runtime_error("output folder " + dir.string() + ": cannot create it (" +
-                             (ec ? ec.message() : std::string("not a directory")) + ")");
+    throw OutputError("output folder " + dir.string() + ": cannot create it (" +
+                      (ec ? ec.message() : std::string("not a directory")) + ")");
   }
   const fs::path probe = dir / ".odeval-write-test";
-  {
-    std::ofstream out(probe);
-    if (!out) throw std::runtime_error("output folder " + dir.string() + ": not writable");
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    throw OutputError("output folder " + dir.string() + ": cannot write in it (" +
+                      std::generic_category().message(errno) + ")");
   }
+  ::close(fd);
   fs::remove(probe, ec);
 }
 

@@ -1,7 +1,7 @@
 odeval_test(studies_tests
   SOURCES fit_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp stiff_stability_test.cpp
           reference_cache_test.cpp interrupt_test.cpp memory_estimate_test.cpp plugin_integrator_test.cpp
-          advice_test.cpp parallel_test.cpp problem_reference_test.cpp
+          advice_test.cpp parallel_test.cpp problem_reference_test.cpp publication_test.cpp
   LIBS odeval::studies
   LABELS unit)
 
@@ -29,7 +29,7 @@ odeval_cli_failure(negative_dt 2 "--dt: expected a finite value > 0, got -0.1" c
 odeval_cli_failure(nan_dt 2 "--dt: expected a finite value > 0" convergence -p spring --dt nan --out ${_out}/nan_dt)
 odeval_cli_failure(dt_above_span 2 "longer than the time span" convergence -p spring --dt 1000 --out ${_out}/dt_above_span)
 odeval_cli_failure(levels_below_two 2 "--levels: expected at least 2, got 1" convergence -p spring --dt-max 0.1 --levels 1 --out ${_out}/levels_below_two)
-odeval_cli_failure(unwritable_out 1 "output folder /proc/odeval-test" convergence -p spring --no-cache --out /proc/odeval-test)
+odeval_cli_failure(unwritable_out 4 "output folder /proc/odeval-test: cannot create it [(]No such file or directory[)]" convergence -p spring --no-cache --out /proc/odeval-test)
 odeval_cli_failure(bad_shard 2 "--shard: expected K/N" convergence -p spring --shard 3/2 --out ${_out}/bad_shard)
 odeval_cli_failure(drift_bad_periods 2 "--periods: expected a finite value > 0" drift -p spring --periods -3 --out ${_out}/drift_bad_periods)
 odeval_cli_failure(run_needs_one_problem 2 "expected exactly one --problem or --scene" run -i rk4 --dt 0.1 --out ${_out}/run_needs_one_problem/t.csv)

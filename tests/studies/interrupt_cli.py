@@ -37,8 +37,10 @@ def snapshot(folder):
 
 
 def temporaries(folder):
-    """write_atomically's temporaries (.NAME.RANDOM.tmp) and the write probes."""
-    return [p for p in snapshot(folder) if p.endswith(".tmp") or os.path.basename(p) == ".odeval-write-test"]
+    """A publication's temporaries (.NAME.TAG.tmp) and previous versions (.NAME.TAG.old), and the write
+    probes."""
+    return [p for p in snapshot(folder)
+            if p.endswith((".tmp", ".old")) or os.path.basename(p) == ".odeval-write-test"]
 
 
 def processes_mentioning(text):
