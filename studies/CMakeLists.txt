@@ -36,6 +36,7 @@ add_library(odeval_studies
   src/trajectories.cpp
   src/merge.cpp
   src/publication.cpp
+  src/run_record.cpp
   src/manifest.cpp
   src/gate_file.cpp
   src/claimed_gates.cpp

@@ -47,6 +47,7 @@ void add_advise(CLI::App& app, Invocation& inv) {
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
   args->control.stop = inv.stop;
+  args->control.run = &inv.run;
   args->cache.add_options(*cmd);
   cmd->add_option("--target", args->target,
                   "KIND=VALUE: position=E (max error / L over the output times), position-m=E (metres), "

@@ -57,6 +57,7 @@ void add_convergence(CLI::App& app, Invocation& inv) {
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
   args->control.stop = inv.stop;
+  args->control.run = &inv.run;
   args->cache.add_options(*cmd);
   cmd->add_option("--reference,-r", args->reference,
                   "Reference: closed-form, cvode-adams, cvode-bdf, gsl-rk8pd, ... (default: per problem)");

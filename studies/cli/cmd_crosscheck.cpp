@@ -92,6 +92,7 @@ void add_crosscheck(CLI::App& app, Invocation& inv) {
   args->selection.add_options(*cmd, false);
   args->control.add_options(*cmd);
   args->control.stop = inv.stop;
+  args->control.run = &inv.run;
   args->cache.add_options(*cmd);
   cmd->add_option("--periods", args->periods, "Span in periods (time scales)")->capture_default_str();
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });

@@ -52,6 +52,7 @@ void add_drift(CLI::App& app, Invocation& inv) {
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
   args->control.stop = inv.stop;
+  args->control.run = &inv.run;
   args->cache.add_options(*cmd);
   cmd->add_option("--dt", args->dts, "Step sizes (default: the problem's drift dt)");
   auto* periods = cmd->add_option("--periods", args->periods, "Span in periods (time scales)");

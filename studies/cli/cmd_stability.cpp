@@ -44,6 +44,7 @@ void add_stability(CLI::App& app, Invocation& inv) {
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
   args->control.stop = inv.stop;
+  args->control.run = &inv.run;
   cmd->add_option("--periods", args->periods, "Span in periods (default: the problem's drift span)");
   cmd->add_flag("--implicit-frame-time-only", args->implicit_frame_time_only,
                 "On stiff problems, run implicit methods at the frame time 1/60 s only (no bisection)");

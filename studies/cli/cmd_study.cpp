@@ -127,6 +127,7 @@ void add_study(CLI::App& app, Invocation& inv) {
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
   args->control.stop = inv.stop;
+  args->control.run = &inv.run;
   args->cache.add_options(*cmd);
   cmd->add_flag("--no-report", args->no_report, "Write the tables only");
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });

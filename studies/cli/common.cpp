@@ -185,6 +185,11 @@ void publish(const Control& control, const std::vector<const Table*>& tables, co
     manifest["wall_seconds"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - control.started).count();
   }
+  if (control.run) {
+    std::vector<std::string> names;
+    for (const Table* t : tables) names.push_back(t->name);
+    manifest["run"] = run_record(*control.run, names, control.shard);
+  }
   Publication publication(control.out, std::cerr);
   add_tables(publication, tables, std::vector<nlohmann::json>(tables.size(), manifest));
   publication.commit();

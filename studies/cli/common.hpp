@@ -6,6 +6,7 @@
 #include <odeval/studies/memory_estimate.hpp>
 #include <odeval/studies/output.hpp>
 #include <odeval/studies/reference_source.hpp>
+#include <odeval/studies/run_record.hpp>
 #include <odeval/studies/study_inputs.hpp>
 
 #include <CLI/CLI.hpp>
@@ -19,10 +20,10 @@
 
 namespace odeval::cli {
 
-// Exit codes: 0 success; 1 a run-time failure; 2 bad usage or input;
-// 3 the study finished but is incomplete (a reference failed somewhere);
-// 4 the outputs could not be written (an --out folder that cannot be
-// created or written to, or a failed publication: OutputError); 128 + N
+// Exit codes (docs/outputs.md): 0 success; 1 a run-time failure; 2 bad
+// usage or input; 3 the study finished but is incomplete (a reference failed
+// somewhere); 4 the outputs could not be written (an --out folder that cannot
+// be created or written to, or a failed publication: OutputError); 128 + N
 // stopped by signal N (130 SIGINT, 143 SIGTERM; main.cpp).
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitUsage = 2;
@@ -64,6 +65,9 @@ struct Control {
   // When the command started (the subcommands are registered as main starts).
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::stop_token stop;  // Invocation::stop, set where the subcommand is registered
+  // &Invocation::run, set there too: filled in once the command line is
+  // parsed, it names the run in every table's manifest.
+  const RunIdentity* run = nullptr;
   void add_options(CLI::App& app);
   [[nodiscard]] RunControl run_control() const;  // throws UsageError on a bad --shard
 };
@@ -109,6 +113,9 @@ struct Invocation {
   // interrupted run of this command leaves behind.
   std::stop_token stop;
   std::string interrupted_outcome = "no tables written";
+  // This run, for the manifests (run_record.hpp): made by main once the
+  // command line is parsed.
+  RunIdentity run;
 };
 
 // One registration function per subcommand (cmd_*.cpp).
@@ -134,10 +141,11 @@ bool build_report(const std::string& dir, const std::stop_token& stop);
 // Publishes the tables to the output folder as one publication, all or none
 // (publication.hpp; OutputError on failure), and prints `shown` to stdout in
 // the requested format (Markdown by default). The manifest gains the wall
-// time since the command started, unless it has one. Throws Interrupted,
-// writing nothing, when a stop was requested: an interrupted run publishes
-// no table (a stop requested while the tables are written lets them all be
-// written).
+// time since the command started, unless it has one, and the run record
+// (run_record.hpp) naming every table of the publication. Throws
+// Interrupted, writing nothing, when a stop was requested: an interrupted
+// run publishes no table (a stop requested while the tables are written
+// lets them all be written).
 void publish(const Control& control, const std::vector<const Table*>& tables, const Table& shown,
              const nlohmann::json& manifest);
 

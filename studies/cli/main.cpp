@@ -9,7 +9,9 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
+#include <vector>
 
 namespace {
 
@@ -29,11 +31,24 @@ int interrupted(const odeval::cli::SignalWatcher& signals, const std::string& co
   return 128 + s;
 }
 
+// The options given to the chosen subcommand, by name, with their values as
+// typed: what decides the run's sweep (run_record.hpp).
+std::map<std::string, std::vector<std::string>> given_options(const CLI::App& command) {
+  std::map<std::string, std::vector<std::string>> out;
+  for (const CLI::Option* option : command.get_options()) {
+    if (option->count() == 0) continue;
+    const std::string name = option->get_name();
+    out[name.empty() ? option->get_name(true) : name] = option->results();
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace odeval::cli;
   const auto started = std::chrono::steady_clock::now();
+  const auto started_wall = std::chrono::system_clock::now();
   // First: the signal mask it sets is inherited by every thread started later.
   const SignalWatcher signals;
   CLI::App app{
@@ -70,7 +85,9 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kExitUsage;
   }
-  const std::string command = app.get_subcommands().front()->get_name();
+  const CLI::App& subcommand = *app.get_subcommands().front();
+  const std::string command = subcommand.get_name();
+  inv.run = odeval::make_run_identity(command, inv.command_line, given_options(subcommand), started_wall);
   int status = kExitFailure;
   try {
     status = inv.action();

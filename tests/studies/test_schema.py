@@ -47,3 +47,24 @@ def test_the_schema_rejects_a_bad_drift_class_and_a_missing_error():
     wrong_version = dict(doc, schema_version=2)
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate(wrong_version, SCHEMA, cls=jsonschema.Draft202012Validator)
+
+
+def test_a_study_is_one_run_that_names_its_tables_and_their_files():
+    """odeval study publishes all its tables as one run: one run record on every table, listing
+    them all, and each JSON records the SHA-256 of its .csv and .md as they are on disk."""
+    import hashlib
+    documents = {p.stem: json.loads(p.read_text()) for p in tables()}
+    runs = [d["manifest"].get("run") for d in documents.values()]
+    assert all(runs), "a table without a run record"
+    assert len({json.dumps(r, sort_keys=True) for r in runs}) == 1, "the tables' run records differ"
+    assert runs[0]["command"] == "study"
+    assert sorted(runs[0]["tables"]) == sorted(documents)
+    for name, d in documents.items():
+        for ext in ("csv", "md"):
+            file = pathlib.Path(RESULTS) / f"{name}.{ext}"
+            assert d["files"][file.name] == hashlib.sha256(file.read_bytes()).hexdigest(), file.name
+    for bad in ({"id": "not hex"}, {}):
+        doc = copy.deepcopy(next(iter(documents.values())))
+        doc["manifest"]["run"] = dict(doc["manifest"]["run"], **bad) if bad else {"id": runs[0]["id"]}
+        with pytest.raises(jsonschema.ValidationError):
+            jsonschema.validate(doc, SCHEMA, cls=jsonschema.Draft202012Validator)
