@@ -16,16 +16,39 @@ struct Args {
   std::string out = "results";
 };
 
-int run(const Args& a, const std::string& command_line) {
+int run(const Args& a, const Invocation& inv) {
   std::vector<std::filesystem::path> dirs;
   for (const auto& d : a.dirs) {
     if (!std::filesystem::is_directory(d)) throw UsageError("merge: no results folder " + d);
     dirs.emplace_back(d);
   }
-  MergedResults merged = merge_results(dirs);  // reads everything before writing anything
-  merged.manifest["merged_by"] = command_line;
+  // Reads and checks everything before writing anything; folders that do
+  // not hold the shards of one sweep are bad input.
+  MergedResults merged;
+  try {
+    merged = merge_results(dirs);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
   prepare_output_dir(a.out);
-  for (const auto& t : merged.tables) write_table(a.out, t, merged.manifest);
+  std::vector<const Table*> tables;
+  std::vector<std::string> names;
+  for (const auto& t : merged.tables) {
+    tables.push_back(&t);
+    names.push_back(t.name);
+  }
+  // One run, the merge, publishes every table; each keeps its shards' sweep
+  // and says which runs it was merged from.
+  const nlohmann::json record = run_record(inv.run, names);
+  for (auto& manifest : merged.manifests) {
+    manifest["merged_by"] = inv.command_line;
+    nlohmann::json run = record;
+    run.update(manifest["run"]);
+    manifest["run"] = std::move(run);
+  }
+  Publication publication(a.out, std::cerr);
+  add_tables(publication, tables, merged.manifests);
+  publication.commit();
   std::cerr << "odeval merge: " << merged.tables.size() << " tables from " << dirs.size() << " folders into " << a.out
             << "/\n";
   return 0;
@@ -38,7 +61,7 @@ void add_merge(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand("merge", "Combine the outputs of sharded runs (--shard K/N) into one set of tables");
   cmd->add_option("dirs", args->dirs, "Output folders of the shards")->required();
   cmd->add_option("--out,-o", args->out, "Output folder for the merged tables")->capture_default_str();
-  cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
+  cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv); }; });
 }
 
 }  // namespace odeval::cli

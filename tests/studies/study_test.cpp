@@ -6,6 +6,7 @@
 #include <odeval/studies/drift.hpp>
 #include <odeval/studies/merge.hpp>
 #include <odeval/studies/output.hpp>
+#include <odeval/studies/run_record.hpp>
 #include <odeval/studies/stability.hpp>
 
 #include <gtest/gtest.h>
@@ -97,9 +98,14 @@ TEST(Merge, ShardOutputsMergeIntoTheUnshardedTables) {
     const DriftResult drift = run_drift(problems, integrators, {}, rc);
     dirs.push_back(root / ("shard" + std::to_string(k)));
     prepare_output_dir(dirs.back());
-    write_table(dirs.back(), part.points_table(), {});
-    write_table(dirs.back(), part.fits_table(), {});
-    write_table(dirs.back(), drift.summary_table(), {});
+    // Each shard's run, of one sweep (the same settings but --shard).
+    const std::string shard = std::to_string(k) + "/3";
+    const RunIdentity run = make_run_identity("study", "odeval study --shard " + shard, {{"--shard", {shard}}},
+                                              std::chrono::system_clock::now());
+    const nlohmann::json manifest = {{"run", run_record(run, {"convergence", "convergence_fits", "drift"}, shard)}};
+    write_table(dirs.back(), part.points_table(), manifest);
+    write_table(dirs.back(), part.fits_table(), manifest);
+    write_table(dirs.back(), drift.summary_table(), manifest);
   }
   const MergedResults merged = merge_results(dirs);
   ASSERT_EQ(merged.tables.size(), 3u);
