@@ -1,7 +1,8 @@
 """The command line: make_report.py DIR writes DIR/report/ (figures, index.html, summary.md).
 
 Exit status: 0 when the report is written, 2 when an input is missing or
-corrupt (one line on stderr naming the file), 1 for anything unexpected."""
+corrupt, or the folder's tables are not whole runs (one line on stderr naming
+the files; runs.py), 1 for anything unexpected."""
 
 import argparse
 import multiprocessing
@@ -11,6 +12,7 @@ import sys
 from . import fig_advice, fig_convergence, fig_drift, fig_stability, fig_trajectories, fig_workprecision
 from .figure_common import Scales
 from .html_page import render_html
+from .runs import check_runs
 from .style import StyleBook, setup_matplotlib
 from .summary import build_summary
 from .summary_md import render_summary_md
@@ -104,8 +106,12 @@ def draw_figures(results, scales, styles, folder):
 
 
 def make_report(results_folder):
-    """Builds the report; returns (report folder, figure records)."""
+    """Builds the report; returns (report folder, figure records). Refuses (ReportError) a folder whose
+    tables are not whole runs; says on stderr what is worth knowing about a mixture of runs."""
     results = load_results(results_folder)
+    runs = check_runs(results)
+    for warning in runs.warnings:
+        print(f"odeval report: warning: {warning}", file=sys.stderr)
     report_folder = os.path.join(results_folder, REPORT_SUBDIR)
     prepare_report_folder(report_folder)
     setup_matplotlib()
@@ -115,8 +121,8 @@ def make_report(results_folder):
     records = draw_figures(results, scales, styles, report_folder)
     notes = skipped_notes(results)
     summary = build_summary(results)
-    write_text(os.path.join(report_folder, "index.html"), render_html(results, summary, records, notes))
-    write_text(os.path.join(report_folder, "summary.md"), render_summary_md(results, summary, records, notes))
+    write_text(os.path.join(report_folder, "index.html"), render_html(results, summary, records, notes, runs))
+    write_text(os.path.join(report_folder, "summary.md"), render_summary_md(results, summary, records, notes, runs))
     return report_folder, records
 
 

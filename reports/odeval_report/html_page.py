@@ -51,8 +51,30 @@ def counts_line(counts):
         for k, n in counts) + "</p>"
 
 
-def summary_section(summary, results):
+def run_line(run):
+    """The run a table comes from, as one line: id, command line, when it was published."""
+    if run is None or run.id is None:
+        return "Run: not recorded (the table's manifest has no run record)."
+    parts = [f"Run <code>{esc(run.id)}</code>", f"<code>{esc(run.command_line)}</code>",
+             f"published {esc(run.published)}"]
+    if run.record.get("shard"):
+        parts.append(f"shard {esc(run.record['shard'])}")
+    if run.record.get("merged_from"):
+        parts.append(f"merged from {len(run.record['merged_from'])} shards")
+    return " · ".join(parts)
+
+
+def runs_notice(runs):
+    parts = [f'<p class="missing">⚠ {esc(w)}</p>' for w in runs.warnings]
+    if len(runs.runs) > 1 and not runs.warnings:
+        parts.append(f'<p class="note">The tables come from {len(runs.runs)} runs, at one revision and on the same '
+                     "problems; each table names its run.</p>")
+    return parts
+
+
+def summary_section(summary, results, runs):
     parts = ['<section id="summary"><h2>Summary of verdicts</h2>']
+    parts += runs_notice(runs)
     if summary.missing:
         listed = ", ".join(f"<code>{esc(m)}</code>" for m in summary.missing)
         parts.append(f'<p class="missing">Not in this results folder: {listed}. The figures and summaries that '
@@ -93,10 +115,11 @@ def file_links(results, table):
     return " · ".join(links)
 
 
-def table_section(results, table):
+def table_section(results, table, runs):
     columns = table.columns[:MAX_COLUMNS]
     rows = table.rows[:MAX_ROWS]
     parts = [f'<section id="table-{esc(table.name)}"><h3>{esc(table.title)} <code>{esc(table.name)}</code></h3>']
+    parts.append(f'<p class="note run">{run_line(runs.by_table.get(table.name))}</p>')
     links = file_links(results, table)
     shape = f"{len(table.rows)} rows, {len(table.columns)} columns"
     parts.append(f'<p class="note">{shape}{" — full table: " + links if links else ""}</p>')
@@ -111,9 +134,9 @@ def table_section(results, table):
     return "\n".join(parts)
 
 
-def tables_section(results):
+def tables_section(results, runs):
     parts = ['<section id="tables"><h2>Tables</h2>']
-    parts += [table_section(results, results.tables[name]) for name in sorted(results.tables)]
+    parts += [table_section(results, results.tables[name], runs) for name in sorted(results.tables)]
     parts.append("</section>")
     return "\n".join(parts)
 
@@ -138,17 +161,20 @@ def figures_section(records, notes):
     return "\n".join(parts)
 
 
-def manifest_section(results):
+def runs_table(runs):
+    rows = [[run.id or "not recorded", run.command_line, run.manifest.get("git_revision"), run.published or None,
+             run.record.get("shard"), ", ".join(run.tables)] for run in runs.runs]
+    return "<h3>Runs</h3>" + html_table(["run", "command line", "revision", "published", "shard", "tables"], rows)
+
+
+def manifest_section(results, runs):
     m = results.manifest()
     parts = ['<section id="manifest"><h2>Manifest</h2><dl>']
     for key in ("tool", "git_revision", "libraries", "compiler", "command_line", "references", "wall_seconds"):
         if key in m:
             parts.append(f"<dt>{esc(key.replace('_', ' '))}</dt><dd><code>{esc(m[key])}</code></dd>")
     parts.append("</dl>")
-    commands = sorted({(n, t.manifest.get("command_line")) for n, t in results.tables.items()
-                       if t.manifest.get("command_line") and t.manifest.get("command_line") != m.get("command_line")})
-    if commands:
-        parts.append("<h3>Other command lines</h3>" + html_table(["table", "command line"], commands))
+    parts.append(runs_table(runs))
     integrators = [i for i in m.get("integrators") or [] if isinstance(i, dict)]
     if integrators:
         columns = sorted({k for i in integrators for k in i}, key=lambda k: (k != "name", k))
@@ -176,9 +202,9 @@ def navigation(results):
     return "<nav>" + " ".join(links) + "</nav>"
 
 
-def render_html(results, summary, records, notes):
-    body = "\n".join([header(results), navigation(results), summary_section(summary, results),
-                      tables_section(results), figures_section(records, notes), manifest_section(results)])
+def render_html(results, summary, records, notes, runs):
+    body = "\n".join([header(results), navigation(results), summary_section(summary, results, runs),
+                      tables_section(results, runs), figures_section(records, notes), manifest_section(results, runs)])
     page = ("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
             "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
             f"<title>odeval report</title>\n<style>{CSS}</style>\n</head>\n<body>\n{body}\n</body>\n</html>\n")

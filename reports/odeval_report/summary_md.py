@@ -15,13 +15,21 @@ def counts_text(counts):
     return ", ".join(f"{k}: {n}" for k, n in counts)
 
 
-def render_summary_md(results, summary, records, notes):
+def run_text(run):
+    if run is None or run.id is None:
+        return "run not recorded"
+    shard = f", shard {run.record['shard']}" if run.record.get("shard") else ""
+    return f"run `{run.id}`{shard}"
+
+
+def render_summary_md(results, summary, records, notes, runs):
     m = results.manifest()
     out = ["# odeval validation report", ""]
     if m.get("git_revision") or m.get("libraries"):
         out += [f"Revision `{m.get('git_revision', 'unknown')}` · {m.get('libraries', '')}".rstrip(" ·"), ""]
     if m.get("command_line"):
         out += [f"Command: `{without_absolute_paths(m['command_line'])}`", ""]
+    out += [f"**Warning:** {w}" for w in runs.warnings] + ([""] if runs.warnings else [])
     if summary.missing:
         out += ["Not in this results folder: " + ", ".join(f"`{n}`" for n in summary.missing) + ".", ""]
     if summary.gates is not None:
@@ -38,8 +46,11 @@ def render_summary_md(results, summary, records, notes):
                 md_table(["problem", "dt"] + summary.drift_integrators,
                          [[p, dt] + c for p, dt, c in summary.drift_rows]), ""]
     out += ["## Tables", ""]
-    out += [f"- `{name}`: {results.tables[name].title} ({len(results.tables[name].rows)} rows)"
-            for name in sorted(results.tables)]
+    out += [f"- `{name}`: {results.tables[name].title} ({len(results.tables[name].rows)} rows; "
+            f"{run_text(runs.by_table.get(name))})" for name in sorted(results.tables)]
+    out += ["", "## Runs", ""]
+    out += [f"- {run_text(run)}: `{run.command_line}`" + (f", published {run.published}" if run.published else "")
+            + f" ({', '.join(f'`{t}`' for t in run.tables)})" for run in runs.runs]
     out += ["", "## Figures", ""]
     out += [f"- {n}" for n in notes]
     out += [f"- {r.title}: [{r.png}]({r.png}), [{r.svg}]({r.svg})" for r in records]

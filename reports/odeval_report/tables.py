@@ -48,6 +48,7 @@ class Table:
     notes: list
     manifest: dict
     filename: str  # the JSON file's name inside the results folder (relative)
+    files: dict = field(default_factory=dict)  # NAME.csv and NAME.md -> the SHA-256 they were published with
 
     def values(self, column):
         return [row.get(column) for row in self.rows]
@@ -163,6 +164,9 @@ def validate_table(document, path, filename):
     manifest = document.get("manifest") or {}
     if not isinstance(notes, list) or not isinstance(manifest, dict):
         raise ReportError(f"{path}: \"notes\" must be a list and \"manifest\" an object")
+    files = document.get("files") or {}
+    if not isinstance(files, dict) or not all(isinstance(v, str) for v in files.values()):
+        raise ReportError(f"{path}: \"files\" must map file names to SHA-256 digests")
     title = document.get("title") or name
     return Table(name=name, title=str(title), columns=columns, rows=rows, notes=[str(n) for n in notes],
-                 manifest=manifest, filename=filename)
+                 manifest=manifest, filename=filename, files=files)

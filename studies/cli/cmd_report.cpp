@@ -81,6 +81,7 @@ bool build_report(const std::string& dir, const std::stop_token& stop) {
   const char* override_script = std::getenv("ODEVAL_REPORT_SCRIPT");
   const std::string script = override_script ? override_script : ODEVAL_REPORT_SCRIPT;
   const int status = run_child({python, script, dir}, stop);
+  if (status == 2) throw ReportInputError("report: the tables in " + dir + " were refused (the reason is above)");
   if (status != 0) {
     throw std::runtime_error("report: " + python + " " + script + " " + dir + " failed (status " +
                              std::to_string(status) + ")");
@@ -96,7 +97,11 @@ void add_report(CLI::App& app, Invocation& inv) {
     inv.interrupted_outcome = "the report was not finished";
     inv.action = [&inv, dir] {
       if (!std::filesystem::is_directory(*dir)) throw UsageError("report: no results folder " + *dir);
-      return build_report(*dir, inv.stop) ? 0 : kExitFailure;
+      try {
+        return build_report(*dir, inv.stop) ? 0 : kExitFailure;
+      } catch (const ReportInputError& e) {
+        throw UsageError(e.what());
+      }
     };
   });
 }

@@ -133,9 +133,17 @@ void add_report(CLI::App& app, Invocation& inv);
 void add_merge(CLI::App& app, Invocation& inv);
 void add_gate(CLI::App& app, Invocation& inv);
 
+// The report script refused the folder's tables (exit status 2: a corrupt
+// table, or tables that are not whole runs); it said why on stderr.
+struct ReportInputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Runs the report script on a results folder; returns false (after saying
 // why on stderr) when no suitable Python was found at configure time. A
 // triggered `stop` ends the script (and its workers) and throws Interrupted.
+// Throws ReportInputError when the script refuses the tables, and
+// std::runtime_error when it fails otherwise.
 bool build_report(const std::string& dir, const std::stop_token& stop);
 
 // Publishes the tables to the output folder as one publication, all or none

@@ -322,6 +322,21 @@ def test_two_runs_give_identical_figures(built):
         assert f.read() == page, "index.html differs between two runs"
 
 
+def test_every_table_names_the_run_it_comes_from(built):
+    results_dir, report, page = built
+    with open(os.path.join(report, "summary.md"), encoding="utf-8") as f:
+        summary = f.read()
+    for name in sorted(n[:-5] for n in os.listdir(results_dir) if n.endswith(".json")):
+        section = page[page.index(f'<section id="table-{name}">'):]
+        section = section[:section.index("</section>")]
+        run = load(results_dir, name)["manifest"].get("run")
+        if run:
+            assert f"Run <code>{run['id']}</code>" in section, f"{name}: its run is not next to it"
+            assert f"- `{name}`: " in summary and f"run `{run['id']}`" in summary
+        else:
+            assert "Run: not recorded" in section, f"{name}: no word that its run is unknown"
+
+
 # ---------------------------------------------------------------- synthetic-only checks of content
 
 def test_synthetic_summary_shows_orders_drift_classes_and_gates(built):
@@ -431,3 +446,128 @@ def test_row_without_a_column_names_the_file(tmp_path, capsys):
 def test_missing_results_folder_in_process(tmp_path, capsys):
     missing = str(tmp_path / "absent")
     assert_clear_error(run_main(capsys, missing), missing, "does not exist")
+
+
+# ---------------------------------------------------------------- which run wrote each table
+
+RUN_A, RUN_B = "a0a0a0a0a0a0a0a0", "b1b1b1b1b1b1b1b1"
+EARLIER, LATER = "2025-01-01T10:00:00.000000Z", "2025-01-02T10:00:00.000000Z"
+
+
+def sha256_file(path):
+    import hashlib
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def as_run(folder, names, run_id, published, listed=None, shard=None, **manifest):
+    """Rewrites the tables `names` as published by one run (which wrote `listed`, by default `names`),
+    each recording the SHA-256 of its .csv, as odeval writes them."""
+    for name in names:
+        def change(document):
+            record = {"id": run_id, "command": "study", "started": published, "published": published,
+                      "sweep": "5e5e5e5e5e5e5e5e", "tables": sorted(listed or names)}
+            if shard:
+                record["shard"] = shard
+            document["manifest"]["run"] = record
+            document["manifest"].update(manifest)
+            csv = os.path.join(folder, name + ".csv")
+            document["files"] = {name + ".csv": sha256_file(csv)} if os.path.isfile(csv) else {}
+        rewrite(folder, name, change)
+
+
+def table_names(folder):
+    return sorted(n[:-5] for n in os.listdir(folder) if n.endswith(".json"))
+
+
+def report_page(folder):
+    with open(os.path.join(folder, "report", "index.html"), encoding="utf-8") as f:
+        return f.read()
+
+
+def test_one_run_is_one_result_without_a_warning(tmp_path, capsys):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    as_run(folder, table_names(folder), RUN_A, EARLIER)
+    done = run_main(capsys, folder)
+    assert done.returncode == 0, done.stderr
+    assert "warning" not in done.stderr
+    page = report_page(folder)
+    assert page.count(f"Run <code>{RUN_A}</code>") == len(table_names(folder))
+    assert "⚠" not in page and "runs, at one revision" not in page
+
+
+def test_runs_at_one_revision_on_the_same_problems_are_shown_side_by_side(tmp_path, capsys):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    convergence = ["convergence", "convergence_fits"]
+    as_run(folder, convergence, RUN_A, EARLIER)
+    as_run(folder, [n for n in table_names(folder) if n not in convergence], RUN_B, LATER)
+    done = run_main(capsys, folder)
+    assert done.returncode == 0, done.stderr
+    assert "warning" not in done.stderr
+    page = report_page(folder)
+    assert "The tables come from 2 runs, at one revision and on the same problems" in page
+    for name in table_names(folder):
+        section = page[page.index(f'<section id="table-{name}">'):]
+        assert f"Run <code>{RUN_A if name in convergence else RUN_B}</code>" in section[:section.index("</section>")]
+
+
+def test_runs_at_different_revisions_are_shown_with_a_warning_naming_them(tmp_path, capsys):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    drift = ["drift", "drift_series"]
+    as_run(folder, [n for n in table_names(folder) if n not in drift], RUN_A, EARLIER)
+    as_run(folder, drift, RUN_B, LATER, git_revision="fedcba9")
+    done = run_main(capsys, folder)
+    assert done.returncode == 0, done.stderr
+    warning = next(line for line in done.stderr.splitlines() if "different revisions" in line)
+    assert f"run {RUN_B} (drift, drift_series) at fedcba9" in warning
+    assert f"run {RUN_A} (convergence, convergence_fits, gates, stability, trajectories, workprecision) at 0123abc" \
+        in warning
+    assert "⚠ tables of runs at different revisions" in report_page(folder)
+
+
+def test_a_shard_is_shown_as_part_of_a_sweep(tmp_path, capsys):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    as_run(folder, table_names(folder), RUN_A, EARLIER, shard="1/4")
+    done = run_main(capsys, folder)
+    assert done.returncode == 0, done.stderr
+    assert "is shard 1/4 of a sweep" in done.stderr and "odeval merge" in done.stderr
+    assert "shard 1/4" in report_page(folder)
+
+
+def test_a_publication_cut_short_between_its_tables_is_refused(tmp_path, capsys):
+    """Run B wrote the convergence tables over run A's and was killed between the two: its
+    convergence is in place, its convergence_fits is still A's."""
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    as_run(folder, table_names(folder), RUN_A, EARLIER)
+    as_run(folder, ["convergence"], RUN_B, LATER, listed=["convergence", "convergence_fits"])
+    done = run_main(capsys, folder)
+    assert_clear_error(done, "convergence_fits.json", f"is from run {RUN_A}", f"earlier than run {RUN_B}",
+                       "not whole runs")
+    assert not os.path.exists(os.path.join(folder, "report", "index.html"))
+
+
+def test_a_missing_table_of_a_run_is_refused(tmp_path, capsys):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    as_run(folder, table_names(folder), RUN_A, EARLIER)
+    os.remove(os.path.join(folder, "drift_series.json"))
+    assert_clear_error(run_main(capsys, folder), "drift_series.json is missing", f"run {RUN_A}")
+
+
+def test_a_csv_of_another_run_is_refused(tmp_path, capsys):
+    """Cut short within one table: its .csv renamed into place, its .json not yet."""
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    as_run(folder, table_names(folder), RUN_A, EARLIER)
+    with open(os.path.join(folder, "stability.csv"), "a") as f:
+        f.write("another run's row\n")
+    assert_clear_error(run_main(capsys, folder), "stability.csv is not the file stability.json was published with")
+
+
+def test_tables_without_a_run_record_beside_recorded_ones_are_named(tmp_path, capsys):
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    as_run(folder, [n for n in table_names(folder) if n != "gates"], RUN_A, EARLIER)
+    done = run_main(capsys, folder)
+    assert done.returncode == 0, done.stderr
+    assert "which run wrote gates cannot be told" in done.stderr
+    page = report_page(folder)
+    section = page[page.index('<section id="table-gates">'):]
+    assert "Run: not recorded" in section[:section.index("</section>")]

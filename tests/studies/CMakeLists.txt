@@ -160,6 +160,17 @@ foreach(scenario ${_interrupt_scenarios})
   set_tests_properties(cli.interrupt.${scenario} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
 
+# Which run wrote each table: odeval merge refuses shards of two sweeps and an
+# incomplete set; odeval report shows each table's run, warns of runs on
+# different problems and refuses a folder a publication left half-replaced.
+set(_runs_cli ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs_cli.py $<TARGET_FILE:odeval> ${_out}/runs)
+if(ODEVAL_PYTHON)
+  add_test(NAME cli.runs COMMAND ${_runs_cli} report)
+else()
+  add_test(NAME cli.runs COMMAND ${_runs_cli})
+endif()
+set_tests_properties(cli.runs PROPERTIES LABELS cli TIMEOUT 120)
+
 # Plugins (core/include/odeval/plugin.h). A library odeval cannot use is bad
 # input: exit code 2, a message naming the file, nothing written.
 odeval_cli_failure(plugin_missing_file 2 "no-such-plugin.so: cannot open shared object file"
