@@ -160,6 +160,13 @@ foreach(scenario ${_interrupt_scenarios})
   set_tests_properties(cli.interrupt.${scenario} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
 
+# A run that does not fit on its disk publishes nothing: on a small tmpfs (as
+# root; skipped elsewhere, with the reason), exit status 4, the file and
+# "No space left on device" on stderr, an earlier run's tables untouched.
+add_test(NAME cli.full_disk COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_cli.py
+         $<TARGET_FILE:odeval> ${_out}/full_disk)
+set_tests_properties(cli.full_disk PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+
 # Which run wrote each table: odeval merge refuses shards of two sweeps and an
 # incomplete set; odeval report shows each table's run, warns of runs on
 # different problems and refuses a folder a publication left half-replaced.
