@@ -267,6 +267,31 @@ TEST(ReferenceCache, CorruptTruncatedOrForeignEntriesAreMissesWithAWarning) {
   expect_warned_miss("another key");
 }
 
+// An entry cut short whose length field was cut to match (the layout: a
+// magic line, the payload's length as 8 little-endian bytes, the payload,
+// its 32-byte SHA-256): only the checksum can tell.
+TEST(ReferenceCache, ATruncatedEntryWithAMatchingLengthFailsItsChecksum) {
+  const TempDir dir;
+  const Problem p = make_problem("spring");
+  const auto times = spring_times(p);
+  const ReferenceCache cache(dir.path());
+  const std::string key = key_of(p, times, {"gsl-rk8pd"});
+  std::ostringstream warnings;
+  ASSERT_TRUE(cache.store(key, solve_problem_reference(p, times, {"gsl-rk8pd"}), warnings));
+  damage_entry(cache, key, [](std::string& b) {
+    const std::size_t header = b.find('\n') + 1;
+    std::uint64_t size = 0;
+    for (int i = 0; i < 8; ++i) size |= std::uint64_t{static_cast<unsigned char>(b[header + i])} << (8 * i);
+    ASSERT_EQ(header + 8 + size + 32, b.size());
+    size -= 100;
+    for (int i = 0; i < 8; ++i) b[header + i] = static_cast<char>(size >> (8 * i));
+    b.erase(header + 8 + size, 100);  // the payload's last 100 bytes
+  });
+  EXPECT_FALSE(cache.load(key, warnings));
+  EXPECT_NE(warnings.str().find("checksum mismatch"), std::string::npos) << warnings.str();
+  EXPECT_NE(warnings.str().find(cache.entry_path(key).string()), std::string::npos) << warnings.str();
+}
+
 TEST(ReferenceSource, ASecondRunSolvesNothingAndGetsTheSameReference) {
   const TempDir dir;
   const Problem p = make_problem("kepler-eccentric");
@@ -306,6 +331,31 @@ TEST(ReferenceSource, ACorruptEntryIsRecomputedAndReplaced) {
   ReferenceSource third(ReferenceCache(dir.path()), test_build(), warnings);
   (void)third.get(p, times, request);
   EXPECT_EQ(third.cache_hits(), 1);  // the recomputed entry replaced the corrupt one
+}
+
+// A flipped byte in an entry: the source warns, solves the reference again
+// (the same states), and the new entry replaces the corrupt one.
+TEST(ReferenceSource, AFlippedByteIsDetectedAndTheReferenceSolvedAgain) {
+  const TempDir dir;
+  const Problem p = make_problem("kepler-eccentric");
+  const auto times = output_times(p.t0, p.t0 + p.scales.time, p.scales.time / 5);
+  const ReferenceRequest request{"gsl-rk8pd"};
+  std::ostringstream warnings;
+  const ProblemReference original =
+      ReferenceSource(ReferenceCache(dir.path()), test_build(), warnings).get(p, times, request);
+  const ReferenceCache cache(dir.path());
+  damage_entry(cache, key_of(p, times, request), [](std::string& b) { b[b.size() * 2 / 3] ^= 0x10; });
+  ReferenceSource rerun(ReferenceCache(dir.path()), test_build(), warnings);
+  const ProblemReference recomputed = rerun.get(p, times, request);
+  EXPECT_EQ(rerun.solves(), 1);
+  EXPECT_EQ(rerun.cache_hits(), 0);
+  EXPECT_NE(warnings.str().find("checksum mismatch"), std::string::npos) << warnings.str();
+  EXPECT_NE(warnings.str().find("recomputing"), std::string::npos) << warnings.str();
+  EXPECT_EQ(recomputed.states, original.states);  // solved again: the same states, another solve time
+  EXPECT_EQ(recomputed.times, original.times);
+  ReferenceSource third(ReferenceCache(dir.path()), test_build(), warnings);
+  expect_identical(recomputed, third.get(p, times, request));
+  EXPECT_EQ(third.cache_hits(), 1);
 }
 
 TEST(ReferenceSource, AnUntrustedBuildUsesNoCache) {
