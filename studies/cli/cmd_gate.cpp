@@ -102,7 +102,9 @@ void add_gate(CLI::App& app, Invocation& inv) {
   auto* cmd = app.add_subcommand(
       "gate",
       "Run accuracy gates: bounds on orders, energy errors, drift classes, errors, momentum drifts, reference "
-      "agreement and stable steps. Exit status 0 when every gate passes, 1 when any fails, 2 on a bad gates file.");
+      "agreement and stable steps. Exit status 0 when every gate passes, 1 when any fails, 2 on a bad gates file, 4 "
+      "when "
+      "the --junit file cannot be written.");
   cmd->add_option("--gates", args->gates,
                   "Gates file (JSON, see studies/GATES.md; default: the built-in gates, or with --plugin the gates "
                   "of each plugin's claimed order and symplectic flag)")
