@@ -255,6 +255,9 @@ void Publication::commit() {
   } catch (const Failure& f) {
     const std::string outcome = undo(calls_, staged, folder_);
     throw OutputError("cannot write " + f.file.string() + ": " + os_error(f.err) + " (" + f.step + ")" + outcome);
+  } catch (...) {  // no memory, say: the folder is put back all the same
+    (void)undo(calls_, staged, folder_);
+    throw;
   }
   for (Staged& s : staged) {
     if (!s.backup_exists) continue;
