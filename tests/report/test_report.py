@@ -480,13 +480,20 @@ def table_names(folder):
     return sorted(n[:-5] for n in os.listdir(folder) if n.endswith(".json"))
 
 
+def small_results(tmp_path):
+    """The synthetic results without the tables that call for most figures: these tests read the page."""
+    folder = write_synthetic_results(str(tmp_path / "results"))
+    keep_only(folder, "convergence", "convergence_fits", "drift", "stability", "gates")
+    return folder
+
+
 def report_page(folder):
     with open(os.path.join(folder, "report", "index.html"), encoding="utf-8") as f:
         return f.read()
 
 
 def test_one_run_is_one_result_without_a_warning(tmp_path, capsys):
-    folder = write_synthetic_results(str(tmp_path / "results"))
+    folder = small_results(tmp_path)
     as_run(folder, table_names(folder), RUN_A, EARLIER)
     done = run_main(capsys, folder)
     assert done.returncode == 0, done.stderr
@@ -497,7 +504,7 @@ def test_one_run_is_one_result_without_a_warning(tmp_path, capsys):
 
 
 def test_runs_at_one_revision_on_the_same_problems_are_shown_side_by_side(tmp_path, capsys):
-    folder = write_synthetic_results(str(tmp_path / "results"))
+    folder = small_results(tmp_path)
     convergence = ["convergence", "convergence_fits"]
     as_run(folder, convergence, RUN_A, EARLIER)
     as_run(folder, [n for n in table_names(folder) if n not in convergence], RUN_B, LATER)
@@ -512,21 +519,20 @@ def test_runs_at_one_revision_on_the_same_problems_are_shown_side_by_side(tmp_pa
 
 
 def test_runs_at_different_revisions_are_shown_with_a_warning_naming_them(tmp_path, capsys):
-    folder = write_synthetic_results(str(tmp_path / "results"))
-    drift = ["drift", "drift_series"]
+    folder = small_results(tmp_path)
+    drift = ["drift"]
     as_run(folder, [n for n in table_names(folder) if n not in drift], RUN_A, EARLIER)
     as_run(folder, drift, RUN_B, LATER, git_revision="fedcba9")
     done = run_main(capsys, folder)
     assert done.returncode == 0, done.stderr
     warning = next(line for line in done.stderr.splitlines() if "different revisions" in line)
-    assert f"run {RUN_B} (drift, drift_series) at fedcba9" in warning
-    assert f"run {RUN_A} (convergence, convergence_fits, gates, stability, trajectories, workprecision) at 0123abc" \
-        in warning
+    assert f"run {RUN_B} (drift) at fedcba9" in warning
+    assert f"run {RUN_A} (convergence, convergence_fits, gates, stability) at 0123abc" in warning
     assert "⚠ tables of runs at different revisions" in report_page(folder)
 
 
 def test_a_shard_is_shown_as_part_of_a_sweep(tmp_path, capsys):
-    folder = write_synthetic_results(str(tmp_path / "results"))
+    folder = small_results(tmp_path)
     as_run(folder, table_names(folder), RUN_A, EARLIER, shard="1/4")
     done = run_main(capsys, folder)
     assert done.returncode == 0, done.stderr
@@ -537,7 +543,7 @@ def test_a_shard_is_shown_as_part_of_a_sweep(tmp_path, capsys):
 def test_a_publication_cut_short_between_its_tables_is_refused(tmp_path, capsys):
     """Run B wrote the convergence tables over run A's and was killed between the two: its
     convergence is in place, its convergence_fits is still A's."""
-    folder = write_synthetic_results(str(tmp_path / "results"))
+    folder = small_results(tmp_path)
     as_run(folder, table_names(folder), RUN_A, EARLIER)
     as_run(folder, ["convergence"], RUN_B, LATER, listed=["convergence", "convergence_fits"])
     done = run_main(capsys, folder)
@@ -547,15 +553,15 @@ def test_a_publication_cut_short_between_its_tables_is_refused(tmp_path, capsys)
 
 
 def test_a_missing_table_of_a_run_is_refused(tmp_path, capsys):
-    folder = write_synthetic_results(str(tmp_path / "results"))
+    folder = small_results(tmp_path)
     as_run(folder, table_names(folder), RUN_A, EARLIER)
-    os.remove(os.path.join(folder, "drift_series.json"))
-    assert_clear_error(run_main(capsys, folder), "drift_series.json is missing", f"run {RUN_A}")
+    os.remove(os.path.join(folder, "drift.json"))
+    assert_clear_error(run_main(capsys, folder), "drift.json is missing", f"run {RUN_A}")
 
 
 def test_a_csv_of_another_run_is_refused(tmp_path, capsys):
     """Cut short within one table: its .csv renamed into place, its .json not yet."""
-    folder = write_synthetic_results(str(tmp_path / "results"))
+    folder = small_results(tmp_path)
     as_run(folder, table_names(folder), RUN_A, EARLIER)
     with open(os.path.join(folder, "stability.csv"), "a") as f:
         f.write("another run's row\n")
@@ -563,7 +569,7 @@ def test_a_csv_of_another_run_is_refused(tmp_path, capsys):
 
 
 def test_tables_without_a_run_record_beside_recorded_ones_are_named(tmp_path, capsys):
-    folder = write_synthetic_results(str(tmp_path / "results"))
+    folder = small_results(tmp_path)
     as_run(folder, [n for n in table_names(folder) if n != "gates"], RUN_A, EARLIER)
     done = run_main(capsys, folder)
     assert done.returncode == 0, done.stderr
