@@ -26,8 +26,8 @@ std::string text_of(const nlohmann::json& record, const char* key) {
 }  // namespace
 
 bool is_run_control_option(const std::string& name) {
-  static const std::set<std::string> kRunControl = {"--shard",  "--out",       "--jobs",     "--quiet",
-                                                    "--format", "--cache-dir", "--no-cache", "--help"};
+  static const std::set<std::string> kRunControl = {"--shard",     "--out",      "--jobs",      "--quiet", "--format",
+                                                    "--cache-dir", "--no-cache", "--no-report", "--help"};
   return kRunControl.count(name) != 0;
 }
 

@@ -30,6 +30,7 @@ TEST(RunRecord, TheSweepIgnoresWhereAndHowFastButNotWhat) {
   sharded["--jobs"] = {"2"};
   sharded["--quiet"] = {"true"};
   sharded["--cache-dir"] = {"/tmp/cache"};
+  sharded["--no-report"] = {"true"};
   const auto t = at_seconds(1'700'000'000);
   const RunIdentity a = make_run_identity("convergence", "odeval convergence ...", base, t);
   const RunIdentity b = make_run_identity("convergence", "odeval convergence ... --shard 1/4", sharded, t);

@@ -21,7 +21,7 @@ struct RunIdentity {
   // 16 hex digits: a hash of the subcommand, the options that decide the
   // computation and the build (revision, libraries, compiler). Shards of one
   // sweep and its unsharded run share it; --shard, --out, --jobs, --quiet,
-  // --format and the cache options are left out.
+  // --format, --no-report and the cache options are left out.
   std::string sweep;
 };
 
