@@ -48,6 +48,7 @@ void add_crosscheck(CLI::App& app, Invocation& inv) {
   args->selection.add_options(*cmd, false);
   args->control.add_options(*cmd);
   args->control.stop = inv.stop;
+  args->control.run = &inv.run;
   args->cache.add_options(*cmd);
   cmd->add_option("-r,--reference", args->references,
                   "Reference to check (repeatable; default: every one that makes sense on the problem)");

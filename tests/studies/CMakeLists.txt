@@ -1,7 +1,8 @@
 odeval_test(studies_tests
   SOURCES fit_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp stiff_stability_test.cpp
           reference_cache_test.cpp interrupt_test.cpp memory_estimate_test.cpp plugin_integrator_test.cpp
-          advice_test.cpp parallel_test.cpp problem_reference_test.cpp
+          advice_test.cpp parallel_test.cpp problem_reference_test.cpp publication_test.cpp run_record_test.cpp
+          merge_test.cpp
   LIBS odeval::studies
   LABELS unit)
 
@@ -29,7 +30,7 @@ odeval_cli_failure(negative_dt 2 "--dt: expected a finite value > 0, got -0.1" c
 odeval_cli_failure(nan_dt 2 "--dt: expected a finite value > 0" convergence -p spring --dt nan --out ${_out}/nan_dt)
 odeval_cli_failure(dt_above_span 2 "longer than the time span" convergence -p spring --dt 1000 --out ${_out}/dt_above_span)
 odeval_cli_failure(levels_below_two 2 "--levels: expected at least 2, got 1" convergence -p spring --dt-max 0.1 --levels 1 --out ${_out}/levels_below_two)
-odeval_cli_failure(unwritable_out 1 "output folder /proc/odeval-test" convergence -p spring --no-cache --out /proc/odeval-test)
+odeval_cli_failure(unwritable_out 4 "output folder /proc/odeval-test: cannot create it [(]No such file or directory[)]" convergence -p spring --no-cache --out /proc/odeval-test)
 odeval_cli_failure(bad_shard 2 "--shard: expected K/N" convergence -p spring --shard 3/2 --out ${_out}/bad_shard)
 odeval_cli_failure(drift_bad_periods 2 "--periods: expected a finite value > 0" drift -p spring --periods -3 --out ${_out}/drift_bad_periods)
 odeval_cli_failure(run_needs_one_problem 2 "expected exactly one --problem or --scene" run -i rk4 --dt 0.1 --out ${_out}/run_needs_one_problem/t.csv)
@@ -165,6 +166,24 @@ foreach(scenario ${_interrupt_scenarios})
            COMMAND ${_interrupt} $<TARGET_FILE:odeval> ${_out}/interrupt_${scenario} ${scenario})
   set_tests_properties(cli.interrupt.${scenario} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+
+# A run that does not fit on its disk publishes nothing: on a small tmpfs (as
+# root; skipped elsewhere, with the reason), exit status 4, the file and
+# "No space left on device" on stderr, an earlier run's tables untouched.
+add_test(NAME cli.full_disk COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_cli.py
+         $<TARGET_FILE:odeval> ${_out}/full_disk)
+set_tests_properties(cli.full_disk PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# Which run wrote each table: odeval merge refuses shards of two sweeps and an
+# incomplete set; odeval report shows each table's run, warns of runs on
+# different problems and refuses a folder a publication left half-replaced.
+set(_runs_cli ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/runs_cli.py $<TARGET_FILE:odeval> ${_out}/runs)
+if(ODEVAL_PYTHON)
+  add_test(NAME cli.runs COMMAND ${_runs_cli} report)
+else()
+  add_test(NAME cli.runs COMMAND ${_runs_cli})
+endif()
+set_tests_properties(cli.runs PROPERTIES LABELS cli TIMEOUT 120)
 
 # Plugins (core/include/odeval/plugin.h). A library odeval cannot use is bad
 # input: exit code 2, a message naming the file, nothing written.
