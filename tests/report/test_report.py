@@ -74,16 +74,18 @@ def convergence_tables(folder):
                 floor = error < 1e-13
                 rows.append([problem, name, dt, int(1 / dt), 4 * int(1 / dt), None if diverged else max(error, 1e-14),
                              None if diverged else 2 * max(error, 1e-14), float(order), not (diverged or floor or k == 2),
-                             "diverged at t = 3.2" if diverged else "ok", 0.001])
+                             "diverged at t = 3.2" if diverged else "ok", 0.001, 1e-15, None])
             fits.append([problem, name, order + 0.01, order, order - 0.02, 5, "dt = 0.25 (pre-asymptotic)",
-                         "analytic", "cvode-adams", 1e-12, "adequate", "as theory"])
+                         "closed-form", 1e-15, "closed form in double against long double",
+                         "adequate: every error is above 100 x the reference's", "as theory"])
     fits[-1][-1] = "DIFFERS from theory"
     write_table(folder, "convergence", ["problem", "integrator", "dt", "steps", "force_evaluations",
                                         "error_position", "error_velocity", "local_order", "in_fit", "status",
-                                        "wall_seconds"], rows, notes=["errors / L over 10 output times"])
+                                        "wall_seconds", "reference_error", "error_position_long_double"], rows,
+                notes=["errors / L over 10 output times"])
     write_table(folder, "convergence_fits", ["problem", "integrator", "order", "expected_order", "order_velocity",
-                                             "points_used", "left_out", "reference", "second_reference",
-                                             "reference_agreement", "adequacy", "verdict"], fits)
+                                             "points_used", "left_out", "reference", "reference_error",
+                                             "reference_error_method", "adequacy", "verdict"], fits)
 
 
 def drift_tables(folder):

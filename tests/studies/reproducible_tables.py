@@ -98,9 +98,20 @@ def json_header(path):
     return {k: d.get(k) for k in ("schema_version", "table", "title", "columns")}
 
 
+def without_timings(value):
+    """The value with every "*_seconds" entry left out, at any depth: the
+    time a solve took (a reference's solve_seconds, error_seconds) measures
+    the machine, like wall_seconds."""
+    if isinstance(value, dict):
+        return {k: without_timings(v) for k, v in value.items() if not k.endswith("_seconds")}
+    if isinstance(value, list):
+        return [without_timings(v) for v in value]
+    return value
+
+
 def manifest_without_run(path, merged):
     ignored = RUN_SPECIFIC | (SHARD_COUNTS if merged else set())
-    return {k: v for k, v in document(path)["manifest"].items() if k not in ignored}
+    return without_timings({k: v for k, v in document(path)["manifest"].items() if k not in ignored})
 
 
 def run_of(path):
