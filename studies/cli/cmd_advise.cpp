@@ -31,6 +31,7 @@ int run(const Args& a, const std::string& command_line) {
   const Table advice = r.table(), points = r.points_table();
   nlohmann::json manifest = make_manifest(in.problems, in.integrators, command_line);
   manifest["advice_target"] = s.target.text();
+  manifest["references_used"] = describe_references(r.references);
   report_reference_work("advise", *in.control.references, &manifest);
   publish(a.control, {&advice, &points}, advice, manifest);
   return r.complete() ? 0 : kExitIncomplete;

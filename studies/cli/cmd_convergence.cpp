@@ -16,6 +16,7 @@ struct Args {
   Control control;
   CacheOptions cache;
   std::string reference;
+  std::optional<double> reference_tolerance;
   std::vector<double> dts;
   double dt_max = 0;
   int levels = 0;
@@ -25,6 +26,10 @@ struct Args {
 int run(const Args& a, const std::string& command_line) {
   ConvergenceSettings s;
   s.reference = a.reference;
+  if (a.reference_tolerance) {
+    require_positive("--reference-tolerance", *a.reference_tolerance);
+    s.reference_tolerance = *a.reference_tolerance;
+  }
   s.dts = a.dts;
   if (a.dt_max != 0) s.dt_max = a.dt_max;
   if (a.levels != 0) s.levels = a.levels;
@@ -43,7 +48,7 @@ int run(const Args& a, const std::string& command_line) {
   const ConvergenceResult r = run_convergence(problems, integrators, s, rc);
   const Table points = r.points_table(), fits = r.fits_table();
   nlohmann::json manifest = make_manifest(problems, integrators, command_line);
-  manifest["references_used"] = describe_references(r.references, problems);
+  manifest["references_used"] = describe_references(r.references);
   report_reference_work("convergence", *rc.references, &manifest);
   publish(a.control, {&points, &fits}, fits, manifest);
   return r.complete() ? 0 : kExitIncomplete;
@@ -61,6 +66,8 @@ void add_convergence(CLI::App& app, Invocation& inv) {
   args->cache.add_options(*cmd);
   cmd->add_option("--reference,-r", args->reference,
                   "Reference: closed-form, cvode-adams, cvode-bdf, gsl-rk8pd, ... (default: per problem)");
+  cmd->add_option("--reference-tolerance", args->reference_tolerance,
+                  "rtol = atol (x L, V) of a numerical reference (default: the reference's own)");
   auto* dt = cmd->add_option("--dt", args->dts, "Explicit dt ladder, coarse to fine");
   auto* dt_max = cmd->add_option("--dt-max", args->dt_max, "Coarsest dt of a halving ladder");
   cmd->add_option("--levels", args->levels, "Number of dt in the halving ladder")->needs(dt_max);

@@ -33,7 +33,7 @@ int run(const Args& a, const std::string& command_line) {
   }
   const Table t = result.table();
   nlohmann::json manifest = make_manifest(in.problems, {}, command_line);
-  manifest["references_used"] = describe_references(result.truths, in.problems);
+  manifest["references_used"] = describe_references(result.truths);
   report_reference_work("crosscheck", *in.control.references, &manifest);
   publish(a.control, {&t}, t, manifest);
   return result.all_pass() ? 0 : kExitFailure;

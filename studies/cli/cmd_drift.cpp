@@ -15,11 +15,18 @@ struct Args {
   std::vector<double> dts;
   double periods = 0;
   double t_end = 0;
+  std::string reference;
+  std::optional<double> reference_tolerance;
 };
 
 int run(const Args& a, const std::string& command_line) {
   DriftSettings s;
   s.dts = a.dts;
+  s.reference = a.reference;
+  if (a.reference_tolerance) {
+    require_positive("--reference-tolerance", *a.reference_tolerance);
+    s.reference_tolerance = *a.reference_tolerance;
+  }
   for (double dt : a.dts) require_positive("--dt", dt);
   if (a.periods != 0) {
     require_positive("--periods", a.periods);
@@ -39,6 +46,7 @@ int run(const Args& a, const std::string& command_line) {
   const DriftResult r = run_drift(problems, integrators, s, rc);
   const Table summary = r.summary_table(), series = r.series_table();
   nlohmann::json manifest = make_manifest(problems, integrators, command_line);
+  manifest["references_used"] = describe_references(r.references);
   report_reference_work("drift", *rc.references, &manifest);
   publish(a.control, {&summary, &series}, summary, manifest);
   return r.complete() ? 0 : kExitIncomplete;
@@ -57,6 +65,11 @@ void add_drift(CLI::App& app, Invocation& inv) {
   cmd->add_option("--dt", args->dts, "Step sizes (default: the problem's drift dt)");
   auto* periods = cmd->add_option("--periods", args->periods, "Span in periods (time scales)");
   cmd->add_option("--t-end", args->t_end, "Span end time")->excludes(periods);
+  cmd->add_option("--reference,-r", args->reference,
+                  "Reference of the position errors: closed-form, rkf78-long-double, gsl-rk8pd, ... (default: per "
+                  "problem)");
+  cmd->add_option("--reference-tolerance", args->reference_tolerance,
+                  "rtol = atol (x L, V) of a numerical reference (default: the reference's own)");
   cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
 }
 

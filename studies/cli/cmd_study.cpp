@@ -92,7 +92,8 @@ int run(const Args& a, const std::string& command_line) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest["wall_seconds"] = wall;
   manifest["phase_seconds"] = phases;
-  manifest["references_used"] = describe_references(conv.references, problems);
+  manifest["references_used"] = describe_references(conv.references);
+  manifest["drift_references_used"] = describe_references(drift.references);
   const Table points = conv.points_table(), fits = conv.fits_table(), dsum = drift.summary_table(),
               dser = drift.series_table(), st = stab.table();
   std::vector<const Table*> tables = {&points, &fits, &dsum, &dser, &st, &wp.table, &traj};

@@ -26,7 +26,7 @@ int run(const Args& a, const std::string& command_line) {
   const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);
   const WorkPrecisionResult r = run_workprecision(problems, conv, {}, rc);
   nlohmann::json manifest = make_manifest(problems, integrators, command_line);
-  manifest["references_used"] = describe_references(conv.references, problems);
+  manifest["references_used"] = describe_references(conv.references);
   report_reference_work("workprecision", *rc.references, &manifest);
   publish(a.control, {&r.table}, r.table, manifest);
   return r.complete && conv.complete() ? 0 : kExitIncomplete;

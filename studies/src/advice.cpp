@@ -191,6 +191,7 @@ class CaseAdvisor {
       pt.force_evaluations = cp.force_evaluations;
       pt.diverged = cp.diverged;
       pt.error = s_.target.is_velocity() ? cp.error_velocity : cp.error_position;
+      pt.rounding = s_.target.is_velocity() ? cp.rounding_velocity : cp.rounding_position;
       pt.failure = failure_text(cp.diverged, cp.failure, cp.diverged_at);
       pt.wall_seconds = cp.wall_seconds;
     }
@@ -239,9 +240,11 @@ class CaseAdvisor {
     const Real magnitude = coordinate_magnitude(p_);
     for (auto it = index_.begin(); it != index_.end(); ++it) {  // coarse to fine
       const AdvicePoint& pt = c_.points[it->second];
-      // No rerun in long double here: an error within 100 times the
-      // rounding level is taken as rounding (fit.hpp).
-      ladder.push_back({pt.dt, pt.error, !pt.diverged, pt.error < 100 * rounding_level(pt.steps, magnitude)});
+      // Position and velocity points: the convergence study's finding
+      // (run_convergence_point); an energy error within 100 times the
+      // rounding level is taken as rounding.
+      const bool rounding = s_.target.is_energy() ? pt.error < 100 * rounding_level(pt.steps, magnitude) : pt.rounding;
+      ladder.push_back({pt.dt, pt.error, !pt.diverged, rounding});
       which.push_back(it->second);
     }
     OrderFitRule rule;
@@ -416,6 +419,7 @@ AdviceResult run_advice(const std::vector<Problem>& problems, const std::vector<
     result.cases[n].case_index = static_cast<std::int64_t>(job.problem * integrators.size() + job.integrator);
     progress.advance();
   });
+  if (!energy) result.references = std::move(refs);
   return result;
 }
 

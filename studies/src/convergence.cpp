@@ -122,7 +122,8 @@ bool rounding_limits(Real e, Real e_long_double, Real level) {
 }  // namespace
 
 ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice& choice, Real dt,
-                                       const ProblemReference& ref, const std::stop_token& stop) {
+                                       const ProblemReference& ref, const std::stop_token& stop,
+                                       const ConvergencePoint* coarser) {
   ConvergencePoint pt;
   pt.dt = dt;
   auto integrator = choice.make();
@@ -138,8 +139,14 @@ ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice&
   pt.error_velocity = r.velocity;
   if (pt.diverged) return pt;
   const Real level = rounding_level(pt.steps, coordinate_magnitude(p));
-  const bool suspect = pt.error_position < 100 * level || pt.error_velocity < 100 * level;
-  if (suspect && choice.make_long_double) {
+  // Rerun in long double where the position error (the fitted one) is
+  // within 100 times the rounding level; not finer than a point that
+  // rounding limits, which limits these too (their truncation error is
+  // smaller, their rounding larger), and the finest runs are the costliest.
+  // The velocity error takes the rerun's verdict where there is one, else
+  // the level's.
+  const bool after_rounding = coarser && coarser->rounding_position;
+  if (!after_rounding && pt.error_position < 100 * level && choice.make_long_double) {
     try {
       const BasicParticleSystem<long double> system = scalar_cast<long double>(p.system);
       auto extended = choice.make_long_double();
@@ -219,9 +226,11 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   result.references.resize(problems.size());
   const auto solve = [&](std::size_t i) {
     const Problem& p = problems[i];
-    result.references[i] = solve_reference(
-        control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
-        ReferenceRequest{.name = settings.reference, .measure_error = true, .max_steps = settings.reference_max_steps});
+    result.references[i] = solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
+                                           ReferenceRequest{.name = settings.reference,
+                                                            .measure_error = true,
+                                                            .max_steps = settings.reference_max_steps,
+                                                            .tolerance = settings.reference_tolerance});
   };
   const auto problem_of = [&](std::size_t n) { return jobs[n].problem; };
   parallel_for_after(problems.size(), jobs.size(), control.jobs, control.stop, solve, problem_of, [&](std::size_t n) {
@@ -238,8 +247,10 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
     if (!ref.ok()) {
       c.reference_failure = ref.failure;
     } else {
-      for (Real dt : ladders[jobs[n].problem])
-        c.points.push_back(run_convergence_point(p, choice, dt, ref, control.stop));
+      for (Real dt : ladders[jobs[n].problem]) {
+        const ConvergencePoint* coarser = c.points.empty() ? nullptr : &c.points.back();
+        c.points.push_back(run_convergence_point(p, choice, dt, ref, control.stop, coarser));
+      }
       c.fit_position = fit_of(c, false, settings.fit);
       c.fit_velocity = fit_of(c, true, settings.fit);
     }

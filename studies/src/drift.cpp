@@ -311,6 +311,7 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
     result.cases[n].case_index = job.index;
     progress.advance();
   });
+  for (auto& [key, ref] : refs) result.references.push_back(std::move(ref));
   return result;
 }
 

@@ -45,12 +45,11 @@ nlohmann::json describe(const Problem& p) {
 
 }  // namespace
 
-nlohmann::json describe_references(const std::vector<ProblemReference>& references,
-                                   const std::vector<Problem>& problems) {
+nlohmann::json describe_references(const std::vector<ProblemReference>& references) {
   nlohmann::json out = nlohmann::json::array();
-  for (std::size_t i = 0; i < references.size() && i < problems.size(); ++i) {
-    const ProblemReference& r = references[i];
-    out.push_back({{"problem", problems[i].name},
+  for (const ProblemReference& r : references) {
+    out.push_back({{"problem", r.problem},
+                   {"outputs", r.times.size()},
                    {"reference", r.name},
                    {"settings", r.settings},
                    {"error_position", r.error.measured() ? nlohmann::json(r.error.position) : nlohmann::json()},

@@ -50,6 +50,7 @@ std::vector<Real> output_times(Real t0, Real t_end, Real interval) {
 ProblemReference solve_problem_reference(const Problem& p, const std::vector<Real>& times,
                                          const ReferenceRequest& request, std::stop_token stop) {
   ProblemReference out;
+  out.problem = p.name;
   out.name = request.name.empty() ? default_reference(p) : request.name;
   out.times = times;
   ReferenceOptions options = reference_options(p, request);

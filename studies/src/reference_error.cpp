@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace odeval {
@@ -34,14 +35,26 @@ Real finest_extended(const Problem& p, Real tau) {
   return std::max(p.stiffness == Stiffness::stiff ? tau / 10 : tau / 1000, kExtendedFinestTolerance);
 }
 
+// Half an ulp of the largest coordinate, in scales: a solution stored in
+// double is no more accurate than that, however accurate the solver.
+Real half_ulp(Real largest, Real scale) {
+  return (std::nextafter(largest, std::numeric_limits<Real>::infinity()) - largest) / 2 / scale;
+}
+
+// The estimate of ref's error from a more accurate solution `other` at the
+// same times: their difference, and never below the rounding of ref's
+// states to double (two solutions rounded alike can differ by nothing).
 ReferenceError difference(const ProblemReference& ref, const std::vector<State>& other, const Scales& scales,
                           std::string method) {
   ReferenceError e;
   e.position = 0;
   e.velocity = 0;
   for (std::size_t k = 0; k < ref.states.size(); ++k) {
-    e.position = std::max(e.position, position_error(ref.states[k], other[k], scales));
-    e.velocity = std::max(e.velocity, velocity_error(ref.states[k], other[k], scales));
+    const State& s = ref.states[k];
+    const Real x = s.x().size() ? s.x().cwiseAbs().maxCoeff() : 0;
+    const Real v = s.v().size() ? s.v().cwiseAbs().maxCoeff() : 0;
+    e.position = std::max({e.position, position_error(s, other[k], scales), half_ulp(x, scales.length)});
+    e.velocity = std::max({e.velocity, velocity_error(s, other[k], scales), half_ulp(v, scales.velocity)});
   }
   e.method = std::move(method);
   return e;

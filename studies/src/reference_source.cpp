@@ -23,6 +23,7 @@ ProblemReference ReferenceSource::solve_or_load(const Problem& p, const std::vec
   if (cache_) {
     if (auto cached = cache_->load(key_text, warnings_)) {
       ++cache_hits_;
+      cached->problem = p.name;  // the key holds the problem, the entry not its name
       return std::move(*cached);
     }
   }

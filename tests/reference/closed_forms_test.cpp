@@ -257,5 +257,40 @@ TEST(Kepler, RejectsNonEllipticData) {
   EXPECT_THROW((void)(KeplerOrbit{1, Vec3(1, 0, 0), Vec3(0.5, 0, 0)}.at(1)), std::invalid_argument);  // radial
 }
 
+// The relative orbit q0 = (0.4, 0, 0), v0 = (0, 2, 0), mu = 1 (e = 0.6, a = 1:
+// the eccentric orbit of the studies) at two times of its 10-period output
+// grid, against the same solution computed independently with mpmath at 40
+// digits (Kepler's equation by findroot, the f and g functions). The closed
+// form's error is its mean anomaly's rounding carried along the orbit: n t
+// rounds by eps n t, and n by 1.5 eps through a, so q errs by about
+// 2.5 eps (n t) |v| / n: 3.4e-17 in long double, 7e-14 in double (measured
+// 5.7e-14 at the end of the 10th period), the error the studies measure as
+// the closed form's own.
+TEST(Kepler, InLongDoubleTheEccentricOrbitMeetsAnIndependentHighPrecisionSolution) {
+  struct Expected {
+    Real t;
+    long double qx, qy, vx, vy;
+  };
+  const Expected cases[] = {
+      {31.267035888808365, 0.3356916686018848033834188L, -0.2822550350972914179837825L, 0.8044479286926902486633679L,
+       1.706746324801950992191024L},
+      {62.831853071795855, 0.4000000000000000222044605L, -7.142746938192091016574352e-14L,
+       2.232108418185028194865669e-13L, 2.0L},
+  };
+  const Real e = 0.6;
+  const KeplerOrbit orbit{1, Vec3(1 - e, 0, 0), Vec3(0, std::sqrt((1 + e) / (1 - e)), 0)};
+  const BasicKeplerOrbit<long double> extended = scalar_cast<long double>(orbit);
+  for (const Expected& c : cases) {
+    SCOPED_TRACE(c.t);
+    const auto [q, v] = extended.at(c.t);
+    EXPECT_NEAR(static_cast<double>(q.x() - c.qx), 0, 5e-17);
+    EXPECT_NEAR(static_cast<double>(q.y() - c.qy), 0, 5e-17);
+    EXPECT_NEAR(static_cast<double>(v.x() - c.vx), 0, 5e-17);
+    EXPECT_NEAR(static_cast<double>(v.y() - c.vy), 0, 5e-17);
+    const auto [qd, vd] = orbit.at(c.t);
+    EXPECT_NEAR(static_cast<double>(qd.y() - c.qy), 0, 1e-13);
+  }
+}
+
 }  // namespace
 }  // namespace odeval::closed_form

@@ -20,6 +20,7 @@
 // (the maximum sampled relative energy error, or energy budget, of the drift
 // study, so that the last step ends the span).
 
+#include <odeval/studies/problem_reference.hpp>
 #include <odeval/studies/study_inputs.hpp>
 #include <odeval/studies/table.hpp>
 
@@ -70,6 +71,7 @@ struct AdvicePoint {
   std::string failure;  // "diverged at t = ..." or a failed step's message
   std::string role;     // "ladder", "verify", "bisect"
   bool in_fit = false;
+  bool rounding = false;  // double's rounding limits the error (run_convergence_point)
   Real wall_seconds = 0;
   [[nodiscard]] bool meets(Real target) const { return !diverged && error <= target; }
 };
@@ -100,6 +102,7 @@ struct AdviceResult {
   AdviceTarget target;
   std::vector<AdviceCase> cases;
   std::vector<std::string> reference_failures;  // per problem that could not be measured
+  std::vector<ProblemReference> references;     // per problem (none for an energy target)
   [[nodiscard]] Table table() const;            // one row per case: the advice
   [[nodiscard]] Table points_table() const;     // every run, for the error-against-cost figure
   [[nodiscard]] bool complete() const { return reference_failures.empty(); }

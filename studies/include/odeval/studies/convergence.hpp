@@ -17,9 +17,10 @@
 namespace odeval {
 
 struct ConvergenceSettings {
-  std::string reference;       // empty: per problem (default_reference)
-  std::vector<Real> dts;       // explicit ladder (coarse to fine); empty: from below or the problem
-  std::optional<Real> dt_max;  // with levels: dt_max / 2^k
+  std::string reference;         // empty: per problem (default_reference)
+  Real reference_tolerance = 0;  // rtol = atol of a numerical reference (scaled by L, V); 0: its default
+  std::vector<Real> dts;         // explicit ladder (coarse to fine); empty: from below or the problem
+  std::optional<Real> dt_max;    // with levels: dt_max / 2^k
   std::optional<int> levels;
   std::optional<Real> t_end;  // span; default: the problem's
   OrderFitRule fit;
@@ -77,8 +78,12 @@ struct ConvergenceResult {
 // One point of a ladder: `choice` at `dt` (which divides p's output
 // interval) over ref's times, its error the maximum over them. A blow-up or a
 // non-finite state is reported as diverged at the step it happens.
+// `coarser`: the point at the next coarser dt of the same ladder, if any (a
+// point finer than one that rounding limits is taken as limited too, not
+// rerun in long double).
 [[nodiscard]] ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice& choice, Real dt,
-                                                     const ProblemReference& ref, const std::stop_token& stop = {});
+                                                     const ProblemReference& ref, const std::stop_token& stop = {},
+                                                     const ConvergencePoint* coarser = nullptr);
 
 [[nodiscard]] ConvergenceResult run_convergence(const std::vector<Problem>& problems,
                                                 const std::vector<IntegratorChoice>& integrators,

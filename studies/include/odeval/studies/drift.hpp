@@ -97,6 +97,9 @@ struct DriftCase {
 
 struct DriftResult {
   std::vector<DriftCase> cases;
+  // The position errors' references, one per (problem, dt) measured, in
+  // problem then dt order.
+  std::vector<ProblemReference> references;
   [[nodiscard]] Table summary_table() const;
   [[nodiscard]] Table series_table() const;  // every sample, for the plots
   [[nodiscard]] bool complete() const;

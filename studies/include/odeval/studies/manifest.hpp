@@ -21,8 +21,7 @@ namespace odeval {
 // The references a study used, per problem, with their settings (method,
 // tolerances), their measured errors, how they were measured, and the
 // seconds each solve and measurement took.
-[[nodiscard]] nlohmann::json describe_references(const std::vector<ProblemReference>& references,
-                                                 const std::vector<Problem>& problems);
+[[nodiscard]] nlohmann::json describe_references(const std::vector<ProblemReference>& references);
 
 [[nodiscard]] std::string git_revision();
 [[nodiscard]] std::string library_versions();

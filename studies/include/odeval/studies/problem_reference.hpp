@@ -29,6 +29,7 @@ struct ReferenceError {
 };
 
 struct ProblemReference {
+  std::string problem;   // the problem's name
   std::string name;      // "closed-form", "gsl-rk8pd", ...
   std::string settings;  // the solver's own description
   std::vector<Real> times;

@@ -11,8 +11,10 @@
 // Where the forces have no long double evaluation, a double solver is
 // measured by self-convergence instead, only at tau >= 1e-12: tighter, its
 // tau / 1000 solution would be rounding, not a better solution.
-// Two double solvers that agree would bound only the weaker one's error; no
-// estimate here is an agreement of that kind.
+// A numerical reference's estimate is never below half an ulp of its
+// coordinates (its states are stored in double). Two double solvers that
+// agree would bound only the weaker one's error; no estimate here is an
+// agreement of that kind.
 
 #include <odeval/problems/problem.hpp>
 #include <odeval/studies/problem_reference.hpp>
