@@ -84,11 +84,11 @@ class ScaledRhs {
   Shapes<Extended>::Matrix3X a_;
 };
 
-// t0 + the sum of the steps, summed with compensation (Fast2Sum): summed
-// plainly, the time's rounding (eps t a step) over thousands of adaptive
-// steps ends a 10-period Kepler orbit about 5e-16 of a time unit early or
-// late, and so 1e-15 of L along the orbit, ten times the solution's own
-// error (measured). Where the sum reaches an output time, it is set to it.
+// t0 + the sum of the steps, summed with compensation (Fast2Sum). Summed
+// plainly, the time rounds by eps t at every one of thousands of adaptive
+// steps: on the Kepler orbit e = 0.6 over 10 periods at 1e-18 that left an
+// error of 1.4e-15 of L, against 3e-16 compensated (measured). Where the
+// sum reaches an output time, it is set to it.
 class CompensatedTime {
  public:
   explicit CompensatedTime(Real t0) : hi_(t0) {}
