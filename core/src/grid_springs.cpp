@@ -39,11 +39,18 @@ constexpr Index kRows = 4;
 constexpr Index kWidth = kTile + 2 * kHalo;
 
 // One row of a tile, by component: local column l holds grid column origin + l.
+template <class S>
 struct TileRow {
-  alignas(32) Real x[3][kWidth];
-  alignas(32) Real v[3][kWidth];
-  alignas(32) Real f[3][kWidth];
+  alignas(32) S x[3][kWidth];
+  alignas(32) S v[3][kWidth];
+  alignas(32) S f[3][kWidth];
 };
+
+// A vector register's lanes of S: SSE2's 16 bytes, AVX2's 32.
+template <class S>
+constexpr int kBaselineLanes = static_cast<int>(16 / sizeof(S));
+template <class S>
+constexpr int kAvx2Lanes = static_cast<int>(32 / sizeof(S));
 
 void check(bool ok, std::size_t family, const std::string& what) {
   if (!ok) throw std::invalid_argument("grid spring family " + std::to_string(family) + ": " + what);
@@ -66,32 +73,34 @@ std::string offset_text(Index di, Index dj) {
 // different rows (dj > 0): within a row, in a (1, 0) family, spring s writes
 // the column spring s + 1 writes too, a dependence that would keep the loop
 // from vectorising.
+template <class S>
 struct Buffer {
-  Real* __restrict g[3];
+  S* __restrict g[3];
 };
+template <class S>
 struct BothEnds {
-  Real* __restrict base[3];
-  Real* __restrict far[3];
+  S* __restrict base[3];
+  S* __restrict far[3];
 };
 
 // The forces of m springs: base at local column `base` of row a, far end di
 // columns on in row b. The formula of SpringNetwork::accumulate with 1 / r
 // taken once (one division instead of three or four): the same figures to
 // rounding.
-template <bool Damped, class Output>
-[[gnu::always_inline]] inline void spring_forces(const TileRow& a, const TileRow& b, Index base, Index di, Index m,
-                                                 const Real* rest, Real k, Real nu, const Output& o) {
-  constexpr bool kBothEnds = std::is_same_v<Output, BothEnds>;
-  const Real *xa0 = a.x[0] + base, *xa1 = a.x[1] + base, *xa2 = a.x[2] + base;
-  const Real *xb0 = b.x[0] + base + di, *xb1 = b.x[1] + base + di, *xb2 = b.x[2] + base + di;
-  const Real *va0 = a.v[0] + base, *va1 = a.v[1] + base, *va2 = a.v[2] + base;
-  const Real *vb0 = b.v[0] + base + di, *vb1 = b.v[1] + base + di, *vb2 = b.v[2] + base + di;
-  Real* __restrict o0;
-  Real* __restrict o1;
-  Real* __restrict o2;
-  Real* __restrict n0 = nullptr;
-  Real* __restrict n1 = nullptr;
-  Real* __restrict n2 = nullptr;
+template <bool Damped, class S, class Output>
+[[gnu::always_inline]] inline void spring_forces(const TileRow<S>& a, const TileRow<S>& b, Index base, Index di,
+                                                 Index m, const S* rest, S k, S nu, const Output& o) {
+  constexpr bool kBothEnds = std::is_same_v<Output, BothEnds<S>>;
+  const S *xa0 = a.x[0] + base, *xa1 = a.x[1] + base, *xa2 = a.x[2] + base;
+  const S *xb0 = b.x[0] + base + di, *xb1 = b.x[1] + base + di, *xb2 = b.x[2] + base + di;
+  const S *va0 = a.v[0] + base, *va1 = a.v[1] + base, *va2 = a.v[2] + base;
+  const S *vb0 = b.v[0] + base + di, *vb1 = b.v[1] + base + di, *vb2 = b.v[2] + base + di;
+  S* __restrict o0;
+  S* __restrict o1;
+  S* __restrict o2;
+  S* __restrict n0 = nullptr;
+  S* __restrict n1 = nullptr;
+  S* __restrict n2 = nullptr;
   if constexpr (kBothEnds) {
     o0 = o.base[0], o1 = o.base[1], o2 = o.base[2];
     n0 = o.far[0], n1 = o.far[1], n2 = o.far[2];
@@ -99,20 +108,20 @@ template <bool Damped, class Output>
     o0 = o.g[0], o1 = o.g[1], o2 = o.g[2];
   }
   for (Index s = 0; s < m; ++s) {
-    const Real d0 = xb0[s] - xa0[s];
-    const Real d1 = xb1[s] - xa1[s];
-    const Real d2 = xb2[s] - xa2[s];
+    const S d0 = xb0[s] - xa0[s];
+    const S d1 = xb1[s] - xa1[s];
+    const S d2 = xb2[s] - xa2[s];
     // The sum in Eigen's order for norm(): the same r as the edge list, so a
     // spring at its rest length exerts exactly 0 in both.
-    const Real r = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-    const Real inverse = 1 / r;
-    Real magnitude = k * (r - rest[s]);
+    const S r = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    const S inverse = 1 / r;
+    S magnitude = k * (r - rest[s]);
     if constexpr (Damped) {
-      const Real rate = ((vb0[s] - va0[s]) * d0 + (vb1[s] - va1[s]) * d1 + (vb2[s] - va2[s]) * d2) * inverse;
+      const S rate = ((vb0[s] - va0[s]) * d0 + (vb1[s] - va1[s]) * d1 + (vb2[s] - va2[s]) * d2) * inverse;
       magnitude += nu * rate;
     }
-    const Real scale = magnitude * inverse;
-    const Real g0 = scale * d0, g1 = scale * d1, g2 = scale * d2;
+    const S scale = magnitude * inverse;
+    const S g0 = scale * d0, g1 = scale * d1, g2 = scale * d2;
     if constexpr (kBothEnds) {
       o0[s] += g0;
       o1[s] += g1;
@@ -132,11 +141,12 @@ template <bool Damped, class Output>
 // one pass over the row: f[c][first + t] += g[c][t] for the bases, then
 // -= g[c][t - di] for the far ends, element by element in that order (the
 // bits of one pass for each end).
-[[gnu::always_inline]] inline void gather(Real (*__restrict f)[kWidth], Index first, Index di, Index m,
-                                          const Real (*__restrict g)[kTile]) {
+template <class S>
+[[gnu::always_inline]] inline void gather(S (*__restrict f)[kWidth], Index first, Index di, Index m,
+                                          const S (*__restrict g)[kTile]) {
   for (int c = 0; c < 3; ++c) {
-    Real* __restrict out = f[c] + first;
-    const Real* __restrict gc = g[c];
+    S* __restrict out = f[c] + first;
+    const S* __restrict gc = g[c];
     const Index bases_only = std::min(di, m);
     for (Index t = 0; t < bases_only; ++t) out[t] += gc[t];
     for (Index t = di; t < m; ++t) out[t] = (out[t] + gc[t]) - gc[t - di];
@@ -147,17 +157,17 @@ template <bool Damped, class Output>
 // One vector's lanes from or to p, unaligned. By reference, not by value: a
 // 32-byte vector passed by value takes another calling convention with AVX
 // than without (GCC's -Wpsabi).
-template <class Vector>
-[[gnu::always_inline]] inline void load(Vector& v, const Real* p) {
+template <class Vector, class S>
+[[gnu::always_inline]] inline void load(Vector& v, const S* p) {
   std::memcpy(&v, p, sizeof v);
 }
-template <class Vector>
-[[gnu::always_inline]] inline void store(Real* p, const Vector& v) {
+template <class Vector, class S>
+[[gnu::always_inline]] inline void store(S* p, const Vector& v) {
   std::memcpy(p, &v, sizeof v);
 }
 // *p += v.
-template <class Vector>
-[[gnu::always_inline]] inline void add_to(Real* p, const Vector& v) {
+template <class Vector, class S>
+[[gnu::always_inline]] inline void add_to(S* p, const Vector& v) {
   Vector sum;
   load(sum, p);
   sum += v;
@@ -166,12 +176,12 @@ template <class Vector>
 
 // The shuffles between Lanes particles' xyz-interleaved values, in three
 // vectors a, b, c, and their components x, y, z.
-template <int Lanes>
+template <class S, int Lanes>
 struct Shuffles;
 
-template <>
-struct Shuffles<2> {
-  using Vector = Real __attribute__((vector_size(2 * sizeof(Real))));
+template <class S>
+struct Shuffles<S, 2> {
+  typedef S Vector __attribute__((vector_size(2 * sizeof(S))));
   // a = x0 y0, b = z0 x1, c = y1 z1.
   [[gnu::always_inline]] static void split(const Vector& a, const Vector& b, const Vector& c, Vector& x, Vector& y,
                                            Vector& z) {
@@ -187,9 +197,9 @@ struct Shuffles<2> {
   }
 };
 
-template <>
-struct Shuffles<4> {
-  using Vector = Real __attribute__((vector_size(4 * sizeof(Real))));
+template <class S>
+struct Shuffles<S, 4> {
+  typedef S Vector __attribute__((vector_size(4 * sizeof(S))));
   // a = x0 y0 z0 x1, b = y1 z1 x2 y2, c = z2 x3 y3 z3; through the pairs
   // xy02 = x0 y0 x2 y2, zx13 = z0 x1 z2 x3, yz13 = y1 z1 y3 z3.
   [[gnu::always_inline]] static void split(const Vector& a, const Vector& b, const Vector& c, Vector& x, Vector& y,
@@ -212,6 +222,34 @@ struct Shuffles<4> {
   }
 };
 
+// Eight floats to an AVX2 register: a = x0 y0 z0 x1 y1 z1 x2 y2,
+// b = z2 x3 y3 z3 x4 y4 z4 x5, c = y5 z5 x6 y6 z6 x7 y7 z7; each component
+// from a and b first (its first five or six lanes), then the rest from c
+// (a lane of the first shuffle not yet filled is taken from lane 0 and
+// overwritten by the second).
+template <class S>
+struct Shuffles<S, 8> {
+  typedef S Vector __attribute__((vector_size(8 * sizeof(S))));
+  [[gnu::always_inline]] static void split(const Vector& a, const Vector& b, const Vector& c, Vector& x, Vector& y,
+                                           Vector& z) {
+    const Vector xt = __builtin_shufflevector(a, b, 0, 3, 6, 9, 12, 15, 0, 0);
+    const Vector yt = __builtin_shufflevector(a, b, 1, 4, 7, 10, 13, 0, 0, 0);
+    const Vector zt = __builtin_shufflevector(a, b, 2, 5, 8, 11, 14, 0, 0, 0);
+    x = __builtin_shufflevector(xt, c, 0, 1, 2, 3, 4, 5, 10, 13);
+    y = __builtin_shufflevector(yt, c, 0, 1, 2, 3, 4, 8, 11, 14);
+    z = __builtin_shufflevector(zt, c, 0, 1, 2, 3, 4, 9, 12, 15);
+  }
+  [[gnu::always_inline]] static void merge(const Vector& x, const Vector& y, const Vector& z, Vector& a, Vector& b,
+                                           Vector& c) {
+    const Vector at = __builtin_shufflevector(x, y, 0, 8, 0, 1, 9, 0, 2, 10);
+    const Vector bt = __builtin_shufflevector(x, y, 0, 3, 11, 0, 4, 12, 0, 5);
+    const Vector ct = __builtin_shufflevector(x, y, 13, 0, 6, 14, 0, 7, 15, 0);
+    a = __builtin_shufflevector(at, z, 0, 1, 8, 3, 4, 9, 6, 7);
+    b = __builtin_shufflevector(bt, z, 10, 1, 2, 11, 4, 5, 12, 7);
+    c = __builtin_shufflevector(ct, z, 0, 13, 2, 3, 14, 5, 6, 15);
+  }
+};
+
 // Between the xyz-interleaved state and a tile row's one array per
 // component, Lanes particles at a time (then one by one), in GCC/Clang vector
 // types that the inlining kernel compiles to SSE2 or AVX2. Left to vectorise
@@ -219,19 +257,19 @@ struct Shuffles<4> {
 // three loads and four shuffles for every four values; with AVX2 three loads
 // and six in-lane or 128-bit shuffles split four particles here. Only moves
 // and one addition per value: the same bits as the plain loops.
-template <int Lanes>
+template <class S, int Lanes>
 struct Interleaved {
-  using Vector = typename Shuffles<Lanes>::Vector;
+  using Vector = typename Shuffles<S, Lanes>::Vector;
 
   // x[i], y[i], z[i] = xyz[3 i], xyz[3 i + 1], xyz[3 i + 2] for i < n.
-  [[gnu::always_inline]] static void split(const Real* xyz, Index n, Real* x, Real* y, Real* z) {
+  [[gnu::always_inline]] static void split(const S* xyz, Index n, S* x, S* y, S* z) {
     Index i = 0;
     for (; i + Lanes <= n; i += Lanes) {
       Vector a, b, c, vx, vy, vz;
       load(a, xyz + 3 * i);
       load(b, xyz + 3 * i + Lanes);
       load(c, xyz + 3 * i + 2 * Lanes);
-      Shuffles<Lanes>::split(a, b, c, vx, vy, vz);
+      Shuffles<S, Lanes>::split(a, b, c, vx, vy, vz);
       store(x + i, vx);
       store(y + i, vy);
       store(z + i, vz);
@@ -244,14 +282,14 @@ struct Interleaved {
   }
 
   // xyz[3 i], xyz[3 i + 1], xyz[3 i + 2] += x[i], y[i], z[i] for i < n.
-  [[gnu::always_inline]] static void add_merged(const Real* x, const Real* y, const Real* z, Index n, Real* xyz) {
+  [[gnu::always_inline]] static void add_merged(const S* x, const S* y, const S* z, Index n, S* xyz) {
     Index i = 0;
     for (; i + Lanes <= n; i += Lanes) {
       Vector vx, vy, vz, a, b, c;
       load(vx, x + i);
       load(vy, y + i);
       load(vz, z + i);
-      Shuffles<Lanes>::merge(vx, vy, vz, a, b, c);
+      Shuffles<S, Lanes>::merge(vx, vy, vz, a, b, c);
       add_to(xyz + 3 * i, a);
       add_to(xyz + 3 * i + Lanes, b);
       add_to(xyz + 3 * i + 2 * Lanes, c);
@@ -265,16 +303,16 @@ struct Interleaved {
 };
 
 // One family's springs from one row of a tile.
-template <bool Damped>
-[[gnu::always_inline]] inline void family_row(TileRow& a, TileRow& b, bool same_row, Index base, Index di, Index m,
-                                              const Real* rest, Real k, Real nu, Real (*__restrict g)[kTile]) {
+template <bool Damped, class S>
+[[gnu::always_inline]] inline void family_row(TileRow<S>& a, TileRow<S>& b, bool same_row, Index base, Index di,
+                                              Index m, const S* rest, S k, S nu, S (*__restrict g)[kTile]) {
   if (same_row) {
-    spring_forces<Damped>(a, b, base, di, m, rest, k, nu, Buffer{{g[0], g[1], g[2]}});
-    gather(a.f, base, di, m, g);
+    spring_forces<Damped>(a, b, base, di, m, rest, k, nu, Buffer<S>{{g[0], g[1], g[2]}});
+    gather<S>(a.f, base, di, m, g);
     return;
   }
-  const BothEnds ends{{a.f[0] + base, a.f[1] + base, a.f[2] + base},
-                      {b.f[0] + base + di, b.f[1] + base + di, b.f[2] + base + di}};
+  const BothEnds<S> ends{{a.f[0] + base, a.f[1] + base, a.f[2] + base},
+                         {b.f[0] + base + di, b.f[1] + base + di, b.f[2] + base + di}};
   spring_forces<Damped>(a, b, base, di, m, rest, k, nu, ends);
 }
 
@@ -287,8 +325,9 @@ GridKernel fastest_grid_kernel() {
   return GridKernel::baseline;
 }
 
-GridSprings::GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> families, ConstPoints positions,
-                         GridKernel kernel)
+template <class S>
+BasicGridSprings<S>::BasicGridSprings(Index nx, Index ny, std::vector<Family> families, ConstPoints positions,
+                                      GridKernel kernel)
     : nx_(nx), ny_(ny), families_(std::move(families)), kernel_(kernel) {
   if (kernel == GridKernel::avx2 && fastest_grid_kernel() != GridKernel::avx2) {
     throw std::invalid_argument("grid springs: the avx2 kernel was asked for, but this CPU (or build) has no AVX2");
@@ -303,7 +342,7 @@ GridSprings::GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> famil
                                 std::to_string(positions.cols()));
   }
   for (std::size_t f = 0; f < families_.size(); ++f) {
-    const GridSpringFamily& fam = families_[f];
+    const Family& fam = families_[f];
     check(fam.dj > 0 || (fam.dj == 0 && fam.di > 0), f,
           "offset " + offset_text(fam.di, fam.dj) + ": expected dj > 0, or dj = 0 and di > 0 (each pair once)");
     check(std::abs(fam.di) < nx && fam.dj < ny, f,
@@ -335,12 +374,13 @@ GridSprings::GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> famil
   stencil_ = halo_ <= kHalo && reach_ < kRows;
 }
 
+template <class S>
 template <class Visit>
-void GridSprings::for_each_spring(Visit&& visit) const {
+void BasicGridSprings<S>::for_each_spring(Visit&& visit) const {
   for (Index j = 0; j < ny_; ++j) {
     for (Index cell = 0; cell < nx_; ++cell) {
       for (std::size_t f = 0; f < families_.size(); ++f) {
-        const GridSpringFamily& fam = families_[f];
+        const Family& fam = families_[f];
         const Span& span = spans_[f];
         const Index i = cell + span.first;  // the base whose left end is `cell`
         if (j >= span.rows || i >= span.first + span.width) continue;
@@ -352,26 +392,29 @@ void GridSprings::for_each_spring(Visit&& visit) const {
   }
 }
 
-std::vector<Spring> GridSprings::edges() const {
+template <class S>
+std::vector<BasicSpring<S>> BasicGridSprings<S>::edges() const {
   std::vector<Spring> out;
   out.reserve(rest_.size());
   for_each_spring([&out](const Spring& s) { out.push_back(s); });
   return out;
 }
 
-std::string GridSprings::describe() const {
+template <class S>
+std::string BasicGridSprings<S>::describe() const {
   return "damped grid springs (" + std::to_string(nx_) + " x " + std::to_string(ny_) + ", " +
          std::to_string(families_.size()) + " families, " + std::to_string(rest_.size()) + " edges)";
 }
 
-void GridSprings::accumulate(const ForceInput& in, Points f) const {
+template <class S>
+void BasicGridSprings<S>::accumulate(const ForceInput& in, Points f) const {
   const bool contiguous = in.x.outerStride() == 3 && in.v.outerStride() == 3 && f.outerStride() == 3;
   if (!contiguous || !stencil_) {
     // Not the contiguous 3 x N layout the kernel reads (never the case for a
     // State or a Matrix3X), or a family reaching beyond the tile's ring: the
     // edge list's loop, spring by spring.
     for_each_spring([&](const Spring& s) {
-      const Vec3 fi = detail::spring_force(s, in);
+      const typename Shapes<S>::Vec3 fi = detail::spring_force(s, in);
       f.col(s.i) += fi;
       f.col(s.j) -= fi;
     });
@@ -387,14 +430,15 @@ void GridSprings::accumulate(const ForceInput& in, Points f) const {
 }
 
 // The kernel proper, compiled twice (below) for two instruction sets. Only
-// additions, multiplications, divisions and square roots of IEEE doubles,
+// additions, multiplications, divisions and square roots of IEEE scalars,
 // lane by lane in the same order and never fused (-mavx2 does not enable
 // FMA): both give the same bits.
+template <class S>
 template <int Lanes>
-[[gnu::always_inline]] inline void GridSprings::accumulate_tiles(const Real* x, const Real* v, Real* f) const {
+[[gnu::always_inline]] inline void BasicGridSprings<S>::accumulate_tiles(const S* x, const S* v, S* f) const {
   const Index ring = reach_ + 1;  // rows a base row's springs touch
-  TileRow rows[kRows];
-  Real g[3][kTile];
+  TileRow<S> rows[kRows];
+  S g[3][kTile];
   for (Index c0 = 0; c0 < nx_; c0 += kTile) {
     const Index c1 = std::min(nx_, c0 + kTile);
     const Index origin = c0 - halo_;  // the grid column of local column 0
@@ -402,31 +446,31 @@ template <int Lanes>
     const Index last = std::min(nx_, c1 + halo_);
     const Index count = last - first;
     auto load = [&](Index j) {
-      TileRow& row = rows[j % ring];
+      TileRow<S>& row = rows[j % ring];
       const Index at = first - origin;
-      Interleaved<Lanes>::split(x + 3 * (j * nx_ + first), count, row.x[0] + at, row.x[1] + at, row.x[2] + at);
-      for (auto& component : row.f) std::fill(component + at, component + at + count, Real{0});
+      Interleaved<S, Lanes>::split(x + 3 * (j * nx_ + first), count, row.x[0] + at, row.x[1] + at, row.x[2] + at);
+      for (auto& component : row.f) std::fill(component + at, component + at + count, S{0});
       // No family reads them.
       if (damped_)
-        Interleaved<Lanes>::split(v + 3 * (j * nx_ + first), count, row.v[0] + at, row.v[1] + at, row.v[2] + at);
+        Interleaved<S, Lanes>::split(v + 3 * (j * nx_ + first), count, row.v[0] + at, row.v[1] + at, row.v[2] + at);
     };
     auto flush = [&](Index j) {
-      const TileRow& row = rows[j % ring];
+      const TileRow<S>& row = rows[j % ring];
       const Index at = first - origin;
-      Interleaved<Lanes>::add_merged(row.f[0] + at, row.f[1] + at, row.f[2] + at, count, f + 3 * (j * nx_ + first));
+      Interleaved<S, Lanes>::add_merged(row.f[0] + at, row.f[1] + at, row.f[2] + at, count, f + 3 * (j * nx_ + first));
     };
     for (Index j = 0; j < std::min(ring, ny_); ++j) load(j);
     for (Index j = 0; j < ny_; ++j) {
       for (std::size_t k = 0; k < families_.size(); ++k) {
-        const GridSpringFamily& fam = families_[k];
+        const Family& fam = families_[k];
         const Span& span = spans_[k];
         const Index from = std::max(c0, span.first);
         const Index to = std::min(c1, span.first + span.width);
         if (j >= span.rows || from >= to) continue;
-        TileRow& a = rows[j % ring];
-        TileRow& b = rows[(j + fam.dj) % ring];
+        TileRow<S>& a = rows[j % ring];
+        TileRow<S>& b = rows[(j + fam.dj) % ring];
         const Index m = to - from;
-        const Real* rest = rest_.data() + span.offset + static_cast<std::size_t>(j * span.width + from - span.first);
+        const S* rest = rest_.data() + span.offset + static_cast<std::size_t>(j * span.width + from - span.first);
         // An undamped family skips the velocity terms (they would add exactly 0).
         if (fam.damping != 0) {
           family_row<true>(a, b, fam.dj == 0, from - origin, fam.di, m, rest, fam.stiffness, fam.damping, g);
@@ -441,28 +485,38 @@ template <int Lanes>
   }
 }
 
-void GridSprings::accumulate_baseline(const Real* x, const Real* v, Real* f) const { accumulate_tiles<2>(x, v, f); }
+template <class S>
+void BasicGridSprings<S>::accumulate_baseline(const S* x, const S* v, S* f) const {
+  accumulate_tiles<kBaselineLanes<S>>(x, v, f);
+}
 
 #if ODEVAL_GRID_AVX2
-__attribute__((target("avx2"))) void GridSprings::accumulate_avx2(const Real* x, const Real* v, Real* f) const {
-  accumulate_tiles<4>(x, v, f);
+template <class S>
+__attribute__((target("avx2"))) void BasicGridSprings<S>::accumulate_avx2(const S* x, const S* v, S* f) const {
+  accumulate_tiles<kAvx2Lanes<S>>(x, v, f);
 }
 #endif
 
-Real GridSprings::potential_energy(const ForceInput& in) const {
-  Real u = 0;
+template <class S>
+S BasicGridSprings<S>::potential_energy(const ForceInput& in) const {
+  S u = 0;
   for_each_spring([&](const Spring& s) { u += detail::spring_potential(s, in); });
   return u;
 }
 
-Real GridSprings::dissipated_power(const ForceInput& in) const {
-  Real p = 0;
+template <class S>
+S BasicGridSprings<S>::dissipated_power(const ForceInput& in) const {
+  S p = 0;
   for_each_spring([&](const Spring& s) { p += detail::spring_power(s, in); });
   return p;
 }
 
-void GridSprings::add_jacobian(const ForceInput& in, JacobianSink& sink) const {
+template <class S>
+void BasicGridSprings<S>::add_jacobian(const ForceInput& in, JacobianSink& sink) const {
   for_each_spring([&](const Spring& s) { detail::add_spring_jacobian(s, in, sink); });
 }
+
+template class BasicGridSprings<float>;
+template class BasicGridSprings<double>;
 
 }  // namespace odeval

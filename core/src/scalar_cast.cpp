@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace odeval {
 
@@ -31,8 +32,12 @@ std::shared_ptr<const BasicForce<T>> cast_force(const Force& f, Index particles)
     return std::make_shared<BasicLinearDrag<T>>(T(d->coefficient()));
   if (const auto* s = dynamic_cast<const SpringNetwork*>(&f))
     return std::make_shared<BasicSpringNetwork<T>>(cast_springs<T>(s->springs()), particles);
-  if (const auto* s = dynamic_cast<const GridSprings*>(&f))
+  if (const auto* s = dynamic_cast<const GridSprings*>(&f)) {
+    // The stencil kernel exists in float and double; in long double, the
+    // same springs as an edge list.
+    if constexpr (std::is_same_v<T, float>) return std::make_shared<BasicGridSprings<T>>(*s, s->kernel());
     return std::make_shared<BasicSpringNetwork<T>>(cast_springs<T>(s->edges()), particles);
+  }
   throw std::invalid_argument("the force '" + f.describe() + "' has no evaluation in " + scalar_name<T>());
 }
 

@@ -4,6 +4,7 @@
 // the same order), on deformed, moving grids.
 #include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/springs.hpp>
+#include <odeval/core/scalar_cast.hpp>
 #include <odeval/core/state.hpp>
 
 #include <gtest/gtest.h>
@@ -277,6 +278,50 @@ TEST(GridSprings, RejectsBadGridsAndFamilies) {
   EXPECT_PRED2(has, message(4, 3, {1, 0, 1, NAN}), "damping: expected a finite value >= 0, got nan");
   EXPECT_PRED2(has, message(4, 3, {1, 0, 1, 0, -2.0}), "rest length: expected a finite value >= 0, got -2");
   EXPECT_EQ(message(4, 3, {-3, 2, 1}), "accepted");
+}
+
+// --- the kernel in float: four lanes with SSE2, eight with AVX2 ---
+
+using FloatPoints = Shapes<float>::Matrix3X;
+
+FloatPoints float_force_of(const BasicForce<float>& force, const State& s, const VectorX& m) {
+  const BasicState<float> sf = scalar_cast<float>(s);
+  const Shapes<float>::VectorX mf = m.cast<float>();
+  FloatPoints f = FloatPoints::Zero(3, s.size());
+  force.accumulate({0, sf.x(), sf.v(), mf}, f);
+  return f;
+}
+
+// Rows of 3 to 21 particles cover every tail of 4 and 8 lanes. Against the
+// float edge list of the same springs: agreement to float's rounding (1e-5
+// of the largest force, eps_f = 6e-8 times a handful of terms, with margin),
+// and on both instruction sets the same bits.
+TEST(GridSprings, InFloatEveryRowWidthAgreesWithTheEdgeListAndBothKernelsGiveTheSameBits) {
+  const bool avx2 = fastest_grid_kernel() == GridKernel::avx2;
+  for (Index nx = 3; nx <= 21; ++nx) {
+    SCOPED_TRACE(nx);
+    const Index ny = 4;
+    const Real h = 1 / static_cast<Real>(nx - 1);
+    const Matrix3X rest = grid_positions(nx, ny, h);
+    const GridSprings grid(nx, ny, cloth_families(0.5, h), rest);
+    const BasicGridSprings<float> baseline(grid, GridKernel::baseline);
+    ASSERT_TRUE(baseline.stencil());
+    std::vector<BasicSpring<float>> edges;
+    for (const Spring& e : grid.edges())
+      edges.push_back({e.i, e.j, float(e.stiffness), float(e.rest_length), float(e.damping)});
+    const BasicSpringNetwork<float> network(edges, nx * ny);
+    const State s = deformed(rest, h, 9);
+    const VectorX m = VectorX::Constant(nx * ny, 0.01);
+    const FloatPoints fb = float_force_of(baseline, s, m);
+    const FloatPoints fe = float_force_of(network, s, m);
+    EXPECT_LE((fb - fe).cwiseAbs().maxCoeff(), 1e-5f * fe.cwiseAbs().maxCoeff());
+    // And the float force is the double one to float's rounding.
+    EXPECT_LE(relative_difference(fb.cast<Real>(), force_of(grid, s, m)), 1e-5);
+    if (avx2) {
+      const FloatPoints fa = float_force_of(BasicGridSprings<float>(grid, GridKernel::avx2), s, m);
+      EXPECT_TRUE(fa == fb) << "largest difference " << (fa - fb).cwiseAbs().maxCoeff();
+    }
+  }
 }
 
 }  // namespace

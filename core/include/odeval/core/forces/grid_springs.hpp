@@ -32,15 +32,16 @@
 
 namespace odeval {
 
-struct GridSpringFamily {
+template <class S>
+struct BasicGridSpringFamily {
   Index di;  // column offset, any sign
   Index dj;  // row offset >= 0; (di, 0) needs di > 0, so each pair is one spring once
-  Real stiffness;
-  Real damping = 0;
+  S stiffness;
+  S damping = 0;
   // None: every spring's own length in the positions given to the
   // constructor (what an edge list built from the initial positions holds;
   // on a grid of rounded coordinates these differ in the last bits).
-  std::optional<Real> rest_length = std::nullopt;
+  std::optional<S> rest_length = std::nullopt;
 };
 
 // The instruction set the stencil kernel runs on: baseline x86-64 (SSE2) or
@@ -50,18 +51,33 @@ struct GridSpringFamily {
 enum class GridKernel { baseline, avx2 };
 [[nodiscard]] GridKernel fastest_grid_kernel();
 
-class GridSprings final : public Force {
+// In float and double (the vector kernel works on either: twice the lanes in
+// float); a long double system takes the edge list (scalar_cast.hpp).
+template <class S>
+class BasicGridSprings final : public BasicForce<S> {
  public:
+  using typename BasicForce<S>::ForceInput;
+  using typename BasicForce<S>::JacobianSink;
+  using typename BasicForce<S>::Points;
+  using Family = BasicGridSpringFamily<S>;
+  using Spring = BasicSpring<S>;
+  using ConstPoints = typename Shapes<S>::ConstPoints;
+
   // Throws std::invalid_argument naming the family on nx or ny < 1, a grid of
   // more particles than `positions` has columns, an offset outside the grid
   // or not in the canonical direction above, a negative or non-finite k, nu
   // or rest length, and on the avx2 kernel where the CPU lacks AVX2.
-  GridSprings(Index nx, Index ny, std::vector<GridSpringFamily> families, ConstPoints positions,
-              GridKernel kernel = fastest_grid_kernel());
+  BasicGridSprings(Index nx, Index ny, std::vector<Family> families, ConstPoints positions,
+                   GridKernel kernel = fastest_grid_kernel());
+
+  // The same springs in scalar S, every stiffness, damping and rest length
+  // rounded from `other`'s.
+  template <class U>
+  BasicGridSprings(const BasicGridSprings<U>& other, GridKernel kernel);
 
   [[nodiscard]] Index nx() const { return nx_; }
   [[nodiscard]] Index ny() const { return ny_; }
-  [[nodiscard]] const std::vector<GridSpringFamily>& families() const { return families_; }
+  [[nodiscard]] const std::vector<Family>& families() const { return families_; }
   [[nodiscard]] Index spring_count() const { return static_cast<Index>(rest_.size()); }
   [[nodiscard]] GridKernel kernel() const { return kernel_; }
   // Whether accumulate runs the stencil kernel: every family within 8
@@ -77,13 +93,16 @@ class GridSprings final : public Force {
 
   [[nodiscard]] std::string describe() const override;
   void accumulate(const ForceInput& in, Points f) const override;
-  [[nodiscard]] Real potential_energy(const ForceInput& in) const override;
-  [[nodiscard]] Real dissipated_power(const ForceInput& in) const override;
+  [[nodiscard]] S potential_energy(const ForceInput& in) const override;
+  [[nodiscard]] S dissipated_power(const ForceInput& in) const override;
   [[nodiscard]] bool velocity_dependent() const override { return damped_; }
   void add_jacobian(const ForceInput& in, JacobianSink& sink) const override;
   [[nodiscard]] Index jacobian_blocks(Index /*particles*/) const override { return 4 * spring_count(); }
 
  private:
+  template <class U>
+  friend class BasicGridSprings;
+
   // Where a family's springs are: bases (i, j) for i in [first, first +
   // width), j in [0, rows); rest lengths at rest_[offset + j width + i - first].
   struct Span {
@@ -96,23 +115,48 @@ class GridSprings final : public Force {
   // Calls visit(spring) for every spring in the order of edges().
   template <class Visit>
   void for_each_spring(Visit&& visit) const;
-  // The stencil kernel (grid_springs.cpp), Lanes doubles to a vector, and
+  // The stencil kernel (grid_springs.cpp), Lanes scalars to a vector, and
   // its two instruction sets.
   template <int Lanes>
-  void accumulate_tiles(const Real* x, const Real* v, Real* f) const;
-  void accumulate_baseline(const Real* x, const Real* v, Real* f) const;
-  void accumulate_avx2(const Real* x, const Real* v, Real* f) const;  // defined and called on x86-64 only
+  void accumulate_tiles(const S* x, const S* v, S* f) const;
+  void accumulate_baseline(const S* x, const S* v, S* f) const;
+  void accumulate_avx2(const S* x, const S* v, S* f) const;  // defined and called on x86-64 only
 
   Index nx_;
   Index ny_;
-  std::vector<GridSpringFamily> families_;
+  std::vector<Family> families_;
   std::vector<Span> spans_;
-  std::vector<Real> rest_;
+  std::vector<S> rest_;
   bool damped_ = false;
   Index halo_ = 0;   // the largest |di|
   Index reach_ = 0;  // the largest dj
   bool stencil_ = false;
   GridKernel kernel_;
 };
+
+template <class S>
+template <class U>
+BasicGridSprings<S>::BasicGridSprings(const BasicGridSprings<U>& other, GridKernel kernel)
+    : nx_(other.nx_),
+      ny_(other.ny_),
+      spans_(),
+      rest_(other.rest_.begin(), other.rest_.end()),
+      damped_(other.damped_),
+      halo_(other.halo_),
+      reach_(other.reach_),
+      stencil_(other.stencil_),
+      kernel_(kernel) {
+  for (const auto& f : other.families_) {
+    families_.push_back(
+        {f.di, f.dj, S(f.stiffness), S(f.damping), f.rest_length ? std::optional<S>(S(*f.rest_length)) : std::nullopt});
+  }
+  for (const auto& span : other.spans_) spans_.push_back({span.first, span.width, span.rows, span.offset});
+}
+
+extern template class BasicGridSprings<float>;
+extern template class BasicGridSprings<double>;
+
+using GridSpringFamily = BasicGridSpringFamily<Real>;
+using GridSprings = BasicGridSprings<Real>;
 
 }  // namespace odeval
