@@ -30,6 +30,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 # Boost.Odeint (headers only): the extended-precision reference.
 find_package(Boost 1.74 REQUIRED)
+# OpenSSL's libcrypto: SHA-256 (the reference cache's keys, run ids).
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 
 # Benchmarks: on by default when their dependencies are found.
 include(OdevalBenchmarkDependencies)

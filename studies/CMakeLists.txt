@@ -57,8 +57,8 @@ target_include_directories(odeval_studies
 find_package(Threads REQUIRED)
 target_link_libraries(odeval_studies PUBLIC odeval::problems odeval::reference nlohmann_json::nlohmann_json
                                             Threads::Threads)
-# dlopen, for plugin integrators.
-target_link_libraries(odeval_studies PRIVATE ${CMAKE_DL_LIBS})
+# dlopen, for plugin integrators; libcrypto, for SHA-256.
+target_link_libraries(odeval_studies PRIVATE ${CMAKE_DL_LIBS} OpenSSL::Crypto)
 odeval_target_options(odeval_studies)
 # Part of the reference cache's key: a Debug and a Release build may round
 # differently, so they never share an entry.

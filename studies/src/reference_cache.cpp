@@ -145,13 +145,6 @@ ProblemReference parse_payload(std::string_view payload, const std::string& key_
   return ref;
 }
 
-std::string digest_bytes(std::string_view bytes) {
-  Sha256 h;
-  h.update(bytes);
-  const auto d = h.finish();
-  return {reinterpret_cast<const char*>(d.data()), d.size()};
-}
-
 }  // namespace
 
 ReferenceCache::ReferenceCache(fs::path dir) : dir_(std::move(dir)) {}
@@ -173,7 +166,7 @@ std::optional<ProblemReference> ReferenceCache::load(const std::string& key_text
     const std::uint64_t size = header.u64();
     if (rest.size() != 8 + size + 32) throw std::runtime_error("truncated or overlong");
     const std::string_view payload = rest.substr(8, size);
-    if (digest_bytes(payload) != rest.substr(8 + size)) throw std::runtime_error("checksum mismatch (corrupt)");
+    if (sha256_bytes(payload) != rest.substr(8 + size)) throw std::runtime_error("checksum mismatch (corrupt)");
     return parse_payload(payload, key_text);
   } catch (const std::runtime_error& e) {
     std::ostringstream line;
@@ -193,7 +186,7 @@ bool ReferenceCache::store(const std::string& key_text, const ProblemReference& 
   frame.u64(payload.size());
   std::string content = std::move(frame.bytes());
   content += payload;
-  content += digest_bytes(payload);
+  content += sha256_bytes(payload);
   try {
     std::error_code ec;
     fs::create_directories(path.parent_path(), ec);

@@ -85,22 +85,9 @@ TEST(Sha256, MatchesTheFipsExamples) {
   EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
             "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  // One million 'a', fed in uneven pieces: the streaming path and the padding.
-  Sha256 h;
-  const std::string piece(997, 'a');
-  std::size_t left = 1'000'000;
-  while (left > 0) {
-    const std::size_t n = std::min(left, piece.size());
-    h.update(std::string_view(piece).substr(0, n));
-    left -= n;
-  }
-  std::string hex;
-  for (std::uint8_t b : h.finish()) {
-    static constexpr char kDigits[] = "0123456789abcdef";
-    hex += kDigits[b >> 4];
-    hex += kDigits[b & 15];
-  }
-  EXPECT_EQ(hex, "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  // A million bytes: the whole message at once, across many blocks.
+  EXPECT_EQ(sha256_hex(std::string(1'000'000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
 TEST(ReferenceKey, ChangesWithTheRevisionTheChangeAndTheLibraries) {
