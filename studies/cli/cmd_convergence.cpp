@@ -38,7 +38,6 @@ int run(const Args& a, const std::string& command_line) {
   const auto& problems = in.problems;
   const auto& integrators = in.integrators;
   const RunControl& rc = in.control;
-  for (const auto& p : problems) (void)convergence_ladder(p, s);  // bad arguments fail before any output
   std::ostringstream t_end;
   if (a.t_end != 0) t_end << "--t-end " << a.t_end;
   refuse_if_too_large("convergence", convergence_memory(problems, integrators, s, rc.jobs),

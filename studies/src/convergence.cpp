@@ -25,11 +25,11 @@ constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
 
 Real span_end(const Problem& p, const ConvergenceSettings& s) { return s.t_end ? *s.t_end : p.run.t_end; }
 
-// The number of steps of size dt in `interval`, or 0 when dt does not divide it.
+// The number of steps of size dt in `interval`, or 0 when dt does not
+// divide it (the driver's own rule: plan_steps).
 std::int64_t steps_in(Real interval, Real dt) {
-  const Real ratio = interval / dt;
-  const Real n = std::round(ratio);
-  return (n >= 1 && std::abs(ratio - n) <= 1e-9 * n) ? static_cast<std::int64_t>(n) : 0;
+  const StepPlan plan = plan_steps(0, interval, dt);
+  return plan.steps >= 1 && plan.miss == 0 ? plan.steps : 0;
 }
 
 // The case's ladder as the fit sees it: a point is left out for the
