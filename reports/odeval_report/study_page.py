@@ -1,0 +1,178 @@
+"""docs/study.md: what the default study shows, generated from its own tables.
+
+The page is replaced, never appended to, each time the study is re-measured;
+its header names the run, the revision, the machine and the date, so a
+reader can tell which measurement the figures are. Standard library only
+(no matplotlib): it reads the tables, never re-runs any physics.
+"""
+
+import datetime
+import os
+import platform
+
+from .tables import finite_number
+from .text import md_cell
+
+# Marks readable without colour: the verdict of each fitted order.
+AS_THEORY = "✓"
+DIFFERS = "✗"
+
+
+def md_table(columns, rows):
+    lines = ["| " + " | ".join(md_cell(c) for c in columns) + " |",
+             "|" + "|".join("---" for _ in columns) + "|"]
+    lines += ["| " + " | ".join(md_cell(v) for v in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def number(value, digits=3):
+    v = finite_number(value)
+    if v is None:
+        return "—"
+    if v != 0 and (abs(v) < 1e-3 or abs(v) >= 1e5):
+        return f"{v:.{digits - 1}e}"
+    return f"{v:.{digits}g}"
+
+
+def ordered(values):
+    """Distinct values in order of first appearance (the study's own order)."""
+    seen = []
+    for v in values:
+        if v is not None and v not in seen:
+            seen.append(v)
+    return seen
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def machine_text():
+    return f"{cpu_model()}, {os.cpu_count()} cores, {platform.system()} {platform.release()}"
+
+
+def matrix(table, cell, problems=None):
+    """Problems by integrators: cell(rows of one problem and integrator) -> text."""
+    problems = problems or ordered(table.values("problem"))
+    integrators = ordered(table.values("integrator"))
+    rows = []
+    for p in problems:
+        row = [p]
+        for i in integrators:
+            found = table.rows_where(problem=p, integrator=i)
+            row.append(cell(found) if found else "")
+        rows.append(row)
+    return md_table(["problem"] + integrators, rows)
+
+
+def fit_cell(rows):
+    r = rows[0]
+    order = finite_number(r.get("order"))
+    verdict = str(r.get("verdict") or "")
+    if order is None:
+        return f"— ({verdict})" if verdict else "—"
+    mark = AS_THEORY if verdict.startswith("as theory") else DIFFERS
+    text = f"{order:.2f} {mark}"
+    return text if mark == AS_THEORY else f"**{text}** (expected {r.get('expected_order')})"
+
+
+def fits_section(fits):
+    counts = {}
+    for v in fits.values("verdict"):
+        key = str(v).split(" at ")[0]
+        counts[key] = counts.get(key, 0) + 1
+    adequacy = {}
+    for v in fits.values("adequacy"):
+        key = str(v).split(":")[0]
+        adequacy[key] = adequacy.get(key, 0) + 1
+    out = ["## Fitted orders", "",
+           "The slope of log(position error) against log(dt) over each ladder's asymptotic range, at most its "
+           f"four finest points ([studies.md](studies.md)). {AS_THEORY}: within 0.3 of the order the theory gives "
+           f"for the scheme on that problem ([integrators.md](integrators.md)); {DIFFERS}: not.", "",
+           matrix(fits, fit_cell), "",
+           "Verdicts: " + ", ".join(f"{k}: {n}" for k, n in sorted(counts.items())) + ".", "",
+           "References: " + ", ".join(f"{k}: {n}" for k, n in sorted(adequacy.items())) +
+           " (adequate: every fitted error is above 100 times the reference's measured error).", ""]
+    inadequate = [r for r in fits.rows if str(r.get("adequacy", "")).startswith("INADEQUATE")]
+    if inadequate:
+        out += ["Where a reference could not resolve every point (those points are left out of the fit, "
+                "and the `left_out` column of `convergence_fits` says so):", ""]
+        out += [f"- {r['problem']}, {r['integrator']}: {r['adequacy'].split(': ', 1)[-1]}" for r in inadequate]
+        out.append("")
+    return out
+
+
+def references_section(fits):
+    rows = []
+    for p in ordered(fits.values("problem")):
+        r = fits.rows_where(problem=p)[0]
+        rows.append([p, r.get("reference"), number(r.get("reference_error")), r.get("reference_error_method")])
+    return ["## References and their measured errors", "",
+            "Every error above is judged against the reference below, whose own global position error is "
+            "measured, not assumed ([references.md](references.md)).", "",
+            md_table(["problem", "reference", "measured error", "measured by"], rows), ""]
+
+
+def drift_cell(rows):
+    return " / ".join(ordered(str(r.get("class")) for r in rows))
+
+
+def drift_section(drift):
+    return ["## Energy drift", "",
+            "The class of each run's relative energy error over its span ([drift.md](drift.md)), one entry "
+            "per distinct class over the dt the study runs.", "",
+            matrix(drift, drift_cell), ""]
+
+
+def stability_cell(rows):
+    r = rows[0]
+    measured = r.get("largest_stable_dt")
+    theory = finite_number(r.get("theoretical_dt"))
+    text = number(measured) if finite_number(measured) is not None else str(measured or "—")
+    return f"{text} ({number(theory)})" if theory is not None else text
+
+
+def stability_section(stability):
+    unit = stability.notes[0] if stability.notes else ""
+    return ["## Largest stable dt", "",
+            "The measured limit, with the linear theory's in brackets where there is one "
+            f"([stability.md](stability.md)). {unit}".rstrip(), "",
+            matrix(stability, stability_cell), ""]
+
+
+def header(results, generated_at):
+    m = results.manifest()
+    fits = results.get("convergence_fits")
+    run = (fits.manifest.get("run") or {}) if fits else {}
+    phases = m.get("phase_seconds") or {}
+    phase_text = ", ".join(f"{k} {number(v)} s" for k, v in phases.items() if finite_number(v) is not None)
+    lines = ["# What the default study shows", "",
+             "<!-- Generated by scripts/study-page from the tables of `odeval study`; replaced when re-measured. "
+             "Do not edit by hand. -->", "",
+             f"Measured {generated_at:%Y-%m-%d %H:%M} UTC on {machine_text()}; revision "
+             f"`{m.get('git_revision', 'unknown')}`, run `{run.get('id', 'not recorded')}`."]
+    if finite_number(m.get("wall_seconds")) is not None:
+        lines.append(f"The studies took {number(m['wall_seconds'])} s" + (f" ({phase_text})." if phase_text else "."))
+    return lines + [""]
+
+
+def render_study_page(results, generated_at=None):
+    generated_at = generated_at or datetime.datetime.now(datetime.timezone.utc)
+    out = header(results, generated_at)
+    fits = results.get("convergence_fits")
+    if fits:
+        out += fits_section(fits) + references_section(fits)
+    drift = results.get("drift")
+    if drift:
+        out += drift_section(drift)
+    stability = results.get("stability")
+    if stability:
+        out += stability_section(stability)
+    return "\n".join(out).rstrip() + "\n"
