@@ -10,10 +10,14 @@ same per force evaluation. Standard library only.
     benchmarks/table.py build/bench/benchmarks/odeval_benchmarks
     benchmarks/table.py BINARY --repetitions 9 --min-time 0.2 --filter cloth64
     benchmarks/table.py --json results.json      # re-print a saved run
+    benchmarks/table.py BINARY --page docs/performance.md   # replace the page's measured table
 """
 
 import argparse
+import contextlib
 import datetime
+import io
+import os
 import json
 import math
 import platform
@@ -50,10 +54,29 @@ def parse_args():
                              "figure alike instead of the ratios)")
     parser.add_argument("--json", type=Path, help="read this saved JSON output instead of running")
     parser.add_argument("--save", type=Path, help="also keep the raw JSON output here")
+    parser.add_argument("--page", type=Path,
+                        help="replace the part of this Markdown page between the markers "
+                             f"'{PAGE_BEGIN}' and '{PAGE_END}' with the table, instead of printing it")
     args = parser.parse_args()
     if (args.binary is None) == (args.json is None):
         parser.error("give either the benchmark binary or --json FILE")
     return args
+
+
+PAGE_BEGIN = "<!-- benchmarks/table.py: begin -->"
+PAGE_END = "<!-- benchmarks/table.py: end -->"
+
+
+def replace_in_page(page, table):
+    """The page with its measured part replaced (never appended to), written through a temporary file."""
+    text = page.read_text(encoding="utf-8")
+    if text.count(PAGE_BEGIN) != 1 or text.count(PAGE_END) != 1 or text.index(PAGE_BEGIN) > text.index(PAGE_END):
+        sys.exit(f"table.py: error: {page} must hold the markers {PAGE_BEGIN} and {PAGE_END} once each, in that order")
+    head, rest = text.split(PAGE_BEGIN)
+    _, tail = rest.split(PAGE_END)
+    temporary = page.with_name(page.name + ".tmp")
+    temporary.write_text(f"{head}{PAGE_BEGIN}\n{table.strip()}\n{PAGE_END}{tail}", encoding="utf-8")
+    os.replace(temporary, page)
 
 
 def run_benchmarks(args):
@@ -180,7 +203,7 @@ def print_table(report):
 
 
 def print_scaling(results):
-    """Figures the issue's targets name: flatness in N of the spring systems, the grid kernel's speed-up,
+    """The figures the performance targets name: flatness in N of the spring systems, the grid kernel's speed-up,
     N^2 of gravitation, and CVODE's cost per right-hand-side evaluation against the bare force evaluation."""
     for (family, method, case), b in sorted(results.items()):
         force = results.get(("force", "raw", case))
@@ -215,8 +238,17 @@ def print_scaling(results):
 
 def main():
     args = parse_args()
+    if args.page and not args.page.is_file():
+        sys.exit(f"table.py: error: --page {args.page}: no such file")
     report = json.loads(args.json.read_text()) if args.json else run_benchmarks(args)
-    print_table(report)
+    if not args.page:
+        print_table(report)
+        return
+    table = io.StringIO()
+    with contextlib.redirect_stdout(table):
+        print_table(report)
+    replace_in_page(args.page, table.getvalue())
+    print(f"table.py: replaced the measured table in {args.page}")
 
 
 if __name__ == "__main__":

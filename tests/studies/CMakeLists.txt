@@ -262,3 +262,13 @@ if(ODEVAL_PYTHON)
   set_tests_properties(cli.advise.report PROPERTIES LABELS cli FIXTURES_REQUIRED advise_results
     PASS_REGULAR_EXPRESSION "odeval report: 2 figures")
 endif()
+
+# The README's example is a real run: its table agrees with what the command writes.
+add_test(NAME cli.readme_example COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.py
+         $<TARGET_FILE:odeval> ${PROJECT_SOURCE_DIR}/README.md ${_out}/readme_example)
+set_tests_properties(cli.readme_example PROPERTIES LABELS cli TIMEOUT 60)
+
+# The repository carries its own docs: every link and every docs/ page named in
+# the sources exists, and nothing points outside the repository.
+add_test(NAME docs.links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.links PROPERTIES LABELS cli TIMEOUT 60)
