@@ -1,5 +1,5 @@
-# Gating your own integrator through the C++ API (README: "Gating your own
-# integrator"). Builds inside odeval's tree (-DODEVAL_BUILD_EXAMPLES=ON, the
+# Gating your own integrator through the C++ API (docs/plugins.md, "The C++
+# route"). Builds inside odeval's tree (-DODEVAL_BUILD_EXAMPLES=ON, the
 # default) and, once odeval installs a package config, on its own as a
 # user's project would.
 cmake_minimum_required(VERSION 3.25)

@@ -1,4 +1,4 @@
-# Integrators as plugins (README: "Your integrator as a plugin"): shared
+# Integrators as plugins (docs/plugins.md, "Plugins"): shared
 # libraries that an unmodified odeval binary loads with --plugin. They need
 # nothing of odeval but its C header, core/include/odeval/plugin.h.
 odeval_plugin_module(leapfrog leapfrog.c)

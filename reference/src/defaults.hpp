@@ -1,7 +1,7 @@
 #pragma once
-// The default settings of every numerical reference, in one place (the README
-// lists them from here). Chosen and tested against the closed forms by
-// tests/reference (the bars of issue 3); CVODE's global error is not monotone
+// The default settings of every numerical reference, in one place (docs/references.md
+// lists them). Chosen and tested against the closed forms by
+// tests/reference (the accuracy bars); CVODE's global error is not monotone
 // in its tolerance, so a change here must be re-checked by those tests, not
 // assumed to help.
 //

@@ -20,7 +20,7 @@
 namespace odeval {
 namespace {
 
-// The bar the issue sets: rounding of a few springs' sums at each particle.
+// The bar: rounding of a few springs' sums at each particle.
 constexpr Real kAgreement = 1e-13;
 
 // An nx x ny grid of spacing h in the x-z plane (coordinates rounded as the

@@ -87,7 +87,7 @@ TEST(Catalog, ListsEveryBuiltInIntegratorAndRejectsUnknownNames) {
 }
 
 TEST(Catalog, TheoreticalOrdersAsDesigned) {
-  // DESIGN.md section 3, written here independently of the code.
+  // docs/integrators.md, written here independently of the code.
   const std::tuple<const char*, int, int, bool> theory[] = {{"explicit-euler", 1, 1, false},
                                                             {"symplectic-euler", 1, 1, true},
                                                             {"symplectic-euler-x", 1, 1, true},

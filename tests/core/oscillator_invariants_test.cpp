@@ -1,5 +1,5 @@
 // Exact discrete invariants of the Euler methods on the harmonic oscillator
-// (DESIGN.md section 3), with xi the displacement from rest, w^2 = k / m:
+// (docs/integrators.md), with xi the displacement from rest, w^2 = k / m:
 //   symplectic-euler (velocity first) conserves  v^2 + w^2 xi^2 - h w^2 xi v,
 //   symplectic-euler-x (position first) conserves v^2 + w^2 xi^2 + h w^2 xi v,
 //   explicit-euler multiplies v^2 + w^2 xi^2 by (1 + h^2 w^2) every step.

@@ -1,4 +1,4 @@
-// The default run settings of every problem meet DESIGN.md section 5: every
+// The default run settings of every problem meet docs/metrics.md: every
 // ladder dt divides the output interval exactly, spans are not commensurate
 // with the period, and the ladder resolves the fastest mode.
 #include <odeval/problems/catalog.hpp>

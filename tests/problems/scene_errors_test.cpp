@@ -1,5 +1,5 @@
 // Every rejection names the file and the place, what was found and what was
-// expected (issue 4, "Bad input").
+// expected (what a user needs to fix the file).
 #include <odeval/problems/scene.hpp>
 
 #include <gtest/gtest.h>

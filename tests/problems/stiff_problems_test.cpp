@@ -1,4 +1,4 @@
-// The stiff problems of issue 9: cloth-stiff needs explicit steps below a
+// The stiff problems: cloth-stiff needs explicit steps below a
 // hundredth of the frame time, spring-stiff-chain spans six decades of
 // stiffness, and their ladders reach what they claim.
 #include <odeval/core/forces/grid_springs.hpp>

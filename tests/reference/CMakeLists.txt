@@ -1,4 +1,4 @@
-# Tests of odeval::reference: the closed forms, the bars of issue 3 for CVODE
+# Tests of odeval::reference: the closed forms, the accuracy bars for CVODE
 # and GSL, failures, large sparse systems, the catalog, and odeval's N_Vector
 # (odeval::sundials) against SUNDIALS' serial one.
 odeval_test(reference_tests

@@ -1,7 +1,7 @@
-// The accuracy bars of issue 3: each reference at its default tolerances
-// against the closed forms, errors as in DESIGN.md section 5 (maximum over 211
+// The accuracy bars: each reference at its default tolerances
+// against the closed forms, errors as in docs/metrics.md (maximum over 211
 // output times spread over the span of the maximum over particles of the
-// scaled absolute error). The bounds are the issue's, not measured here.
+// scaled absolute error). The bounds are set in advance, not measured here.
 
 #include "reference_test_support.hpp"
 
@@ -102,7 +102,7 @@ TEST(AccuracyBars, KeplerCircularOverTenPeriods) {
 }
 
 TEST(AccuracyBars, SecondaryGslSteppersAgreeWithTheClosedForm) {
-  // Not bars of the issue: rkf45 and msbdf at their looser defaults (1e-12)
+  // Not bars: rkf45 and msbdf at their looser defaults (1e-12)
   // are secondary references; bounds 1e3 x their tolerance over ten periods.
   const ExactProblem p = spring_oscillator(1, 1, 0.5, 1, 0.5, 10);
   expect_within("gsl-rkf45", "damped zeta=0.25", solve_and_measure("gsl-rkf45", p), 1e-9);
@@ -110,7 +110,7 @@ TEST(AccuracyBars, SecondaryGslSteppersAgreeWithTheClosedForm) {
 }
 
 TEST(AccuracyBars, DefaultTolerancesAreTheDocumentedOnes) {
-  // The README lists these; a change must be deliberate (and re-run the bars).
+  // docs/references.md lists these; a change must be deliberate (and re-run the bars).
   const ExactProblem p = spring_oscillator(1, 1, 0, 1, 0, 1);
   const std::vector<Real> times = output_times(p.span, 3);
   const auto expect_tolerances = [&](const char* name, Real rtol, Real atol) {

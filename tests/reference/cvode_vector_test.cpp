@@ -1,5 +1,5 @@
 // The CVODE references on odeval's contiguous N_Vector and on SUNDIALS'
-// serial vector: the same steps, evaluations and states. The issue's
+// serial vector: the same steps, evaluations and states. The
 // acceptance bar is step counts within 1% and states within 1e-10; the vector
 // is built to round as the serial one does, so the runs are identical, and
 // that is what is checked.

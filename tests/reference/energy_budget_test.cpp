@@ -1,7 +1,7 @@
 // Along a CVODE solution of a damped spring chain (pinned at one end, under
 // gravity) the energy decreases monotonically, and energy + dissipated work
 // W(t) = int_0^t P dt (composite Simpson over the output times) is constant:
-// |E(t) + W(t) - E(0)| <= 1e-8 k l^2 (DESIGN.md sections 2 and 5).
+// |E(t) + W(t) - E(0)| <= 1e-8 k l^2 (docs/physics.md and docs/metrics.md).
 
 #include "reference_test_support.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Problems with closed forms and the error metric of DESIGN.md section 5, for
+// Problems with closed forms and the error metric of docs/metrics.md, for
 // the reference tests.
 
 #include <odeval/reference/closed_forms.hpp>

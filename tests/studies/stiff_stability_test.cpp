@@ -25,7 +25,7 @@ IntegratorChoice frozen() {
   return {"implicit-frozen", [] { return std::unique_ptr<Integrator>(std::make_unique<Frozen>()); }};
 }
 
-// What issue 9 asks of cloth-stiff: the explicit symplectic Euler diverges at
+// What cloth-stiff must show: the explicit symplectic Euler diverges at
 // the frame time and is stable at 0.9 of its computed limit 2 / w_max. Just
 // above the limit it is unstable again: the computed w_max is the one that
 // matters (the Gershgorin bound would put the limit 20% lower).

@@ -20,7 +20,7 @@
 namespace odeval {
 namespace {
 
-// The theory of each scheme (DESIGN.md section 3), written here, not read
+// The theory of each scheme (docs/integrators.md), written here, not read
 // from the code.
 const std::map<std::string, int> kTheoryPositionOnly = {
     {"explicit-euler", 1}, {"symplectic-euler", 1}, {"symplectic-euler-x", 1}, {"velocity-verlet", 2},      {"rk4", 4},
@@ -370,7 +370,7 @@ TEST(Stability, LargestStableDtMatchesTheOscillatorLimits) {
                                 builtin_integrator("velocity-verlet"), builtin_integrator("rk4"),
                                 builtin_integrator("forest-ruth"), builtin_integrator("explicit-euler")},
                                {}, RunControl{2});
-  // Linear limits of h w (DESIGN.md section 3): 2, 2, 2, 2 sqrt(2), 1.5734.
+  // Linear limits of h w (docs/integrators.md): 2, 2, 2, 2 sqrt(2), 1.5734.
   // Never above the limit (bisection to 0.1%); at most 3% below it, because
   // the factor-10 bound is met a little early as the discrete orbit's
   // invariant ellipse elongates near the limit.

@@ -15,7 +15,7 @@
 // writes, so the compiler vectorises it (two springs per instruction with
 // SSE2, four with AVX2, chosen at run time: GridKernel). On the cloth the
 // spring force is about 2.7 to 2.9 times faster than SpringNetwork's edge
-// loop with AVX2 and 1.4 to 1.5 times with SSE2 (README, Performance).
+// loop with AVX2 and 1.4 to 1.5 times with SSE2 (docs/performance.md).
 // Families reaching more than 8 columns or 3 rows from their base take the
 // edge list's loop instead (stencil()).
 // It sums each particle's springs in another order than the edge loop, so
