@@ -7,9 +7,38 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <map>
+#include <set>
+#include <string_view>
+#include <vector>
 
 namespace odeval {
 namespace {
+
+// The orders and symplecticity of each scheme as implemented, from its theory
+// (docs/integrators.md), written here independently of the code's traits():
+// with velocity-dependent forces the splitting methods' explicit kicks make
+// them first order.
+struct Theory {
+  int order;
+  int order_velocity_dependent;
+  bool symplectic;
+};
+
+const std::map<std::string_view, Theory>& theory_table() {
+  static const std::map<std::string_view, Theory> table = {
+      {"explicit-euler", {1, 1, false}},
+      {"symplectic-euler", {1, 1, true}},
+      {"symplectic-euler-x", {1, 1, true}},
+      {"velocity-verlet", {2, 1, true}},
+      {"rk4", {4, 4, false}},
+      {"forest-ruth", {4, 1, true}},
+      {"implicit-euler", {1, 1, false}},
+      {"implicit-midpoint", {2, 2, true}},
+      {"implicit-euler-linear", {1, 1, false}},
+  };
+  return table;
+}
 
 class EveryIntegrator : public ::testing::TestWithParam<std::string_view> {
  protected:
@@ -57,20 +86,33 @@ TEST_P(EveryIntegrator, ConservesMomentumOfAFreeDampedPair) {
   EXPECT_LE(worst, 1e-12);
 }
 
-TEST_P(EveryIntegrator, TraitsAreConsistent) {
+TEST_P(EveryIntegrator, TraitsSayWhatTheTheoryGives) {
   const IntegratorTraits t = make()->traits();
-  EXPECT_EQ(t.name, GetParam());
-  EXPECT_GE(t.order, t.order_velocity_dependent);
+  const auto theory = theory_table().find(GetParam());
+  ASSERT_NE(theory, theory_table().end()) << GetParam() << " has no theory in this test";
+  EXPECT_EQ(t.order, theory->second.order);
+  EXPECT_EQ(t.order_velocity_dependent, theory->second.order_velocity_dependent);
+  EXPECT_EQ(t.symplectic, theory->second.symplectic);
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalog, EveryIntegrator,
-                         ::testing::Values("explicit-euler", "symplectic-euler", "symplectic-euler-x",
-                                           "velocity-verlet", "rk4", "forest-ruth"),
-                         [](const auto& info) {
-                           std::string name(info.param);
-                           for (char& c : name) c = (c == '-') ? '_' : c;
-                           return name;
-                         });
+std::vector<std::string_view> catalog_names() {
+  std::vector<std::string_view> names;
+  for (const IntegratorEntry& e : integrator_catalog()) names.push_back(e.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, EveryIntegrator, ::testing::ValuesIn(catalog_names()), [](const auto& info) {
+  std::string name(info.param);
+  for (char& c : name) c = (c == '-') ? '_' : c;
+  return name;
+});
+
+TEST(IntegratorCatalog, EveryMethodHasItsTheoryInThisTest) {
+  std::set<std::string_view> in_catalog, in_theory;
+  for (const IntegratorEntry& e : integrator_catalog()) in_catalog.insert(e.name);
+  for (const auto& [name, theory] : theory_table()) in_theory.insert(name);
+  EXPECT_EQ(in_catalog, in_theory) << "a new integrator needs its theory (orders, symplecticity) in theory_table()";
+}
 
 TEST(VelocityVerlet, IsExactUnderConstantGravity) {
   ParticleSystem sys(VectorX::Ones(1));
