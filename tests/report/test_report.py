@@ -3,8 +3,9 @@
 Two kinds of input, same checks:
 - "synthetic": a small results folder written by write_synthetic_results()
   below (so the tests mean something without a build);
-- "study": the folder of a small study that a ctest fixture ran, passed as
-  ODEVAL_RESULTS_DIR (skipped when unset). It is copied to a temporary folder
+- "study": the folder of a small study: the one a ctest fixture ran, passed as
+  ODEVAL_RESULTS_DIR, or else one these tests run themselves
+  (tests/support/study_results.py). It is copied to a temporary folder
   so that tests never race each other on one report/.
 
 Run: /usr/bin/python3 -m pytest -q tests/report
@@ -25,9 +26,11 @@ import pytest
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPT = os.path.join(REPO, "reports", "make_report.py")
 sys.path.insert(0, os.path.join(REPO, "reports"))
+sys.path.insert(0, os.path.join(REPO, "tests", "support"))
 sys.dont_write_bytecode = True
 
 import make_report  # noqa: E402
+from study_results import study_results  # noqa: E402
 
 INTEGRATORS = [("explicit-euler", 1, False), ("symplectic-euler", 1, True), ("velocity-verlet", 2, True),
                ("rk4", 4, False), ("forest-ruth", 4, True)]
@@ -174,11 +177,9 @@ def results_dir(request, tmp_path_factory):
     target = tmp_path_factory.mktemp(request.param) / "results"
     if request.param == "synthetic":
         return str(write_synthetic_results(str(target)))
-    source = os.environ.get("ODEVAL_RESULTS_DIR")
-    if not source:
-        pytest.skip("ODEVAL_RESULTS_DIR is not set (the ctest fixture that runs a small study sets it)")
-    if not os.path.isdir(source):
-        pytest.fail(f"ODEVAL_RESULTS_DIR={source} is not a folder")
+    source, why_not = study_results(tmp_path_factory.mktemp("study-run"))
+    if source is None:
+        pytest.fail(why_not)
     shutil.copytree(source, target, ignore=shutil.ignore_patterns("report"))
     return str(target)
 

@@ -12,6 +12,7 @@ import sys
 
 import pytest
 
+from study_results import study_results
 from test_report import REPO, write_synthetic_results
 
 SCRIPT = os.path.join(REPO, "scripts", "study-page")
@@ -28,9 +29,9 @@ def page(request, tmp_path_factory):
     if request.param == "synthetic":
         results = write_synthetic_results(str(folder / "results"))
     else:
-        results = os.environ.get("ODEVAL_RESULTS_DIR")
-        if not results:
-            pytest.skip("ODEVAL_RESULTS_DIR is not set (the ctest fixture that runs a small study sets it)")
+        results, why_not = study_results(folder)
+        if results is None:
+            pytest.fail(why_not)
     out = folder / "study.md"
     done = run_page("--results", results, "--out", str(out))
     assert done.returncode == 0, done.stderr
