@@ -18,4 +18,5 @@ odeval_test(problem_tests
   LABELS unit)
 target_compile_definitions(problem_tests PRIVATE
   ODEVAL_PROBLEMS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  ODEVAL_PROBLEMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/studies/problems")
+  ODEVAL_PROBLEMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/studies/problems"
+  ODEVAL_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

@@ -184,7 +184,7 @@ TEST(SceneReader, DefaultRunSettingsReadBack) {
 }
 
 TEST(SceneReader, TheDocumentedExampleIsAValidScene) {
-  std::ifstream in(std::string(ODEVAL_PROBLEMS_SOURCE_DIR) + "/SCENE_FORMAT.md");
+  std::ifstream in(std::string(ODEVAL_DOCS_DIR) + "/scene-format.md");
   ASSERT_TRUE(in);
   std::ostringstream doc;
   doc << in.rdbuf();
@@ -192,7 +192,7 @@ TEST(SceneReader, TheDocumentedExampleIsAValidScene) {
   const std::size_t begin = text.find("```json\n");
   ASSERT_NE(begin, std::string::npos);
   const std::size_t end = text.find("```", begin + 8);
-  const Problem p = parse_scene(text.substr(begin + 8, end - begin - 8), "SCENE_FORMAT.md");
+  const Problem p = parse_scene(text.substr(begin + 8, end - begin - 8), "scene-format.md");
   EXPECT_EQ(p.name, "anchored-spring");
   EXPECT_NEAR(p.system.energy(p.initial), 0.125, 1e-15);
   ASSERT_TRUE(p.exact);

@@ -1,4 +1,4 @@
-// The "grid-springs" force of a scene (SCENE_FORMAT.md): a GridSprings
+// The "grid-springs" force of a scene (docs/scene-format.md): a GridSprings
 // written as its grid and families, so that a structured cloth keeps its
 // stencil kernel through an export and re-import, and rest lengths that
 // default to the initial distances are recomputed from the same positions

@@ -1,5 +1,5 @@
 #pragma once
-// The pieces of the scene reader and writer (SCENE_FORMAT.md), one section
+// The pieces of the scene reader and writer (docs/scene-format.md), one section
 // of the format each. Scene-internal.
 
 #include <odeval/core/force.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// Scene files: a JSON description of a problem (format: SCENE_FORMAT.md).
+// Scene files: a JSON description of a problem (format: docs/scene-format.md).
 //
 // Every built-in problem can be written as a scene and read back as an
 // identical Problem: numbers are written in their shortest round-trip form,
