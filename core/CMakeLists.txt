@@ -7,6 +7,7 @@ add_library(odeval_core
   src/springs.cpp
   src/grid_springs.cpp
   src/linear_drag.cpp
+  src/driven.cpp
   src/integrator_catalog.cpp
   src/step_matrix.cpp
   src/block_sparse_matrix.cpp

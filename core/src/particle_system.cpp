@@ -60,6 +60,14 @@ bool BasicParticleSystem<S>::velocity_dependent() const {
 }
 
 template <class S>
+bool BasicParticleSystem<S>::time_dependent() const {
+  for (const auto& f : forces_) {
+    if (f->time_dependent()) return true;
+  }
+  return false;
+}
+
+template <class S>
 void BasicParticleSystem<S>::total_force(S t, ConstPoints x, ConstPoints v, Points f) const {
   f.setZero();
   add_forces<S>(forces_, {t, x, v, mass_}, f);

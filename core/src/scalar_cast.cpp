@@ -1,3 +1,4 @@
+#include <odeval/core/forces/driven.hpp>
 #include <odeval/core/forces/gravitation.hpp>
 #include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/linear_drag.hpp>
@@ -30,6 +31,9 @@ std::shared_ptr<const BasicForce<T>> cast_force(const Force& f, Index particles)
     return std::make_shared<BasicGravitation<T>>(T(g->G()), T(g->softening()));
   if (const auto* d = dynamic_cast<const LinearDrag*>(&f))
     return std::make_shared<BasicLinearDrag<T>>(T(d->coefficient()));
+  if (const auto* d = dynamic_cast<const DrivenForce*>(&f))
+    return std::make_shared<BasicDrivenForce<T>>(d->driven(), d->amplitude().template cast<T>(), T(d->frequency()),
+                                                 T(d->phase()), particles);
   if (const auto* s = dynamic_cast<const SpringNetwork*>(&f))
     return std::make_shared<BasicSpringNetwork<T>>(cast_springs<T>(s->springs()), particles);
   if (const auto* s = dynamic_cast<const GridSprings*>(&f)) {

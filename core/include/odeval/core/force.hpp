@@ -94,12 +94,19 @@ class BasicForce {
   // Potential energy of this force; zero for non-conservative terms.
   [[nodiscard]] virtual S potential_energy(const ForceInput& in) const = 0;
 
-  // Power this force removes from the system (>= 0); zero for conservative terms.
+  // Power this force removes from the system: >= 0 for damping and drag,
+  // zero for conservative terms, and signed for a driving force (negative
+  // while it feeds energy in), so that E(t) + W(t) - E(0) = 0 along the
+  // exact motion whatever the forces.
   [[nodiscard]] virtual S dissipated_power(const ForceInput& /*in*/) const { return 0; }
 
   // True when f depends on v: explicit kicks then see the velocity in hand and
   // the splitting methods lose their order (docs/integrators.md).
   [[nodiscard]] virtual bool velocity_dependent() const { return false; }
+
+  // True when f depends on t explicitly (a driving force): the energy is then
+  // not conserved, and the one-step map is affine in the state, not linear.
+  [[nodiscard]] virtual bool time_dependent() const { return false; }
 
   // Adds the analytic Jacobian blocks of this force.
   virtual void add_jacobian(const ForceInput& in, JacobianSink& sink) const = 0;

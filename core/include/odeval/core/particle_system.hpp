@@ -41,6 +41,8 @@ class BasicParticleSystem {
   void add(std::shared_ptr<const Force> force);
   [[nodiscard]] const std::vector<std::shared_ptr<const Force>>& forces() const { return forces_; }
   [[nodiscard]] bool velocity_dependent() const;
+  // True when any force depends on t explicitly (a driving force).
+  [[nodiscard]] bool time_dependent() const;
 
   // f = sum of all forces (overwrites f).
   void total_force(S t, ConstPoints x, ConstPoints v, Points f) const;
