@@ -78,6 +78,26 @@ std::pair<S, S> BasicOscillator1D<S>::at(S t) const {
 }
 
 template <class S>
+std::pair<S, S> BasicDrivenOscillator1D<S>::at(S t) const {
+  require(std::isfinite(F) && std::isfinite(W) && std::isfinite(phi),
+          "DrivenOscillator1D: the drive F cos(W t + phi) must be finite");
+  const S D = k - m * W * W;
+  const S B = c * W;
+  const S Z = D * D + B * B;
+  require(Z > 0, "DrivenOscillator1D: undamped and driven at resonance (k = m W^2): no bounded closed form");
+  const auto steady = [&](S tau) {
+    const S theta = W * tau + phi;
+    const S cs = std::cos(theta);
+    const S sn = std::sin(theta);
+    return std::pair<S, S>{F * (D * cs + B * sn) / Z, F * W * (B * cs - D * sn) / Z};
+  };
+  const auto [xp0, vp0] = steady(0);
+  const auto [xh, vh] = BasicOscillator1D<S>{k, m, c, xi0 - xp0, v0 - vp0}.at(t);
+  const auto [xp, vp] = steady(t);
+  return {xh + xp, vh + vp};
+}
+
+template <class S>
 std::pair<typename Shapes<S>::Vec3, typename Shapes<S>::Vec3> BasicProjectile<S>::at(S t) const {
   require(std::isfinite(m) && m > 0, "Projectile: mass must be finite and > 0");
   require(std::isfinite(c) && c >= 0, "Projectile: drag coefficient must be finite and >= 0");
@@ -153,6 +173,8 @@ std::pair<typename Shapes<S>::Vec3, typename Shapes<S>::Vec3> BasicKeplerOrbit<S
 
 template struct BasicOscillator1D<double>;
 template struct BasicOscillator1D<long double>;
+template struct BasicDrivenOscillator1D<double>;
+template struct BasicDrivenOscillator1D<long double>;
 template struct BasicProjectile<double>;
 template struct BasicProjectile<long double>;
 template struct BasicKeplerOrbit<double>;

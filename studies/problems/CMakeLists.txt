@@ -24,6 +24,9 @@ add_library(odeval_problems
   src/builtin/spring_damped_under.cpp
   src/builtin/spring_damped_critical.cpp
   src/builtin/spring_damped_over.cpp
+  src/builtin/driven_spring_on_anchor.cpp
+  src/builtin/spring_driven.cpp
+  src/builtin/spring_driven_damped.cpp
   src/builtin/spring_pair.cpp
   src/builtin/rope.cpp
   src/builtin/cloth.cpp

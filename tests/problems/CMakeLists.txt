@@ -14,6 +14,7 @@ odeval_test(problem_tests
     stiff_problems_test.cpp
     time_reversal_test.cpp
     scalar_cast_test.cpp
+    driven_test.cpp
   LIBS odeval::problems nlohmann_json::nlohmann_json
   LABELS unit)
 target_compile_definitions(problem_tests PRIVATE

@@ -10,12 +10,15 @@
 namespace odeval {
 namespace {
 
-// The thirteen of the problems issue and the two stiff ones of issue 9.
-TEST(ProblemCatalog, ListsTheFifteenProblemsOfTheIssuesOnce) {
+// The thirteen of the problems issue, the two stiff ones and the two driven
+// springs.
+TEST(ProblemCatalog, ListsTheSeventeenProblemsOnce) {
   const std::set<std::string> expected = {"spring",
                                           "spring-damped-under",
                                           "spring-damped-critical",
                                           "spring-damped-over",
+                                          "spring-driven",
+                                          "spring-driven-damped",
                                           "spring-pair",
                                           "rope",
                                           "cloth",
@@ -56,8 +59,8 @@ TEST(ProblemCatalog, EveryProblemBuildsConsistently) {
       EXPECT_TRUE(std::isfinite(s) && s > 0);
     }
     EXPECT_TRUE(std::isfinite(p.system.energy(p.initial, p.t0)));
-    // Energy is conserved exactly when nothing dissipates.
-    EXPECT_EQ(p.conserves_energy, !p.system.velocity_dependent());
+    // Energy is conserved exactly when nothing dissipates or drives.
+    EXPECT_EQ(p.conserves_energy, !p.system.velocity_dependent() && !p.system.time_dependent());
     EXPECT_EQ(static_cast<bool>(p.exact), p.closed_form.has_value());
   }
 }
@@ -74,8 +77,8 @@ TEST(ProblemCatalog, ClosedFormsStartAtTheInitialState) {
     EXPECT_LE((s.x() - p.initial.x()).cwiseAbs().maxCoeff(), 1e-15 * p.scales.length);
     EXPECT_LE((s.v() - p.initial.v()).cwiseAbs().maxCoeff(), 1e-15 * p.scales.velocity);
   }
-  // spring x 4, free-fall, projectile-drag, kepler x 2.
-  EXPECT_EQ(with_closed_form, 8);
+  // spring x 4, driven spring x 2, free-fall, projectile-drag, kepler x 2.
+  EXPECT_EQ(with_closed_form, 10);
 }
 
 TEST(ProblemCatalog, MakeProblemFindsByName) {

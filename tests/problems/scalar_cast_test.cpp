@@ -7,6 +7,7 @@
 // force is no scale for it. The cloths' stencil kernel becomes an edge list
 // there, which sums each particle's springs in another order: the same
 // forces to rounding, not bit for bit.
+#include <odeval/core/forces/driven.hpp>
 #include <odeval/core/forces/gravitation.hpp>
 #include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/linear_drag.hpp>
@@ -56,6 +57,8 @@ VectorX term_scale(const ParticleSystem& system, const State& s) {
       scale += u->g().norm() * system.masses();
     } else if (const auto* d = dynamic_cast<const LinearDrag*>(f.get())) {
       scale += d->coefficient() * s.v().colwise().norm().transpose();
+    } else if (const auto* d = dynamic_cast<const DrivenForce*>(f.get())) {
+      for (Index i : d->driven()) scale[i] += d->amplitude().norm();
     } else if (const auto* n = dynamic_cast<const Gravitation*>(f.get())) {
       for (Index i = 0; i < s.size(); ++i) {
         for (Index j = 0; j < s.size(); ++j) {

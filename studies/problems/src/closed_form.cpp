@@ -17,6 +17,13 @@ void place(const OscillatorMapping& m, const typename Shapes<S>::VectorX& /*mass
 }
 
 template <class S>
+void place(const DrivenOscillatorMapping& m, const typename Shapes<S>::VectorX& /*mass*/, S tau, BasicState<S>& s) {
+  const auto [xi, rate] = closed_form::scalar_cast<S>(m.oscillator).at(tau);
+  s.x().col(m.particle) = m.equilibrium.cast<S>() + xi * m.direction.cast<S>();
+  s.v().col(m.particle) = rate * m.direction.cast<S>();
+}
+
+template <class S>
 void place(const ProjectileMapping& m, const typename Shapes<S>::VectorX& /*mass*/, S tau, BasicState<S>& s) {
   const auto [x, v] = closed_form::scalar_cast<S>(m.projectile).at(tau);
   s.x().col(m.particle) = x;
@@ -40,6 +47,7 @@ void place(const KeplerMapping& m, const typename Shapes<S>::VectorX& mass, S ta
 // One overload per alternative: a closed form added to the variant without
 // a kind does not compile.
 std::string_view kind_of(const OscillatorMapping&) { return "oscillator"; }
+std::string_view kind_of(const DrivenOscillatorMapping&) { return "driven-oscillator"; }
 std::string_view kind_of(const ProjectileMapping&) { return "projectile"; }
 std::string_view kind_of(const KeplerMapping&) { return "kepler"; }
 

@@ -28,6 +28,31 @@ OscillatorMapping read_oscillator(const Node& f, Index particles) {
   return m;
 }
 
+DrivenOscillatorMapping read_driven_oscillator(const Node& f, Index particles) {
+  f.expect_object({"kind", "particle", "k", "m", "c", "F", "W", "phi", "xi0", "v0", "equilibrium", "direction"});
+  DrivenOscillatorMapping m;
+  m.particle = f.at("particle").index(particles);
+  m.oscillator.k = f.at("k").positive();
+  m.oscillator.m = f.at("m").positive();
+  m.oscillator.c = f.at("c").non_negative();
+  m.oscillator.F = f.at("F").finite();
+  m.oscillator.W = f.at("W").non_negative();
+  m.oscillator.phi = f.find("phi") ? f.at("phi").finite() : Real{0};
+  m.oscillator.xi0 = f.at("xi0").finite();
+  m.oscillator.v0 = f.at("v0").finite();
+  m.equilibrium = f.at("equilibrium").vec3();
+  m.direction = f.at("direction").vec3();
+  if (std::abs(m.direction.norm() - 1) > 1e-12) {
+    f.at("direction").fail("expected a unit vector, found one of length " + std::to_string(m.direction.norm()));
+  }
+  if (m.oscillator.c == 0 && m.oscillator.k == m.oscillator.m * m.oscillator.W * m.oscillator.W) {
+    f.at("W").fail(
+        "undamped and driven at resonance (k = m W^2): the motion grows without bound; expected W != "
+        "sqrt(k / m) or c > 0");
+  }
+  return m;
+}
+
 ProjectileMapping read_projectile(const Node& f, Index particles) {
   f.expect_object({"kind", "particle", "g", "m", "c", "x0", "v0"});
   ProjectileMapping m;
@@ -62,8 +87,9 @@ KeplerMapping read_kepler(const Node& f, Index particles) {
 
 ClosedForm read_closed_form(const Node& form, Index particles) {
   if (!form.value().is_object()) form.fail_expected("an object with a \"kind\"");
-  const std::string kind = form.at("kind").choice({"oscillator", "projectile", "kepler"});
+  const std::string kind = form.at("kind").choice({"oscillator", "driven-oscillator", "projectile", "kepler"});
   if (kind == "oscillator") return read_oscillator(form, particles);
+  if (kind == "driven-oscillator") return read_driven_oscillator(form, particles);
   if (kind == "projectile") return read_projectile(form, particles);
   return read_kepler(form, particles);
 }
@@ -78,6 +104,18 @@ ordered_json closed_form_json(const ClosedForm& form) {
           out["k"] = m.oscillator.k;
           out["m"] = m.oscillator.m;
           out["c"] = m.oscillator.c;
+          out["xi0"] = m.oscillator.xi0;
+          out["v0"] = m.oscillator.v0;
+          out["equilibrium"] = vec3_json(m.equilibrium);
+          out["direction"] = vec3_json(m.direction);
+        } else if constexpr (std::is_same_v<T, DrivenOscillatorMapping>) {
+          out["particle"] = m.particle;
+          out["k"] = m.oscillator.k;
+          out["m"] = m.oscillator.m;
+          out["c"] = m.oscillator.c;
+          out["F"] = m.oscillator.F;
+          out["W"] = m.oscillator.W;
+          out["phi"] = m.oscillator.phi;
           out["xi0"] = m.oscillator.xi0;
           out["v0"] = m.oscillator.v0;
           out["equilibrium"] = vec3_json(m.equilibrium);

@@ -1,3 +1,4 @@
+#include <odeval/core/forces/driven.hpp>
 #include <odeval/core/forces/gravitation.hpp>
 #include <odeval/core/forces/linear_drag.hpp>
 #include <odeval/core/forces/springs.hpp>
@@ -72,6 +73,25 @@ std::shared_ptr<const Force> read_drag(const Node& force) {
   return std::make_shared<LinearDrag>(force.at("c").non_negative());
 }
 
+// F cos(W t + phi) on each listed particle.
+std::shared_ptr<const Force> read_driven(const Node& force, const SceneParticles& particles) {
+  force.expect_object({"type", "particles", "F", "W", "phi"});
+  const Node list = force.at("particles");
+  if (!list.value().is_array() || list.size() == 0) list.fail_expected("a non-empty array of particle indices");
+  std::vector<Index> driven;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const Index i = list[k].index(particles.size());
+    for (Index earlier : driven) {
+      if (earlier == i) list[k].fail("particle " + std::to_string(i) + " is listed twice; expected distinct particles");
+    }
+    driven.push_back(i);
+  }
+  const Vec3 amplitude = force.at("F").vec3();
+  const Real frequency = force.at("W").non_negative();
+  const Real phase = force.find("phi") ? force.at("phi").finite() : Real{0};
+  return std::make_shared<DrivenForce>(std::move(driven), amplitude, frequency, phase, particles.size());
+}
+
 }  // namespace
 
 Real spring_length(const Node& node, const Vec3& a, const Vec3& b, Index i, Index j, std::string_view what) {
@@ -88,11 +108,12 @@ Real spring_length(const Node& node, const Vec3& a, const Vec3& b, Index i, Inde
 std::shared_ptr<const Force> read_force(const Node& force, const SceneParticles& particles) {
   if (!force.value().is_object()) force.fail_expected("an object with a \"type\"");
   const std::string type =
-      force.at("type").choice({"uniform-gravity", "gravitation", "springs", "grid-springs", "drag"});
+      force.at("type").choice({"uniform-gravity", "gravitation", "springs", "grid-springs", "drag", "driven"});
   if (type == "uniform-gravity") return read_uniform_gravity(force);
   if (type == "gravitation") return read_gravitation(force, particles);
   if (type == "springs") return read_springs(force, particles);
   if (type == "grid-springs") return read_grid_springs(force, particles);
+  if (type == "driven") return read_driven(force, particles);
   return read_drag(force);
 }
 
@@ -106,6 +127,13 @@ ordered_json force_json(const Force& force) {
   if (const auto* d = dynamic_cast<const LinearDrag*>(&force)) {
     return {{"type", "drag"}, {"c", d->coefficient()}};
   }
+  if (const auto* d = dynamic_cast<const DrivenForce*>(&force)) {
+    return {{"type", "driven"},
+            {"particles", d->driven()},
+            {"F", vec3_json(d->amplitude())},
+            {"W", d->frequency()},
+            {"phi", d->phase()}};
+  }
   if (const auto* n = dynamic_cast<const SpringNetwork*>(&force)) {
     ordered_json list = ordered_json::array();
     for (const Spring& s : n->springs()) {
@@ -114,8 +142,9 @@ ordered_json force_json(const Force& force) {
     return {{"type", "springs"}, {"springs", std::move(list)}};
   }
   if (const auto* grid = dynamic_cast<const GridSprings*>(&force)) return grid_springs_json(*grid);
-  throw std::invalid_argument("cannot write the force '" + force.describe() +
-                              "' to a scene: expected uniform gravity, gravitation, springs, grid springs or drag");
+  throw std::invalid_argument(
+      "cannot write the force '" + force.describe() +
+      "' to a scene: expected uniform gravity, gravitation, springs, grid springs, drag or driven");
 }
 
 }  // namespace odeval::detail

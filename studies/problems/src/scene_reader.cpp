@@ -60,13 +60,13 @@ Scales read_scales(const Node& node) {
   return s;
 }
 
-// What the exact flow conserves, by default from the forces: no damping or
-// drag conserves energy; no pin, gravity field or drag conserves momentum
-// and angular momentum (the other forces act in pairs along the line
-// between the particles).
+// What the exact flow conserves, by default from the forces: no damping,
+// drag or drive conserves energy; no pin, gravity field, drag or drive
+// conserves momentum and angular momentum (the other forces act in pairs
+// along the line between the particles).
 void derive_conservation(Problem& p) {
-  p.conserves_energy = !p.system.velocity_dependent();
-  bool external = p.system.pinned_count() > 0;
+  p.conserves_energy = !p.system.velocity_dependent() && !p.system.time_dependent();
+  bool external = p.system.pinned_count() > 0 || p.system.time_dependent();
   for (const auto& f : p.system.forces()) {
     if (const auto* g = dynamic_cast<const UniformGravity*>(f.get())) external = external || !g->g().isZero(0);
     if (const auto* d = dynamic_cast<const LinearDrag*>(f.get())) external = external || d->coefficient() != 0;

@@ -35,6 +35,20 @@ struct BasicOscillator1D {
   [[nodiscard]] std::pair<S, S> at(S t) const;
 };
 
+// The same oscillator driven:  m xi'' + c xi' + k xi = F cos(W t + phi),
+// off resonance when undamped (k != m W^2 if c = 0). With D = k - m W^2,
+// B = c W and theta = W t + phi, the steady state is
+//   xi_p(t) = F (D cos theta + B sin theta) / (D^2 + B^2),
+//   v_p(t)  = F W (B cos theta - D sin theta) / (D^2 + B^2),
+// and the transient is the free oscillator started at (xi0 - xi_p(0),
+// v0 - v_p(0)): xi = xi_p + the free oscillator's xi, likewise v.
+template <class S>
+struct BasicDrivenOscillator1D {
+  S k, m, c, F, W, phi, xi0, v0;
+  // (xi, v) at time t from t = 0.
+  [[nodiscard]] std::pair<S, S> at(S t) const;
+};
+
 // Free fall and projectile with optional linear drag:  m x'' = m g - c x',
 // m > 0, c >= 0. With b = c / m and z = b t:
 //   v(t) = v0 e^{-z} + g t phi1(z),
@@ -73,12 +87,15 @@ struct BasicKeplerOrbit {
 
 extern template struct BasicOscillator1D<double>;
 extern template struct BasicOscillator1D<long double>;
+extern template struct BasicDrivenOscillator1D<double>;
+extern template struct BasicDrivenOscillator1D<long double>;
 extern template struct BasicProjectile<double>;
 extern template struct BasicProjectile<long double>;
 extern template struct BasicKeplerOrbit<double>;
 extern template struct BasicKeplerOrbit<long double>;
 
 using Oscillator1D = BasicOscillator1D<Real>;
+using DrivenOscillator1D = BasicDrivenOscillator1D<Real>;
 using Projectile = BasicProjectile<Real>;
 using KeplerOrbit = BasicKeplerOrbit<Real>;
 
@@ -86,6 +103,10 @@ using KeplerOrbit = BasicKeplerOrbit<Real>;
 template <class T>
 [[nodiscard]] BasicOscillator1D<T> scalar_cast(const Oscillator1D& o) {
   return {T(o.k), T(o.m), T(o.c), T(o.xi0), T(o.v0)};
+}
+template <class T>
+[[nodiscard]] BasicDrivenOscillator1D<T> scalar_cast(const DrivenOscillator1D& o) {
+  return {T(o.k), T(o.m), T(o.c), T(o.F), T(o.W), T(o.phi), T(o.xi0), T(o.v0)};
 }
 template <class T>
 [[nodiscard]] BasicProjectile<T> scalar_cast(const Projectile& p) {

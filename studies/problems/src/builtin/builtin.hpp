@@ -10,6 +10,8 @@ Problem spring(const ProblemOptions&);
 Problem spring_damped_under(const ProblemOptions&);
 Problem spring_damped_critical(const ProblemOptions&);
 Problem spring_damped_over(const ProblemOptions&);
+Problem spring_driven(const ProblemOptions&);
+Problem spring_driven_damped(const ProblemOptions&);
 Problem spring_pair(const ProblemOptions&);
 Problem rope(const ProblemOptions&);
 Problem cloth(const ProblemOptions&);
@@ -63,6 +65,11 @@ void attach_closed_form(Problem& problem, const ClosedForm& form);
 // started at displacement 0.3 with velocity 0.4 along x (amplitude 0.5,
 // w0 = 1), with damping c; closed form by Oscillator1D.
 Problem spring_on_anchor(Real damping);
+
+// The same spring driven by F cos(W t + phi) along x on the mass (F = 0.3,
+// W = 1.7 w0, phi = 0.25): the scales and run settings of spring_on_anchor;
+// closed form by DrivenOscillator1D (the transient plus the steady state).
+Problem driven_spring_on_anchor(Real damping);
 
 // Two bodies of mass 1/2 (G = 1) in the barycentric frame whose relative
 // orbit has eccentricity e, semi-major axis 1, period 2 pi, started at

@@ -23,6 +23,16 @@ struct OscillatorMapping {
   Vec3 direction = Vec3::UnitX();  // unit vector
 };
 
+// One particle on a line under a spring and a drive: the same placement as
+// OscillatorMapping, with the driven oscillator. The drive's phase is the
+// one at t0 (W t0 + phi for a force F cos(W t + phi)).
+struct DrivenOscillatorMapping {
+  closed_form::DrivenOscillator1D oscillator;
+  Index particle = 0;
+  Vec3 equilibrium = Vec3::Zero();
+  Vec3 direction = Vec3::UnitX();  // unit vector
+};
+
 // One particle under uniform gravity and linear drag.
 struct ProjectileMapping {
   closed_form::Projectile projectile;
@@ -41,9 +51,10 @@ struct KeplerMapping {
   Vec3 centre_velocity = Vec3::Zero();
 };
 
-using ClosedForm = std::variant<OscillatorMapping, ProjectileMapping, KeplerMapping>;
+using ClosedForm = std::variant<OscillatorMapping, DrivenOscillatorMapping, ProjectileMapping, KeplerMapping>;
 
-// "oscillator", "projectile" or "kepler": the scene file's closed_form kind.
+// "oscillator", "driven-oscillator", "projectile" or "kepler": the scene
+// file's closed_form kind.
 [[nodiscard]] std::string_view closed_form_kind(const ClosedForm& form);
 
 // The exact state at t: the closed form at t - t0 for the particles it
