@@ -67,8 +67,9 @@ void attach_closed_form(Problem& problem, const ClosedForm& form);
 Problem spring_on_anchor(Real damping);
 
 // The same spring driven by F cos(W t + phi) along x on the mass (F = 0.3,
-// W = 1.7 w0, phi = 0.25): the scales and run settings of spring_on_anchor;
-// closed form by DrivenOscillator1D (the transient plus the steady state).
+// W = 1.7 w0, phi = 0.25): the scales and convergence settings of
+// spring_on_anchor, drift over 30 periods at h w0 = 0.01; closed form by
+// DrivenOscillator1D (the transient plus the steady state).
 Problem driven_spring_on_anchor(Real damping);
 
 // Two bodies of mass 1/2 (G = 1) in the barycentric frame whose relative

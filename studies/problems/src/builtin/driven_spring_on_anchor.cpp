@@ -28,6 +28,14 @@ Problem driven_spring_on_anchor(Real damping) {
   p.conserves_energy = false;
   p.conserves_momentum = false;
   p.conserves_angular_momentum = false;
+  // Drift over 30 periods at h w0 = 0.01, not the spring's 300 at 0.1: under
+  // a drive the first-order methods' energy budget drifts secularly (their
+  // velocity is half a step off the time the drive's power is booked at), by
+  // the order of 0.1 h w0 of the energy scale per unit of time: at
+  // h w0 = 0.1 symplectic Euler's passes half the energy scale by t = 45,
+  // which the drift study takes for a divergence.
+  p.run.drift_dt = Real{0.01};
+  p.run.drift_t_end = p.t0 + 30 * p.scales.time;
   attach_closed_form(p, DrivenOscillatorMapping{closed_form::DrivenOscillator1D{k, m, damping, F, W, phi, xi0, v0}, 1,
                                                 Vec3(rest, 0, 0), Vec3::UnitX()});
   return p;
