@@ -14,7 +14,10 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <numbers>
 #include <stdexcept>
+#include <tuple>
+#include <variant>
 
 namespace odeval {
 
@@ -71,6 +74,28 @@ std::pair<Real, Real> line_fit(const std::vector<Real>& x, const std::vector<Rea
   return {b, rss};
 }
 
+// Least-squares line y = a + b x; returns (b, a, residual sum of squares).
+std::tuple<Real, Real, Real> line_fit_with_intercept(const std::vector<Real>& x, const std::vector<Real>& y) {
+  const auto n = static_cast<Real>(x.size());
+  Real mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    mx += x[i];
+    my += y[i];
+  }
+  mx /= n;
+  my /= n;
+  Real sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxx += (x[i] - mx) * (x[i] - mx);
+    sxy += (x[i] - mx) * (y[i] - my);
+  }
+  const Real b = sxy / sxx;
+  const Real a = my - b * mx;
+  Real rss = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) rss += (y[i] - a - b * x[i]) * (y[i] - a - b * x[i]);
+  return {b, a, rss};
+}
+
 }  // namespace
 
 const char* to_string(DriftClass c) {
@@ -90,15 +115,21 @@ const char* to_string(DriftClass c) {
 // Energy errors below this (in energy scales) are rounding: the floor of the
 // order fits too.
 constexpr Real kRoundingLevel = 1e-11;
+// The least |r| span of an exponential class: below it e^{r t} - 1 is within
+// 14% of r t over the whole span, and the growth is better told as secular
+// (rk4's geometric loss on the oscillator, |r| span ~ 3e-4 over 300 periods).
+constexpr Real kExponentialSpan = 0.25;
 
-EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real>& error) {
+EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real>& error,
+                              const std::vector<Real>& log_ratio, Real e0) {
   EnvelopeFit fit;
   constexpr int kWindows = 8;
   if (t.size() < 2 * kWindows) return fit;
   const Real t0 = 0, span = t.back();
+  const auto window_of = [&](Real ti) { return std::min(kWindows - 1, static_cast<int>((ti - t0) / span * kWindows)); };
   std::vector<Real> env(kWindows, 0), tw(kWindows, 0);
   for (std::size_t i = 0; i < t.size(); ++i) {
-    const int w = std::min(kWindows - 1, static_cast<int>((t[i] - t0) / span * kWindows));
+    const int w = window_of(t[i]);
     if (error[i] >= env[w]) {
       env[w] = error[i];
     }
@@ -114,20 +145,91 @@ EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real
     tt.push_back(tw[w]);
   }
   const auto [p, rss_power] = line_fit(lt, le);
-  const auto [r, rss_exp] = line_fit(tt, le);
   fit.exponent = p;
-  fit.rate = r;
   // An error that never leaves the rounding level is a random walk of
   // rounding errors (growing as t^(1/2)), not the method's drift.
-  const bool at_rounding = *std::max_element(env.begin(), env.end()) < kRoundingLevel;
-  if (p < 0.3 || at_rounding) {
+  if (*std::max_element(env.begin(), env.end()) < kRoundingLevel) {
     fit.kind = DriftClass::bounded;
-  } else if (rss_exp < rss_power && r * span > 3) {
+    return fit;
+  }
+  // The samples where log((E + W) / E0) is defined: all of them, or those
+  // before the energy decayed to the rounding level.
+  std::vector<Real> tr, yr;
+  if (log_ratio.size() == t.size() && e0 > 0) {
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (!std::isfinite(log_ratio[i])) continue;
+      tr.push_back(t[i]);
+      yr.push_back(log_ratio[i]);
+    }
+  }
+  bool exponential = false;
+  if (tr.size() >= 2 * kWindows) {
+    // The geometric law E = E0 e^{a + r t}, fitted where it is linear: in
+    // log(E / E0) against t.
+    const auto [r, a, rss_line] = line_fit_with_intercept(tr, yr);
+    static_cast<void>(rss_line);
+    fit.rate = r;
+    // Both laws' predictions of the error, sample by sample (in log, where
+    // the error is above rounding): the power law's from its fit to the
+    // envelope, the geometric law's e0 |e^{a + r t} - 1|. Sample by sample,
+    // not on the envelope: a decay that is over within the first window
+    // (backward Euler at h w = 0.1) leaves a flat envelope that any law fits.
+    const auto [p_again, a_power, rss_envelope] = line_fit_with_intercept(lt, le);
+    static_cast<void>(p_again);
+    static_cast<void>(rss_envelope);
+    Real rss_power_samples = 0, rss_geometric = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (!(error[i] > kRoundingLevel)) continue;
+      const Real le_i = std::log(error[i]);
+      const Real dp = le_i - (a_power + p * std::log(t[i]));
+      const Real dg = le_i - std::log(std::max(e0 * std::abs(std::expm1(a + r * t[i])), Real{1e-300}));
+      rss_power_samples += dp * dp;
+      rss_geometric += dg * dg;
+    }
+    exponential = rss_geometric < rss_power_samples && std::abs(r) * tr.back() >= kExponentialSpan;
+  } else {
+    const auto [r, rss_exp] = line_fit(tt, le);
+    fit.rate = r;
+    exponential = rss_exp < rss_power && r * span > 3;
+  }
+  if (exponential) {
     fit.kind = DriftClass::exponential;
+  } else if (p < 0.3) {
+    fit.kind = DriftClass::bounded;
   } else {
     fit.kind = DriftClass::secular;
   }
   return fit;
+}
+
+Real oscillator_phase_error(const Problem& p, const State& s, const State& exact) {
+  if (!p.closed_form) return kNaN;
+  const auto* form = std::get_if<OscillatorMapping>(&*p.closed_form);
+  if (!form || form->oscillator.c != 0) return kNaN;
+  const Real w = std::sqrt(form->oscillator.k / form->oscillator.m);
+  const auto phase = [&](const State& st) {
+    const Index i = form->particle;
+    const Real xi = (st.x().col(i) - form->equilibrium).dot(form->direction);
+    const Real rate = st.v().col(i).dot(form->direction);
+    return std::atan2(xi, rate / w);
+  };
+  const Real d = std::remainder(phase(s) - phase(exact), 2 * std::numbers::pi);
+  return d == -std::numbers::pi ? std::numbers::pi : d;
+}
+
+std::optional<Real> theoretical_energy_rate(const Problem& p, std::string_view integrator, Real h) {
+  if (!p.closed_form || p.system.size() - p.system.pinned_count() != 1 || !p.conserves_energy) return std::nullopt;
+  const auto* form = std::get_if<OscillatorMapping>(&*p.closed_form);
+  if (!form || form->oscillator.c != 0) return std::nullopt;
+  const Real x = h * std::sqrt(form->oscillator.k / form->oscillator.m);
+  const Real x2 = x * x;
+  if (integrator == "explicit-euler") return std::log1p(x2) / h;
+  if (integrator == "implicit-euler" || integrator == "implicit-euler-linear") return -std::log1p(x2) / h;
+  if (integrator == "rk4") return std::log1p(-std::pow(x, 6) / 72 + std::pow(x, 8) / 576) / h;
+  if (integrator == "symplectic-euler" || integrator == "symplectic-euler-x" || integrator == "velocity-verlet" ||
+      integrator == "forest-ruth" || integrator == "implicit-midpoint")
+    return Real{0};
+  return std::nullopt;
 }
 
 const char* energy_trend(const std::vector<DriftSample>& samples) {
@@ -145,42 +247,63 @@ const char* energy_trend(const std::vector<DriftSample>& samples) {
 
 namespace {
 
-DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, const DriftSettings& s,
-                   const ProblemReference* ref, const std::stop_token& stop) {
-  DriftCase c;
-  c.problem = p.name;
-  c.integrator = choice.name;
-  c.dt = dt;
-  const StepPlan plan = plan_steps(p.t0, p.t0 + span_of(p, s), dt);
-  const std::int64_t steps = plan.steps;
-  c.t_end = plan.end;
-  c.t_end_miss = plan.miss;
-  c.budget = !p.conserves_energy;
-  const std::vector<std::int64_t> at = sample_steps(steps, s.samples);
+// The mass-weighted mean of x - x_exact over the free particles, in length
+// scales.
+Vec3 mean_offset(const Problem& p, const State& s, const State& exact) {
+  Vec3 sum = Vec3::Zero();
+  Real mass = 0;
+  for (Index i = 0; i < s.size(); ++i) {
+    if (p.system.pinned(i)) continue;
+    const Real m = p.system.masses()[i];
+    sum += m * (s.x().col(i) - exact.x().col(i));
+    mass += m;
+  }
+  return mass > 0 ? Vec3(sum / (mass * p.scales.length)) : Vec3::Constant(kNaN);
+}
 
+// One run's samples, up to the end or a divergence.
+struct SampledRun {
+  std::vector<DriftSample> samples;
+  IntegrationOutcome outcome;
+  bool blown = false;
+  std::int64_t last_good_step = 0;  // the last step before the blow-up (all of them when none)
+  Real max_momentum_drift = 0;
+  Real max_angular_momentum_drift = 0;
+  std::uint64_t force_evaluations = 0;
+  Real wall_seconds = 0;
+};
+
+// Runs `steps` steps of dt from the problem's initial state and samples the
+// energy (budget-corrected) at the steps `at`, with the position error
+// against `ref` (one state per sample) where given.
+SampledRun sample_run(const Problem& p, const IntegratorChoice& choice, Real dt, std::int64_t steps,
+                      const std::vector<std::int64_t>& at, const ProblemReference* ref, const std::stop_token& stop) {
+  SampledRun run;
+  const bool budget = !p.conserves_energy;
   auto integrator = choice.make();
   State state = p.initial;
   const Real e0 = p.system.energy(state, p.t0);
+  // log((E + W) / E0) is defined where E0 is clear of the rounding level.
+  const bool ratio = std::abs(e0) > kRoundingLevel * p.scales.energy;
   // Dissipated work by composite Simpson over pairs of steps: fourth order,
   // at least the order of every method measured.
   Real work = 0;
-  Real power_a = c.budget ? p.system.dissipated_power(state, p.t0) : 0;
+  Real power_a = budget ? p.system.dissipated_power(state, p.t0) : 0;
   Real power_b = 0;
   std::size_t next = 0;
-  c.max_momentum_drift = p.conserves_momentum ? 0 : kNaN;
-  c.max_angular_momentum_drift = p.conserves_angular_momentum ? 0 : kNaN;
-  bool blown = false;
+  run.max_momentum_drift = p.conserves_momentum ? 0 : kNaN;
+  run.max_angular_momentum_drift = p.conserves_angular_momentum ? 0 : kNaN;
   const auto start = std::chrono::steady_clock::now();
-  const IntegrationOutcome out = integrate_interruptibly(
+  run.outcome = integrate_interruptibly(
       stop, p.system, *integrator, state, p.t0, dt, steps, [&](std::int64_t k, Real t, const State& st) {
         if (k == 0) return true;
         // Every step, not only at samples: a blow-up is reported at the step
         // it happens.
         if (excursion(p, st) > kBlowUpExcursion) {
-          blown = true;
+          run.blown = true;
           return false;
         }
-        if (c.budget) {
+        if (budget) {
           const Real power = p.system.dissipated_power(st, t);
           if (k % 2 == 1) {
             power_b = power;
@@ -189,36 +312,96 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
             power_a = power;
           }
         }
-        if (next >= at.size() || k != at[next]) return true;
+        if (next >= at.size() || k != at[next]) {
+          run.last_good_step = k;
+          return true;
+        }
         ++next;
         const Real e = p.system.energy(st, t);
         const Real change = (e + work - e0) / p.scales.energy;
-        DriftSample smp{t, std::abs(change), kNaN, change};
-        if (ref && ref->ok()) smp.position_error = position_error(st, ref->states[next - 1], p.scales);
-        c.samples.push_back(smp);
-        if (p.conserves_momentum) c.max_momentum_drift = std::max(c.max_momentum_drift, momentum_drift(p, st));
-        if (p.conserves_angular_momentum) {
-          c.max_angular_momentum_drift = std::max(c.max_angular_momentum_drift, angular_momentum_drift(p, st));
+        // An energy decayed to the rounding level (backward Euler's, after
+        // a few hundred periods) has no ratio left to take the log of.
+        const Real quotient = (e + work) / e0;
+        const bool resolved = ratio && quotient > 0 && std::abs(e + work) > kRoundingLevel * p.scales.energy;
+        DriftSample smp{t, std::abs(change), kNaN, change, resolved ? std::log(quotient) : kNaN};
+        if (ref && ref->ok()) {
+          const State& exact = ref->states[next - 1];
+          smp.position_error = position_error(st, exact, p.scales);
+          smp.position_offset = mean_offset(p, st, exact);
+          smp.phase_error = oscillator_phase_error(p, st, exact);
         }
         // Only a gain of energy is a blow-up: a method that damps (backward
         // Euler) loses at most E(0), and its error saturates there.
         if (!std::isfinite(smp.energy_error) || change > kEnergyBlowUp) {
-          blown = true;
+          run.blown = true;
+          // The series stops at the last sample still in range: no
+          // infinities, no saturated tail on the plots.
           return false;
+        }
+        run.samples.push_back(smp);
+        run.last_good_step = k;
+        if (p.conserves_momentum) run.max_momentum_drift = std::max(run.max_momentum_drift, momentum_drift(p, st));
+        if (p.conserves_angular_momentum) {
+          run.max_angular_momentum_drift = std::max(run.max_angular_momentum_drift, angular_momentum_drift(p, st));
         }
         return true;
       });
-  c.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
-  c.steps = out.steps;
-  c.force_evaluations = integrator->force_evaluations();
-  if (out.diverged || blown) {
+  run.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
+  run.force_evaluations = integrator->force_evaluations();
+  return run;
+}
+
+EnvelopeFit classify_samples(const Problem& p, const std::vector<DriftSample>& samples) {
+  std::vector<Real> t, e, y;
+  for (const auto& smp : samples) {
+    t.push_back(smp.t - p.t0);
+    e.push_back(smp.energy_error);
+    y.push_back(smp.log_energy_ratio);
+  }
+  const Real e0 = std::abs(p.system.energy(p.initial, p.t0)) / p.scales.energy;
+  return classify_envelope(t, e, y, e0);
+}
+
+DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, const DriftSettings& s,
+                   const ProblemReference* ref, const std::stop_token& stop) {
+  DriftCase c;
+  c.problem = p.name;
+  c.integrator = choice.name;
+  c.dt = dt;
+  const StepPlan plan = plan_steps(p.t0, p.t0 + span_of(p, s), dt);
+  c.t_end = plan.end;
+  c.t_end_miss = plan.miss;
+  c.budget = !p.conserves_energy;
+  c.theoretical_rate = theoretical_energy_rate(p, choice.name, dt);
+  SampledRun run = sample_run(p, choice, dt, plan.steps, sample_steps(plan.steps, s.samples), ref, stop);
+  c.samples = std::move(run.samples);
+  c.max_momentum_drift = run.max_momentum_drift;
+  c.max_angular_momentum_drift = run.max_angular_momentum_drift;
+  c.wall_seconds = run.wall_seconds;
+  c.steps = run.outcome.steps;
+  c.force_evaluations = run.force_evaluations;
+  if (run.outcome.diverged || run.blown) {
     c.diverged = true;
-    c.diverged_at = out.time;
-    c.failure = out.failure;
+    c.diverged_at = run.outcome.time;
+    c.failure = run.outcome.failure;
     c.fit.kind = DriftClass::diverged;
-    // The series stops at the last sample still in range: no infinities, no
-    // saturated tail on the plots.
-    if (!c.samples.empty() && !(c.samples.back().energy_error <= kEnergyBlowUp)) c.samples.pop_back();
+    // The run's own samples are spread over the whole span and few of them
+    // fall before an early divergence (explicit Euler on the spring at
+    // dt = 0.1 doubles its energy within 7 of its 1885 time units): the
+    // steps before it are run again, sampled as densely as a whole run.
+    // The same steps from the same state: the same states, bit for bit.
+    if (run.last_good_step >= 32) {
+      const SampledRun before =
+          sample_run(p, choice, dt, run.last_good_step, sample_steps(run.last_good_step, s.samples), nullptr, stop);
+      c.wall_seconds += before.wall_seconds;
+      // A growth that was still bounded on the steps before the divergence
+      // (explicit Euler's eccentric orbit: a few jumps at pericentre) says
+      // only that those steps were too few to show its law: not reported.
+      if (before.samples.size() >= 16) {
+        const EnvelopeFit growth = classify_samples(p, before.samples);
+        if (growth.kind != DriftClass::bounded) c.growth_before_divergence = growth;
+      }
+    }
   }
   for (const auto& smp : c.samples) {
     c.max_energy_error = std::max(c.max_energy_error, smp.energy_error);
@@ -231,16 +414,7 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
     c.reference_error = ref->error.position;
     c.position_error_unresolved = !(c.max_position_error >= 100 * ref->error.position);
   }
-  std::vector<Real> t, e;
-  for (const auto& smp : c.samples) {
-    t.push_back(smp.t - p.t0);
-    e.push_back(smp.energy_error);
-  }
-  if (!c.diverged) {
-    c.fit = classify_envelope(t, e);
-  } else if (t.size() >= 16) {
-    c.growth_before_divergence = classify_envelope(t, e);
-  }
+  if (!c.diverged) c.fit = classify_samples(p, c.samples);
   return c;
 }
 
@@ -365,14 +539,18 @@ Table DriftResult::summary_table() const {
                "status",
                "wall_seconds",
                "energy_trend",
-               "reference_error"};
+               "reference_error",
+               "theoretical_rate"};
   for (const auto& c : cases) {
     const bool d = c.diverged;
     std::string status = !c.failure.empty() ? c.failure : d ? "diverged at t = " + message_number(c.diverged_at) : "ok";
     if (const auto& g = c.growth_before_divergence) {
-      status += std::string("; before it: ") + to_string(g->kind);
+      status += std::string("; ") + to_string(g->kind);
       if (g->kind == DriftClass::secular) status += " (t^" + message_number(g->exponent) + ")";
-      if (g->kind == DriftClass::exponential) status += " (rate " + message_number(g->rate) + ")";
+      if (g->kind == DriftClass::exponential) status += " at rate " + message_number(g->rate);
+      if (g->kind == DriftClass::exponential && c.theoretical_rate)
+        status += " (theory " + message_number(*c.theoretical_rate) + ")";
+      status += " before it";
     }
     if (!c.reference_failure.empty()) status += "; reference failed: " + c.reference_failure;
     if (c.position_error_unresolved) {
@@ -386,12 +564,20 @@ Table DriftResult::summary_table() const {
              d ? Cell{} : Cell{c.fit.exponent}, d ? Cell{} : Cell{c.fit.rate}, d ? Cell{} : Cell{c.max_position_error},
              d ? Cell{} : Cell{c.max_momentum_drift}, d ? Cell{} : Cell{c.max_angular_momentum_drift}, status,
              c.wall_seconds, d ? Cell{} : Cell{std::string(energy_trend(c.samples))},
-             std::isfinite(c.reference_error) ? Cell{c.reference_error} : Cell{}});
+             std::isfinite(c.reference_error) ? Cell{c.reference_error} : Cell{},
+             c.theoretical_rate ? Cell{*c.theoretical_rate} : Cell{}});
   }
   t.notes.push_back(
-      "class: bounded (envelope exponent < 0.3), secular (power law t^p, p = growth_exponent), "
-      "exponential (exp(r t), r = growth_rate) or diverged; fitted on the maxima of 8 windows, the "
-      "first left out.");
+      "class: bounded (envelope exponent < 0.3, or the error at the rounding level 1e-11 E_s), secular (power law "
+      "t^p, p = growth_exponent) or exponential (E + W = E0 e^{r t}: r = growth_rate, the slope of log((E + W) / "
+      "E0) against t; exponential when that law predicts the error's envelope better than the power law and "
+      "|r| span >= 0.25), or diverged (the status then says how the error grew before it); the envelope is the "
+      "maxima of 8 windows, the first left out of the power law.");
+  t.notes.push_back(
+      "theoretical_rate: ln g(h w) / h where the one-step map multiplies the oscillator's energy by a fixed factor "
+      "g (explicit Euler 1 + (h w)^2, rk4 1 - (h w)^6 / 72 + (h w)^8 / 576, backward Euler 1 / (1 + (h w)^2)), 0 "
+      "for the symplectic methods; empty where unknown. rk4's loss is geometric too, but |r| span is far below "
+      "0.25: secular.");
   t.notes.push_back(
       "max_position_error: against the problem's reference (the closed form, rkf78-long-double or gsl-rk8pd: "
       "docs/references.md), whose own position error over the run's samples is reference_error, measured; a "

@@ -251,21 +251,6 @@ TEST(Drift, SymplecticIsBoundedAndExplicitEulerGrowsOnTheSpring) {
   EXPECT_NE(r.cases[2].fit.kind, DriftClass::bounded);
 }
 
-TEST(Drift, ExplicitEulerOnTheSpringIsSecularWhileHW2TIsSmall) {
-  // Its energy is E0 (1 + h^2 w^2)^n ~ E0 e^{h w^2 t}: with x = h w^2 t <= 0.4
-  // over the span, e^x - 1 has log-log slope x e^x / (e^x - 1) in [1, 1.21].
-  DriftSettings s;
-  const Problem p = make_problem("spring");
-  const Real w = *p.max_frequency;
-  s.dts = {0.0002 / w};
-  const auto r = run_drift({p}, {builtin_integrator("explicit-euler")}, s, RunControl{1});
-  ASSERT_EQ(r.cases.size(), 1u);
-  ASSERT_LE(s.dts[0] * w * w * (r.cases[0].t_end - p.t0), 0.4);
-  EXPECT_EQ(r.cases[0].fit.kind, DriftClass::secular);
-  EXPECT_GE(r.cases[0].fit.exponent, 0.9);
-  EXPECT_LE(r.cases[0].fit.exponent, 1.3);
-}
-
 TEST(Drift, ARunWhoseStepDoesNotDivideItsSpanSaysWhereItEnds) {
   const Problem p = make_problem("spring");
   DriftSettings s;

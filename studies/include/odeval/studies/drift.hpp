@@ -12,6 +12,7 @@
 
 #include <limits>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 namespace odeval {
@@ -38,7 +39,22 @@ struct DriftSample {
   Real energy_error;    // |E + W - E0| / E_s
   Real position_error;  // NaN when not computed
   Real energy_change;   // (E + W - E0) / E_s, signed: a method that damps loses energy
+  // log((E + W) / E0): the exponent of a geometric growth or decay (NaN where
+  // the ratio is not positive, or E0 or E + W is at the rounding level).
+  Real log_energy_ratio = std::numeric_limits<Real>::quiet_NaN();
+  // Against the reference, where one is measured (NaN otherwise): the
+  // mass-weighted mean displacement of the free particles from it, in
+  // length scales (the direction of an error: free fall's Euler variants
+  // land above or below), and on a free undamped oscillator the phase
+  // error in radians, in (-pi, pi]: positive when the method leads.
+  Vec3 position_offset = Vec3::Constant(std::numeric_limits<Real>::quiet_NaN());
+  Real phase_error = std::numeric_limits<Real>::quiet_NaN();
 };
+
+// The phase error of `s` against the exact state `exact` on a problem whose
+// closed form is an undamped 1-D oscillator (phase theta with
+// xi = A sin theta, xi' = A w cos theta); NaN on any other problem.
+[[nodiscard]] Real oscillator_phase_error(const Problem& p, const State& s, const State& exact);
 
 // The sign of the energy change over a run: "loss" when every sample lies
 // below E0 (backward Euler damps every oscillation, rk4 slightly), "gain"
@@ -50,19 +66,38 @@ struct DriftSample {
 struct EnvelopeFit {
   DriftClass kind = DriftClass::bounded;
   Real exponent = 0;  // power-law p of the envelope
-  Real rate = 0;      // exponential rate r (1 / time)
+  // Exponential rate r (1 / time): the slope of log((E + W) / E0) against t
+  // where that series is given, else of the envelope's log.
+  Real rate = 0;
 };
 
-// Classifies an energy-error series (t > 0 increasing, finite).
+// Classifies an energy-error series (t > 0 increasing, finite), docs/drift.md.
 // The envelope is the maximum over 8 equal windows of the span; the first
-// window (the transient from E(0)) is left out of the fits. Bounded: the
-// envelope's power-law exponent is below 0.3. Exponential: the log of the
-// envelope is fitted better by a line in t than in log t, and grows by more
-// than e^3 over the span. Secular otherwise. An error that stays below 1e-11
-// (of the energy scale) throughout is bounded too: at that level its growth
-// is the random walk of rounding (t^(1/2)), not drift (implicit midpoint on
-// the oscillator).
-[[nodiscard]] EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real>& error);
+// window (the transient from E(0)) is left out of the power-law fit.
+//   - bounded: the error never leaves the rounding level (1e-11 of the
+//     energy scale: there its growth is the random walk of rounding, t^(1/2),
+//     not drift), or none of the rules below holds and the envelope's
+//     power-law exponent is below 0.3;
+//   - exponential: with `log_ratio` (log((E + W) / E0) at every sample, NaN
+//     where undefined) and `e0` (|E0| / E_s): a line r t + a fitted to the
+//     defined log_ratio (at least 16 samples) predicts the error,
+//     e0 |e^{r t + a} - 1|, closer than the power law fitted to the envelope
+//     (in log, sample by sample where the error is above rounding), and
+//     |r| t_last >= 0.25 (t_last: the last defined sample). Without them the
+//     envelope's own log is fitted by a line in t, which must beat the power
+//     law and grow by e^3;
+//   - secular otherwise: power law t^p, p the exponent.
+[[nodiscard]] EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real>& error,
+                                            const std::vector<Real>& log_ratio = {}, Real e0 = 0);
+
+// The rate of log(E / E0) that theory gives, where it is known: the
+// integrators whose one-step map multiplies a harmonic oscillator's energy
+// by a fixed factor g(h w) (explicit Euler 1 + (h w)^2, rk4
+// 1 - (h w)^6 / 72 + (h w)^8 / 576, backward Euler 1 / (1 + (h w)^2)): ln g / h;
+// and 0 for the symplectic methods, whose energy error stays bounded. Known
+// on problems whose closed form is an undamped, undriven oscillator and that
+// move one particle; empty elsewhere.
+[[nodiscard]] std::optional<Real> theoretical_energy_rate(const Problem& p, std::string_view integrator, Real h);
 
 struct DriftCase {
   std::int64_t case_index = 0;  // in the unsharded run
@@ -79,8 +114,10 @@ struct DriftCase {
   Real max_momentum_drift = 0;          // NaN where the problem does not conserve it
   Real max_angular_momentum_drift = 0;  // likewise
   EnvelopeFit fit;
-  // For a diverged run with enough samples before it: how the error grew
-  // until then (explicit Euler: secular, t^1, as e^{h w^2 t} - 1 starts).
+  std::optional<Real> theoretical_rate;  // theoretical_energy_rate, where known
+  // For a diverged run: how the error grew until then, classified on a
+  // second run over the steps before the divergence, sampled as densely as a
+  // whole run (explicit Euler on the spring: exponential at its rate).
   std::optional<EnvelopeFit> growth_before_divergence;
   bool diverged = false;
   Real diverged_at = 0;
