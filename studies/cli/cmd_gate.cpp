@@ -106,7 +106,7 @@ void add_gate(CLI::App& app, Invocation& inv) {
       "when "
       "the --junit file cannot be written.");
   cmd->add_option("--gates", args->gates,
-                  "Gates file (JSON, see studies/GATES.md; default: the built-in gates, or with --plugin the gates "
+                  "Gates file (JSON, see docs/gates.md; default: the built-in gates, or with --plugin the gates "
                   "of each plugin's claimed order and symplectic flag)")
       ->check(CLI::ExistingFile);
   add_plugin_option(*cmd, args->plugins);

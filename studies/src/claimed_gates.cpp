@@ -4,7 +4,7 @@ namespace odeval {
 
 namespace {
 
-// The margin on a fitted order: the default gates' (studies/GATES.md).
+// The margin on a fitted order: the default gates' (docs/gates.md).
 constexpr Real kOrderMargin = 0.2;
 
 Gate gate(const std::string& problem, const std::string& integrator, GateMetric metric, std::string why) {
@@ -36,13 +36,16 @@ GateFile claimed_gates(const std::vector<IntegratorChoice>& integrators) {
     const std::string& name = choice.name;
     file.gates.push_back(order_gate("spring", name, t.order, "conservative system"));
     file.gates.push_back(order_gate("kepler-eccentric", name, t.order, "conservative system"));
+    // A drive depends on t alone: the order stays, if every stage is
+    // evaluated at its own time (the plugin ABI passes t to each).
+    file.gates.push_back(order_gate("spring-driven", name, t.order, "system driven by a force of t"));
     file.gates.push_back(
         order_gate("spring-damped-under", name, t.order_velocity_dependent, "system with velocity-dependent forces"));
     if (!t.symplectic) continue;
     // The dt of the default gates' drift and momentum gates.
     Gate spring = gate("spring", name, GateMetric::drift_class,
                        "claimed symplectic: a modified energy within O(h^p) of E is conserved for exponentially long "
-                       "times, so the energy error stays bounded over 300 periods (DESIGN.md section 3)");
+                       "times, so the energy error stays bounded over 300 periods (docs/drift.md)");
     spring.dt = 0.1;
     spring.expect = "bounded";
     Gate orbit = spring;

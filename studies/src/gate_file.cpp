@@ -1,4 +1,4 @@
-// Reading and checking gates files (GATES.md).
+// Reading and checking gates files (docs/gates.md).
 #include <odeval/problems/catalog.hpp>
 #include <odeval/studies/gate_run.hpp>
 
@@ -10,10 +10,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <variant>
 
 namespace odeval {
 
@@ -24,9 +26,10 @@ using detail::Node;
 [[noreturn]] void raise_gate_error(const std::string& message) { throw GateFileError(message); }
 
 // In the order of GateMetric.
-constexpr std::array<std::string_view, 8> kMetricNames = {
+constexpr std::array<std::string_view, 12> kMetricNames = {
     "order",          "energy_error",           "drift_class",         "position_error",
-    "momentum_drift", "angular_momentum_drift", "reference_agreement", "stable_dt"};
+    "momentum_drift", "angular_momentum_drift", "reference_agreement", "stable_dt",
+    "energy_rate",    "energy_change_mean",     "position_bias",       "phase_error"};
 
 GateMetric read_metric(const Node& node) {
   const std::string name = node.string();
@@ -45,7 +48,9 @@ struct MetricKeys {
   bool needs_max = false;
   bool dt = false;  // required
   bool expect = false;
-  bool ladder = false;  // component, dt_max, levels
+  bool ladder = false;         // component, dt_max, levels
+  bool signed_bounds = false;  // min and/or max (at least one), of either sign
+  bool direction = false;      // required
 };
 
 MetricKeys keys_of(GateMetric m) {
@@ -63,6 +68,12 @@ MetricKeys keys_of(GateMetric m) {
       return {.integrator = false, .needs_max = true};
     case GateMetric::stable_dt:
       return {.needs_min = true};
+    case GateMetric::energy_rate:
+    case GateMetric::energy_change_mean:
+    case GateMetric::phase_error:
+      return {.dt = true, .signed_bounds = true};
+    case GateMetric::position_bias:
+      return {.dt = true, .signed_bounds = true, .direction = true};
   }
   return {};
 }
@@ -75,7 +86,7 @@ void reject(const Node& gate, std::string_view key, GateMetric m) {
 
 Gate read_gate(const Node& node) {
   node.expect_object({"name", "why", "problem", "integrator", "reference", "metric", "min", "max", "expect",
-                      "component", "dt", "t_end", "periods", "dt_max", "dt_max_scale", "levels"});
+                      "component", "dt", "t_end", "periods", "dt_max", "dt_max_scale", "levels", "direction"});
   Gate g;
   g.where = node.where();
   g.metric = read_metric(node.at("metric"));
@@ -99,8 +110,16 @@ Gate read_gate(const Node& node) {
     const Node n = node.at(key);
     return g.metric == GateMetric::order ? n.finite() : n.positive();
   };
-  g.min = bound("min", keys.needs_min);
-  g.max = bound("max", keys.needs_max);
+  if (keys.signed_bounds) {
+    if (!node.has("min") && !node.has("max")) {
+      node.fail("metric '" + std::string(to_string(g.metric)) + "' needs a bound: expected 'min', 'max' or both");
+    }
+    if (const auto n = node.find("min")) g.min = n->finite();
+    if (const auto n = node.find("max")) g.max = n->finite();
+  } else {
+    g.min = bound("min", keys.needs_min);
+    g.max = bound("max", keys.needs_max);
+  }
   if (g.min && g.max && !(*g.min < *g.max)) {
     node.at("max").fail("expected a bound above min = " + detail::number_text(*g.min) + ", found " +
                         detail::number_text(*g.max));
@@ -110,6 +129,15 @@ Gate read_gate(const Node& node) {
     g.dt = node.at("dt").positive();
   } else {
     reject(node, "dt", g.metric);
+  }
+  if (keys.direction) {
+    const Node n = node.at("direction");
+    g.direction = n.vec3();
+    if (std::abs(g.direction->norm() - 1) > 1e-12) {
+      n.fail("expected a unit vector, found one of length " + detail::number_text(g.direction->norm()));
+    }
+  } else {
+    reject(node, "direction", g.metric);
   }
   if (keys.expect) {
     g.expect = node.at("expect").choice({"bounded", "secular", "exponential"});
@@ -247,7 +275,20 @@ void check_gates(const GateFile& file, const GateEnvironment& env) {
       case GateMetric::drift_class:
       case GateMetric::position_error:
       case GateMetric::momentum_drift:
-      case GateMetric::angular_momentum_drift: {
+      case GateMetric::angular_momentum_drift:
+      case GateMetric::energy_rate:
+      case GateMetric::energy_change_mean:
+      case GateMetric::position_bias:
+      case GateMetric::phase_error: {
+        if (g.metric == GateMetric::phase_error) {
+          const auto* form = p.closed_form ? std::get_if<OscillatorMapping>(&*p.closed_form) : nullptr;
+          if (!form || form->oscillator.c != 0) {
+            fail("metric", "'" + g.problem + "' is not an undamped oscillator with a closed form: no phase to measure");
+          }
+        }
+        if (g.metric == GateMetric::position_bias && !p.run.drift_position_error) {
+          fail("metric", "'" + g.problem + "' measures no position error over long runs (drift_position_error off)");
+        }
         if (g.metric == GateMetric::momentum_drift && !p.conserves_momentum) {
           fail("metric", "'" + g.problem + "' does not conserve momentum (external forces or pinned particles)");
         }

@@ -186,10 +186,15 @@ class Plan {
       case GateMetric::drift_class:
       case GateMetric::momentum_drift:
       case GateMetric::angular_momentum_drift:
-      case GateMetric::position_error: {
+      case GateMetric::position_error:
+      case GateMetric::energy_rate:
+      case GateMetric::energy_change_mean:
+      case GateMetric::position_bias:
+      case GateMetric::phase_error: {
         auto& r = drift_[drift_key(g)];
         r.integrators.insert(g.integrator);
-        r.position_error = r.position_error || g.metric == GateMetric::position_error;
+        r.position_error = r.position_error || g.metric == GateMetric::position_error ||
+                           g.metric == GateMetric::position_bias || g.metric == GateMetric::phase_error;
         break;
       }
       case GateMetric::stable_dt:
@@ -236,6 +241,43 @@ void judge_at_most(GateResult& r, Real measured, Real bound) {
   r.pass = std::isfinite(measured) && measured <= bound;
 }
 
+// A signed metric against min and/or max.
+void judge_within(GateResult& r, Real measured, const Gate& g) {
+  r.measured = measured;
+  r.measured_text = std::isfinite(measured) ? num(measured) : "not finite";
+  r.pass = std::isfinite(measured) && (!g.min || measured >= *g.min) && (!g.max || measured <= *g.max);
+}
+
+// The signed metrics of a drift run (energy_rate, energy_change_mean,
+// position_bias, phase_error).
+void judge_signed(GateResult& r, const Gate& g, const DriftCase& c) {
+  if (g.metric == GateMetric::energy_rate) {
+    judge_within(r, c.fit.rate, g);
+    r.detail += ", class " + std::string(to_string(c.fit.kind));
+    if (c.theoretical_rate) r.detail += ", theory " + num(*c.theoretical_rate);
+    return;
+  }
+  if (c.samples.empty()) {
+    r.measured_text = "no samples";
+    return;
+  }
+  if (g.metric == GateMetric::energy_change_mean) {
+    Real sum = 0;
+    for (const auto& smp : c.samples) sum += smp.energy_change;
+    judge_within(r, sum / static_cast<Real>(c.samples.size()), g);
+    r.detail += ", mean of " + std::to_string(c.samples.size()) + " samples";
+    return;
+  }
+  const DriftSample& last = c.samples.back();
+  if (g.metric == GateMetric::position_bias) {
+    judge_within(r, last.position_offset.dot(*g.direction), g);
+  } else {
+    judge_within(r, last.phase_error, g);
+    r.detail += " (rad; > 0 leads)";
+  }
+  if (std::isnan(*r.measured)) r.measured_text = "not measured (no reference)";
+}
+
 GateResult Plan::evaluate(const Gate& g) const {
   GateResult r;
   r.gate = g;
@@ -276,7 +318,11 @@ GateResult Plan::evaluate(const Gate& g) const {
     case GateMetric::drift_class:
     case GateMetric::momentum_drift:
     case GateMetric::angular_momentum_drift:
-    case GateMetric::position_error: {
+    case GateMetric::position_error:
+    case GateMetric::energy_rate:
+    case GateMetric::energy_change_mean:
+    case GateMetric::position_bias:
+    case GateMetric::phase_error: {
       const auto& run = drift_.at(drift_key(g));
       r.seconds = run.seconds;
       const DriftCase* c = find_case(run.result.cases, g.integrator);
@@ -296,12 +342,17 @@ GateResult Plan::evaluate(const Gate& g) const {
         r.measured_text = "diverged at t = " + num(c->diverged_at);
         return r;
       }
-      if (g.metric == GateMetric::position_error && !c->reference_failure.empty()) {
+      const bool against_reference = g.metric == GateMetric::position_error || g.metric == GateMetric::position_bias ||
+                                     g.metric == GateMetric::phase_error;
+      if (against_reference && !c->reference_failure.empty()) {
         r.measured_text = "reference failed";
         r.detail = c->reference_failure;
         return r;
       }
-      if (g.metric == GateMetric::energy_error) {
+      if (g.metric == GateMetric::energy_rate || g.metric == GateMetric::energy_change_mean ||
+          g.metric == GateMetric::position_bias || g.metric == GateMetric::phase_error) {
+        judge_signed(r, g, *c);
+      } else if (g.metric == GateMetric::energy_error) {
         judge_at_most(r, c->max_energy_error, *g.max);
         if (c->budget) r.detail += ", energy budget (dissipative)";
       } else if (g.metric == GateMetric::position_error) {

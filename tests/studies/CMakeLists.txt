@@ -8,7 +8,7 @@ odeval_test(studies_tests
 
 # The test plugins, and where plugin_integrator_test finds them.
 add_subdirectory(plugins)
-foreach(plugin leapfrog jacobian_probe failing_step nan_step no_symbol abi_version_99 no_step)
+foreach(plugin leapfrog jacobian_probe failing_step nan_step no_symbol abi_version_99 no_step frozen_clock)
   string(TOUPPER ${plugin} _upper)
   target_compile_definitions(studies_tests PRIVATE ODEVAL_TEST_PLUGIN_${_upper}="$<TARGET_FILE:test_plugin_${plugin}>")
   add_dependencies(studies_tests test_plugin_${plugin})
@@ -222,8 +222,16 @@ add_test(NAME gates.plugin.euler_fails_claimed_gates
 add_test(NAME gates.plugin.old_velocity_fails_claimed_gates
          COMMAND ${_gate_failure} spring/game-loop/drift_class --
                  $<TARGET_FILE:odeval> gate --no-cache --plugin $<TARGET_FILE:test_plugin_game_loop_old_velocity>)
+# A leapfrog whose second kick reads the force at t instead of t + h is
+# leapfrog wherever forces do not depend on t: only the drive of
+# spring-driven, whose order gate the claims bring, sees it.
+add_test(NAME gates.plugin.frozen_clock_fails_the_driven_order
+         COMMAND ${_gate_failure} spring-driven/frozen-clock/order --
+                 $<TARGET_FILE:odeval> gate --no-cache --plugin $<TARGET_FILE:test_plugin_frozen_clock>
+                 --only spring-driven/)
 set_tests_properties(gates.plugin.euler_fails_leapfrog_gates gates.plugin.old_velocity_fails_game_loop_gates
                      gates.plugin.euler_fails_claimed_gates gates.plugin.old_velocity_fails_claimed_gates
+                     gates.plugin.frozen_clock_fails_the_driven_order
                      PROPERTIES LABELS gates TIMEOUT 300)
 
 # run takes one integrator: a built-in or a plugin. The leapfrog plugin's

@@ -75,6 +75,41 @@ TEST(GateFile, MissingBound) {
   EXPECT_NE(e.find("/gates/0: missing required key 'max'"), std::string::npos) << e;
 }
 
+TEST(GateFile, SignedMetricsTakeEitherBoundOfEitherSign) {
+  const GateFile f = parse_gates(one_gate(R"(
+    {"problem": "spring", "integrator": "symplectic-euler", "metric": "energy_change_mean", "dt": 0.1, "max": -0.01},
+    {"problem": "free-fall", "integrator": "explicit-euler", "metric": "position_bias", "dt": 0.02,
+     "direction": [0, 1, 0], "min": 0.001},
+    {"problem": "spring", "integrator": "rk4", "metric": "phase_error", "dt": 0.1, "min": -1, "max": -0.001})"),
+                                 "g.json");
+  ASSERT_EQ(f.gates.size(), 3u);
+  EXPECT_EQ(f.gates[0].metric, GateMetric::energy_change_mean);
+  EXPECT_DOUBLE_EQ(*f.gates[0].max, -0.01);
+  EXPECT_FALSE(f.gates[0].min);
+  EXPECT_EQ(*f.gates[1].direction, Vec3(0, 1, 0));
+  EXPECT_NO_THROW(check_gates(f, builtin_gate_environment()));
+
+  const std::string none =
+      parse_error(one_gate(R"({"problem": "spring", "integrator": "rk4", "metric": "phase_error", "dt": 0.1})"));
+  EXPECT_NE(none.find("/gates/0: metric 'phase_error' needs a bound: expected 'min', 'max' or both"), std::string::npos)
+      << none;
+  const std::string skew = parse_error(one_gate(
+      R"({"problem": "free-fall", "integrator": "rk4", "metric": "position_bias", "dt": 0.1, "direction": [1, 1, 0], "max": 0})"));
+  EXPECT_NE(skew.find("/gates/0/direction: expected a unit vector"), std::string::npos) << skew;
+  const std::string stray = parse_error(one_gate(
+      R"({"problem": "spring", "integrator": "rk4", "metric": "phase_error", "dt": 0.1, "max": 0, "direction": [1, 0, 0]})"));
+  EXPECT_NE(stray.find("/gates/0/direction: key 'direction' does not apply to metric 'phase_error'"), std::string::npos)
+      << stray;
+}
+
+TEST(GateFile, APhaseGateNeedsAnUndampedOscillator) {
+  const GateFile f = parse_gates(
+      one_gate(R"({"problem": "kepler-circular", "integrator": "rk4", "metric": "phase_error", "dt": 0.1, "max": 0})"),
+      "g.json");
+  const std::string e = error_of([&] { check_gates(f, builtin_gate_environment()); });
+  EXPECT_NE(e.find("/gates/0/metric: 'kepler-circular' is not an undamped oscillator"), std::string::npos) << e;
+}
+
 TEST(GateFile, KeyThatDoesNotApplyToTheMetric) {
   const std::string e = parse_error(
       one_gate(R"({"problem": "spring", "integrator": "rk4", "metric": "order", "min": 1, "max": 2, "dt": 0.1})"));
@@ -158,8 +193,8 @@ TEST(GateCheck, StepLongerThanTheSpan) {
   EXPECT_NE(e.find("/gates/0/dt: dt = 10 is longer than the span"), std::string::npos) << e;
 }
 
-// What the gates issue asks of the default file: every built-in integrator
-// on spring, free-fall, kepler-eccentric and cloth, and every reference the
+// What the default file must cover: every built-in integrator on spring,
+// both driven springs, free-fall, kepler-eccentric and cloth, and every reference the
 // studies use on every problem with a closed form.
 TEST(DefaultGates, CoverTheBuiltInIntegratorsAndTheReferences) {
   const GateFile f = default_gates();
@@ -167,7 +202,8 @@ TEST(DefaultGates, CoverTheBuiltInIntegratorsAndTheReferences) {
   EXPECT_NO_THROW(check_gates(f, env));
   std::set<std::pair<std::string, std::string>> gated;
   for (const Gate& g : f.gates) gated.insert({g.problem, g.integrator.empty() ? g.reference : g.integrator});
-  for (const std::string problem : {"spring", "free-fall", "kepler-eccentric", "cloth"}) {
+  for (const std::string problem :
+       {"spring", "spring-driven", "spring-driven-damped", "free-fall", "kepler-eccentric", "cloth"}) {
     for (const auto& choice : env.integrators) {
       EXPECT_TRUE(gated.count({problem, choice.name})) << problem << " / " << choice.name;
     }

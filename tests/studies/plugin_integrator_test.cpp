@@ -22,6 +22,7 @@ const std::string kNanStep = ODEVAL_TEST_PLUGIN_NAN_STEP;
 const std::string kNoSymbol = ODEVAL_TEST_PLUGIN_NO_SYMBOL;
 const std::string kAbi99 = ODEVAL_TEST_PLUGIN_ABI_VERSION_99;
 const std::string kNoStep = ODEVAL_TEST_PLUGIN_NO_STEP;
+const std::string kFrozenClock = ODEVAL_TEST_PLUGIN_FROZEN_CLOCK;
 
 auto keep_going = [](std::int64_t, Real, const State&) { return true; };
 
@@ -50,6 +51,26 @@ TEST(PluginIntegrator, LeapfrogPluginIsVelocityVerletBitForBitWithTheSameEvaluat
   EXPECT_EQ(t.order, 2);
   EXPECT_EQ(t.order_velocity_dependent, 1);
   EXPECT_TRUE(t.symplectic);
+}
+
+TEST(PluginIntegrator, TheStepsTimeReachesTheForceOfADrivenProblem) {
+  // spring-driven's force is F cos(W t + phi): the leapfrog plugin kicks at
+  // t and t + h through the ABI, as velocity Verlet does in odeval, and a
+  // plugin that kicks twice at t is leapfrog on the undriven spring only.
+  const auto after = [](const std::string& problem, Integrator& integrator) {
+    const Problem p = make_problem(problem);
+    State s = p.initial;
+    (void)integrate(p.system, integrator, s, p.t0 + 0.3, 0.05, 400, keep_going);
+    return s;
+  };
+  auto leapfrog = load_plugin_integrator(kLeapfrog).make();
+  auto frozen = load_plugin_integrator(kFrozenClock).make();
+  auto verlet = make_integrator("velocity-verlet");
+  EXPECT_EQ(after("spring-driven", *leapfrog), after("spring-driven", *verlet));
+  EXPECT_EQ(after("spring", *frozen), after("spring", *verlet));
+  const State wrong = after("spring-driven", *frozen);
+  const State right = after("spring-driven", *verlet);
+  EXPECT_GT((wrong.x() - right.x()).norm(), 1e-6);
 }
 
 TEST(PluginIntegrator, CallbacksGiveTheCountedAccelerationsAndTheJacobianProduct) {

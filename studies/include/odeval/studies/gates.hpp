@@ -1,6 +1,6 @@
 #pragma once
 // Accuracy gates: bounds that an integrator (or a reference solver) must meet
-// on a problem, read from a gates file (studies/GATES.md describes the
+// on a problem, read from a gates file (docs/gates.md describes the
 // format; studies/gates.json holds the default gates).
 //
 // Reading is in two steps so that a gates file can be checked without
@@ -38,6 +38,12 @@ enum class GateMetric {
   angular_momentum_drift,  // max |L(t) - L(0)| / L_s at dt over the span <= max
   reference_agreement,     // a reference solver against the closed form: max scaled error <= max
   stable_dt,               // largest stable dt >= min
+  // The signed metrics (min and/or max, of either sign): where the sign of
+  // an error separates schemes whose magnitudes agree.
+  energy_rate,         // slope of log((E + W) / E0) against t at dt over the span, in [min, max]
+  energy_change_mean,  // mean over the samples of (E + W - E0) / E_s at dt over the span
+  position_bias,       // (x - x_ref) . direction / L at the end of the run, mass-weighted over free particles
+  phase_error,         // phase error (rad) at the end of the run on an undamped oscillator: > 0 leads
 };
 [[nodiscard]] const char* to_string(GateMetric m);
 
@@ -63,7 +69,8 @@ struct Gate {
   std::optional<Real> max;
   std::string expect;                  // drift_class: "bounded", "secular" or "exponential"
   std::string component = "position";  // order: "position" or "velocity"
-  std::optional<Real> dt;              // energy_error, drift_class, position_error, momentum drifts
+  std::optional<Real> dt;              // the long-run metrics
+  std::optional<Vec3> direction;       // position_bias: a unit vector
   GateSpan span;
   // order: the dt ladder dt_max / 2^k, k = 0 .. levels - 1 (default: the
   // problem's). `dt_max_scale` multiplies the problem's dt_max instead: a power
@@ -87,8 +94,9 @@ struct GateFile {
 [[nodiscard]] GateFile default_gates();
 
 // The default gates of integrators that are not built in (plugins), from
-// what each claims (IntegratorTraits): its order on spring and
-// kepler-eccentric, its order with velocity-dependent forces on
+// what each claims (IntegratorTraits): its order on spring,
+// kepler-eccentric and spring-driven (a force of t: each stage must see its
+// own time), its order with velocity-dependent forces on
 // spring-damped-under (each within 0.2), and, when it claims to be
 // symplectic, a bounded energy error on spring and kepler-eccentric and the
 // angular momentum conserved to 1e-10 on kepler-eccentric, at the dt of the
