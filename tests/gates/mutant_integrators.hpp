@@ -5,6 +5,7 @@
 // gates judge it against what the real scheme promises.
 
 #include <odeval/core/integrator.hpp>
+#include <odeval/core/integrators/verlet_kernel.hpp>
 
 namespace odeval::mutants {
 
@@ -101,6 +102,172 @@ class RungeKutta4WrongWeights final : public Integrator {
  private:
   State stage_;
   State sum_;
+  Matrix3X a_;
+};
+
+// Explicit Euler that moves with the velocity it has just computed:
+//   v' = v + h a(t, x, v),  x' = x + h v'.
+// The commonest slip of the course's loop: it is symplectic Euler, whose
+// energy stays bounded where explicit Euler's grows by 1 + (h w)^2 a step,
+// and which lands below the exact free fall instead of above it.
+class ExplicitEulerNewVelocity final : public Integrator {
+ public:
+  [[nodiscard]] IntegratorTraits traits() const override { return {"explicit-euler", 1, 1, false}; }
+
+  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+    a_.resize(3, s.size());
+    accelerations(system, t, s.x(), s.v(), a_);
+    s.v() += h * a_;
+    s.x() += h * s.v();
+  }
+
+ private:
+  Matrix3X a_;
+};
+
+// Velocity Verlet with one of its kicks a full h instead of h/2: the
+// velocity receives 3/2 of the force each step, the scheme is consistent
+// with x'' = 3 a / 2 and converges to the wrong motion.
+class VelocityVerletFullKick final : public Integrator {
+ public:
+  explicit VelocityVerletFullKick(bool first) : first_(first) {}
+  [[nodiscard]] IntegratorTraits traits() const override { return {"velocity-verlet", 2, 1, true}; }
+
+  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+    a_.resize(3, s.size());
+    accelerations(system, t, s.x(), s.v(), a_);
+    s.v() += (first_ ? h : h / 2) * a_;
+    s.x() += h * s.v();
+    accelerations(system, t + h, s.x(), s.v(), a_);
+    s.v() += (first_ ? h / 2 : h) * a_;
+  }
+
+ private:
+  bool first_;
+  Matrix3X a_;
+};
+
+// Velocity Verlet that always reuses the end-of-step acceleration as the
+// next step's first kick ("first same as last"), also when the force depends
+// on v: that acceleration was taken at the half-step velocity, so the next
+// first kick sees a(x', v_half) instead of a(x', v'). Still first order with
+// damping, as the real scheme is, but with twice its error constant on the
+// damped spring.
+class VelocityVerletReusedForce final : public Integrator {
+ public:
+  [[nodiscard]] IntegratorTraits traits() const override { return {"velocity-verlet", 2, 1, true}; }
+
+  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+    if (a_.cols() != s.size()) {
+      a_.resize(3, s.size());
+      valid_ = false;
+    }
+    if (!valid_) accelerations(system, t, s.x(), s.v(), a_);
+    s.v() += (h / 2) * a_;
+    s.x() += h * s.v();
+    accelerations(system, t + h, s.x(), s.v(), a_);
+    s.v() += (h / 2) * a_;
+    valid_ = true;  // the slip: the real scheme keeps it only for forces of x alone
+  }
+
+  void reset() override { valid_ = false; }
+
+ private:
+  Matrix3X a_;
+  bool valid_ = false;
+};
+
+// Classical RK4 with one slip each, chosen by the constructor:
+//   first_weight_third: b1 = 1/3 instead of 1/6; the weights sum to 7/6,
+//     the scheme is not even consistent;
+//   stage_time_at_start: k2 evaluated at t instead of t + h/2. Nothing that
+//     depends on x and v alone can see it; a force of t is integrated with
+//     the nodes (0, 0, 1/2, 1), whose sum b c = 1/3 is not 1/2: first order
+//     on a driven spring.
+class RungeKutta4Slip final : public Integrator {
+ public:
+  enum class Slip { first_weight_third, stage_time_at_start };
+  explicit RungeKutta4Slip(Slip slip) : slip_(slip) {}
+  [[nodiscard]] IntegratorTraits traits() const override { return {"rk4", 4, 4, false}; }
+
+  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+    const Index n = s.size();
+    stage_.resize(n);
+    sum_.resize(n);
+    a_.resize(3, n);
+    auto x = s.x();
+    auto v = s.v();
+    auto xs = stage_.x();
+    auto vs = stage_.v();
+    auto sx = sum_.x();
+    auto sv = sum_.v();
+    const Real b1 = slip_ == Slip::first_weight_third ? Real{2} : Real{1};  // in units of 1/6
+    const Real t2 = slip_ == Slip::stage_time_at_start ? t : t + h / 2;
+
+    accelerations(system, t, x, v, a_);  // k1
+    sx = b1 * v;
+    sv = b1 * a_;
+    xs = x + (h / 2) * v;
+    vs = v + (h / 2) * a_;
+    accelerations(system, t2, xs, vs, a_);  // k2
+    sx += 2 * vs;
+    sv += 2 * a_;
+    xs = x + (h / 2) * vs;
+    vs = v + (h / 2) * a_;
+    accelerations(system, t + h / 2, xs, vs, a_);  // k3
+    sx += 2 * vs;
+    sv += 2 * a_;
+    xs = x + h * vs;
+    vs = v + h * a_;
+    accelerations(system, t + h, xs, vs, a_);  // k4
+    sx += vs;
+    sv += a_;
+    x += (h / 6) * sx;
+    v += (h / 6) * sv;
+  }
+
+ private:
+  Slip slip_;
+  State stage_;
+  State sum_;
+  Matrix3X a_;
+};
+
+// Forest-Ruth with Verlet's own coefficients: three Verlet sub-steps of
+// h/3 each instead of the triple jump's 1/(2 - 2^(1/3)), -2^(1/3)/(2 - 2^(1/3)),
+// 1/(2 - 2^(1/3)). The composition is then just Verlet: second order.
+class ForestRuthVerletCoefficients final : public Integrator {
+ public:
+  [[nodiscard]] IntegratorTraits traits() const override { return {"forest-ruth", 4, 1, true}; }
+
+  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+    auto evaluate = [&](Real ti, ConstPoints x, ConstPoints v, Points a) { accelerations(system, ti, x, v, a); };
+    for (int k = 0; k < 3; ++k) kernel_.step(system, s, t + k * h / 3, h / 3, evaluate);
+  }
+
+  void reset() override { kernel_.reset(); }
+
+ private:
+  BasicVerletKernel<Real> kernel_;
+};
+
+// Backward Euler with the force taken at the start of the step:
+//   v' = v + h a(t, x, v),  x' = x + h v'.
+// No longer implicit: it is symplectic Euler, which keeps the oscillator's
+// energy (bounded, mean change small) where backward Euler loses it every
+// step, and which leads in phase where backward Euler lags.
+class BackwardEulerStartForce final : public Integrator {
+ public:
+  [[nodiscard]] IntegratorTraits traits() const override { return {"implicit-euler", 1, 1, false}; }
+
+  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+    a_.resize(3, s.size());
+    accelerations(system, t, s.x(), s.v(), a_);
+    s.v() += h * a_;
+    s.x() += h * s.v();
+  }
+
+ private:
   Matrix3X a_;
 };
 

@@ -11,6 +11,7 @@
 #include <odeval/core/forces/gravitation.hpp>
 #include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/springs.hpp>
+#include <odeval/core/integrator_catalog.hpp>
 #include <odeval/studies/gate_run.hpp>
 
 #include <gtest/gtest.h>
@@ -104,8 +105,64 @@ struct Mutant {
 // (pointers included, so the names would change from one build to the next).
 void PrintTo(const Mutant& m, std::ostream* out) { *out << m.name; }
 
+// A mutant integrator under a built-in's name, judged by that built-in's
+// default gates.
+Mutant integrator_mutant(std::string name, const std::string& integrator, IntegratorFactory make,
+                         std::string expected) {
+  return {std::move(name), [integrator] { return gates_of_integrator(integrator); },
+          [integrator, make = std::move(make)] { return with_integrator(integrator, make); }, std::move(expected)};
+}
+
 std::vector<Mutant> mutants() {
+  using mutants::RungeKutta4Slip;
   return {
+      // The two symplectic Eulers in each other's place: the same error
+      // magnitudes, the same stability limit, the opposite signs (of the
+      // modified energy's h w^2 x v term, of free fall's error).
+      integrator_mutant(
+          "symplectic_euler_x_for_symplectic_euler", "symplectic-euler",
+          [] { return make_integrator("symplectic-euler-x"); }, "spring/symplectic-euler/energy_change_mean"),
+      integrator_mutant(
+          "symplectic_euler_for_symplectic_euler_x", "symplectic-euler-x",
+          [] { return make_integrator("symplectic-euler"); }, "spring/symplectic-euler-x/energy_change_mean"),
+      // Symplectic Euler in explicit Euler's place: bounded, not exponential.
+      integrator_mutant(
+          "explicit_euler_new_velocity", "explicit-euler",
+          [] { return std::make_unique<mutants::ExplicitEulerNewVelocity>(); },
+          "spring/explicit-euler/drift_class/dt0.002"),
+      integrator_mutant(
+          "velocity_verlet_full_first_kick", "velocity-verlet",
+          [] { return std::make_unique<mutants::VelocityVerletFullKick>(true); }, "spring/velocity-verlet/order"),
+      integrator_mutant(
+          "velocity_verlet_full_second_kick", "velocity-verlet",
+          [] { return std::make_unique<mutants::VelocityVerletFullKick>(false); }, "spring/velocity-verlet/order"),
+      // First order either way: only the error constant tells.
+      integrator_mutant(
+          "velocity_verlet_reused_force_with_damping", "velocity-verlet",
+          [] { return std::make_unique<mutants::VelocityVerletReusedForce>(); },
+          "spring-damped-under/velocity-verlet/position_error"),
+      integrator_mutant(
+          "rk4_first_weight_a_third", "rk4",
+          [] { return std::make_unique<RungeKutta4Slip>(RungeKutta4Slip::Slip::first_weight_third); },
+          "spring/rk4/order"),
+      // Invisible without a force of t.
+      integrator_mutant(
+          "rk4_stage_time_at_start", "rk4",
+          [] { return std::make_unique<RungeKutta4Slip>(RungeKutta4Slip::Slip::stage_time_at_start); },
+          "spring-driven/rk4/order"),
+      integrator_mutant(
+          "forest_ruth_verlet_coefficients", "forest-ruth",
+          [] { return std::make_unique<mutants::ForestRuthVerletCoefficients>(); }, "spring/forest-ruth/order"),
+      integrator_mutant(
+          "backward_euler_start_force", "implicit-euler",
+          [] { return std::make_unique<mutants::BackwardEulerStartForce>(); },
+          "spring/implicit-euler/energy_change_mean"),
+      // On the first-order form the midpoint rule moved to the end point,
+      // y' = y + h f(t + h, y'), is backward Euler: it loses the energy the
+      // midpoint rule keeps.
+      integrator_mutant(
+          "implicit_midpoint_at_the_end_point", "implicit-midpoint", [] { return make_integrator("implicit-euler"); },
+          "spring/implicit-midpoint/energy_error"),
       // Explicit Euler's energy on the spring grows by (1 + h^2 w^2) a step.
       {"symplectic_euler_old_velocity", [] { return gates_of_integrator("symplectic-euler"); },
        [] {
