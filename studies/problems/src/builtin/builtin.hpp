@@ -26,7 +26,7 @@ Problem spring_stiff_chain(const ProblemOptions&);
 
 // Run settings for a problem with period (or time scale) T:
 //   output_interval = 0.137 T, t_end = 10 output intervals = 1.37 T (not
-//   commensurate with T, DESIGN.md section 5), dt_max = output_interval / 2^j
+//   commensurate with T, docs/metrics.md), dt_max = output_interval / 2^j
 //   (so every ladder dt divides the output interval exactly in binary
 //   floating point), 8 levels, drift over 300 T with step drift_dt.
 RunSettings periodic_run(Real period, int j, Real drift_dt);

@@ -1,6 +1,6 @@
 #pragma once
 // A problem: a particle system with its initial state, its scales
-// (DESIGN.md section 5), its default run settings and, where one exists, its
+// (docs/metrics.md), its default run settings and, where one exists, its
 // closed-form solution.
 
 #include <odeval/core/particle_system.hpp>
@@ -12,7 +12,7 @@
 
 namespace odeval {
 
-// The units in which every error is measured (DESIGN.md section 5).
+// The units in which every error is measured (docs/metrics.md).
 struct Scales {
   Real length = 1;            // L
   Real velocity = 1;          // V
@@ -52,7 +52,7 @@ struct Problem {
   bool conserves_momentum = false;
   bool conserves_angular_momentum = false;
   // The largest angular frequency of the linearised motion, where known
-  // (springs): the stability limits of DESIGN.md section 3 are h w < c.
+  // (springs): the stability limits of docs/gates.md are h w < c.
   std::optional<Real> max_frequency;
   ExactSolution exact;  // empty when there is no closed form
   // The closed form behind `exact` as data, so that a scene can record it.
