@@ -33,6 +33,7 @@ add_library(odeval_studies
   src/convergence.cpp
   src/drift.cpp
   src/stability.cpp
+  src/linear_step_map.cpp
   src/workprecision.cpp
   src/advice.cpp
   src/trajectories.cpp

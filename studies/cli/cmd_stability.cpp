@@ -1,4 +1,5 @@
-// odeval stability: the largest stable dt beside the theoretical limit.
+// odeval stability: the largest dt below which every dt is stable, its
+// islands, beside the theoretical and linear limits.
 #include "common.hpp"
 
 #include <odeval/studies/manifest.hpp>
@@ -40,7 +41,10 @@ int run(const Args& a, const std::string& command_line) {
 
 void add_stability(CLI::App& app, Invocation& inv) {
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("stability", "Largest stable dt by bisection, beside the theoretical limit");
+  auto* cmd = app.add_subcommand(
+      "stability",
+      "Largest dt below which every dt is stable (bisection, then a 1% grid below), islands of stability above it, "
+      "beside the theoretical and linear limits");
   args->selection.add_options(*cmd);
   args->control.add_options(*cmd);
   args->control.stop = inv.stop;

@@ -145,7 +145,7 @@ class CaseAdvisor {
   }
 
  private:
-  // The stability study's bisection over this case's span.
+  // The stability study's contiguous limit over this case's span.
   std::optional<Real> largest_stable_dt() const {
     StabilitySettings ss;
     ss.periods = c_.span / p_.scales.time;
@@ -473,7 +473,8 @@ Table AdviceResult::table() const {
       "order, constant: the fit error = C dt^p over the ladder's asymptotic range; fit_dt: where it meets 0.9 of the "
       "target (a margin for the fit's own error); predicted_error: the fit at dt, beside the achieved_error. "
       "dt: the recommendation, the largest dt run that met the target (achieved_error), never above stable_dt, the "
-      "largest stable dt over the span (stability study). force_evaluations: its cost over the span; cheapest: the "
+      "largest dt below which every dt is stable over the span (stability study; islands above it are not used). "
+      "force_evaluations: its cost over the span; cheapest: the "
       "fewest on the problem (implicit methods also solve linear systems, not counted). reference_error: the "
       "reference's measured error in the target's metric; no target may lie within 100 times it.");
   t.notes.push_back(

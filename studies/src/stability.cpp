@@ -2,6 +2,7 @@
 
 #include <odeval/problems/stiffness_spectrum.hpp>
 #include <odeval/studies/interrupt.hpp>
+#include <odeval/studies/linear_step_map.hpp>
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
@@ -110,6 +111,101 @@ void set_theory(StabilityCase& c, const Problem& p, const std::string& integrato
   }
 }
 
+// The linear limit on the map: the first h of the grid up from `floor` whose
+// spectral radius exceeds 1, its edge bisected.
+LinearLimit linear_limit_of(LinearStepMap& map, Real floor, Real ceiling, Real ratio, const std::stop_token& stop) {
+  auto unstable = [&](Real h) {
+    throw_if_interrupted(stop);
+    return !(map.spectral_radius(h) <= 1 + kSpectralTolerance);
+  };
+  LinearLimit out;
+  if (unstable(floor)) {
+    out.unstable_everywhere = true;
+    return out;
+  }
+  for (Real lo = floor, hi = floor * ratio; lo < ceiling; lo = hi, hi *= ratio) {
+    if (!unstable(hi)) continue;
+    while (hi - lo > Real{1e-6} * lo) {
+      const Real mid = (lo + hi) / 2;
+      (unstable(mid) ? hi : lo) = mid;
+    }
+    out.dt = lo;
+    return out;
+  }
+  return out;
+}
+
+// Checks every dt below the bisected `top` (run_stability's step 2,
+// stability.hpp): sets the contiguous limit, the islands above it and the
+// resolution.
+template <class Stable>
+void contiguous_limit(StabilityCase& c, Real top, Real floor, const StabilitySettings& s, LinearStepMap* map,
+                      Stable&& stable, const std::stop_token& stop) {
+  const Real r = s.grid_ratio;
+  std::vector<Real> grid;  // descending
+  std::vector<bool> unstable;
+  // The growth of the small motions over the span, rho^steps, flags a dt
+  // past the bound; a run decides. (Near a gap's edges the two measures
+  // differ by the constant between the map's eigenvector norm and the
+  // excursion; the run at the lowest flag and below it settle the edge.)
+  const auto flagged = [&](Real g) {
+    throw_if_interrupted(stop);
+    return !(std::ceil(c.span / g) * std::log(map->spectral_radius(g)) <= std::log(s.factor));
+  };
+  if (map && map->dense()) {
+    for (Real g = top / r; g >= floor; g /= r) {
+      grid.push_back(g);
+      unstable.push_back(flagged(g));
+    }
+    c.resolution = "1% down to " + message_number(floor) + " (linear map; runs where it grows)";
+  } else {
+    const Real bottom = std::max(floor, std::ldexp(top, -s.halvings));
+    for (Real g = top / r; g > top / 2 && g >= floor; g /= r) grid.push_back(g);
+    for (Real g = top / 2; g >= bottom; g /= 2) grid.push_back(g);
+    for (const Real g : grid) unstable.push_back(map ? flagged(g) : !stable(g));
+    c.resolution = "1% on [h/2, h], factors of 2 down to " + message_number(bottom) +
+                   (map ? " (linear map's growth by power iteration; runs where it grows)" : " (runs)");
+  }
+  // The lowest instability a run confirms (the map's flags are checked
+  // from the bottom up until one holds).
+  std::optional<std::size_t> u;
+  for (std::size_t k = grid.size(); k-- > 0;) {
+    if (!unstable[k]) continue;
+    if (map && stable(grid[k])) {
+      unstable[k] = false;
+      continue;
+    }
+    u = k;
+    break;
+  }
+  if (!u) {
+    c.largest_stable_dt = top;
+    return;
+  }
+  // A stable dt below it (a run confirms the map's word), then the edge.
+  std::size_t j = *u + 1;
+  while (j < grid.size() && map && !stable(grid[j])) ++j;
+  for (std::size_t k = *u; k < j; ++k) unstable[k] = true;
+  if (j < grid.size()) {
+    Real lo = grid[j], hi = grid[j - 1];
+    while (hi - lo > s.relative_tolerance * lo) {
+      const Real mid = (lo + hi) / 2;
+      (stable(mid) ? lo : hi) = mid;
+    }
+    c.largest_stable_dt = lo;
+  }
+  // The stable stretches above it, ascending; the topmost ends at `top`.
+  std::optional<Real> low;
+  for (std::size_t k = *u; k-- > 0;) {
+    if (!unstable[k] && !low) low = grid[k];
+    if (unstable[k] && low) {
+      c.islands.push_back({*low, grid[k + 1]});
+      low.reset();
+    }
+  }
+  c.islands.push_back({low ? *low : top, top});
+}
+
 StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const StabilitySettings& s,
                        std::optional<Real> computed_w, const std::stop_token& stop) {
   StabilityCase c;
@@ -160,14 +256,57 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
       (stable(mid) ? lo : hi) = mid;
     }
   }
-  if (lo > 0) c.largest_stable_dt = lo;
-  // A run of its own rather than a comparison with the bisection's result,
-  // which assumes a single stable interval.
+  // The one-step map of the linearisation, where there is one: the linear
+  // limit, and the check of every dt below the bisection's.
+  std::optional<LinearStepMap> map;
+  if (s.use_linear_map) map = LinearStepMap::make(p, choice, std::min(T / 10, c.span));
+  if (map && map->dense() && !is_implicit(choice.name)) {
+    const LinearLimit linear = linear_limit_of(*map, floor, c.span, s.grid_ratio, stop);
+    c.linear_dt = linear.dt;
+    c.linear_unstable = linear.unstable_everywhere;
+    if (!c.theoretical_dt && c.linear_dt) {
+      c.theoretical_dt = c.linear_dt;
+      c.theory_note = "linear: the spectral radius of the one-step map of the linearisation at t0 reaches 1";
+    } else if (!c.theoretical_dt && !linear.unstable_everywhere) {
+      c.theory_note = "linear: the one-step map of the linearisation at t0 is stable up to the span";
+    }
+  }
+  if (lo > 0) {
+    c.bisected_dt = lo;
+    // Where no h is stable in theory the finite span's figure is only a
+    // note: not worth checking below.
+    if (c.linear_unstable) {
+      c.largest_stable_dt = lo;
+    } else {
+      contiguous_limit(c, lo, floor, s, map ? &*map : nullptr, stable, stop);
+    }
+  }
+  // No stable h at all in theory (explicit Euler without damping): what the
+  // finite span allowed is a note, not a limit.
+  const bool none_in_theory = map ? c.linear_unstable : c.theory_note.rfind("none:", 0) == 0;
+  if (none_in_theory && c.largest_stable_dt) {
+    c.finite_span_dt = c.largest_stable_dt;
+    c.largest_stable_dt.reset();
+    c.theory_note = std::string(map ? "none: the one-step map's spectral radius exceeds 1 at every h down to " +
+                                          message_number(floor)
+                                    : "none: unstable for every h > 0") +
+                    "; over this span dt = " + message_number(*c.finite_span_dt) +
+                    " stays within the bound (bisected; a figure that shrinks as the span grows)";
+  }
+  // A run of its own rather than a comparison with the limit: the stable
+  // dt need not form one interval.
   if (stiff && kFrameTime <= c.span) c.stable_at_frame_time = stable(kFrameTime);
   return c;
 }
 
 }  // namespace
+
+std::optional<LinearLimit> linear_stability_limit(const Problem& p, const IntegratorChoice& integrator, Real floor,
+                                                  Real ceiling) {
+  std::optional<LinearStepMap> map = LinearStepMap::make(p, integrator, floor);
+  if (!map) return std::nullopt;
+  return linear_limit_of(*map, floor, ceiling, Real{1.01}, {});
+}
 
 StabilityResult run_stability(const std::vector<Problem>& problems, const std::vector<IntegratorChoice>& integrators,
                               const StabilitySettings& settings, const RunControl& control) {
@@ -195,14 +334,27 @@ StabilityResult run_stability(const std::vector<Problem>& problems, const std::v
   return result;
 }
 
+namespace {
+
+std::string islands_text(const std::vector<StabilityCase::Island>& islands) {
+  std::string out;
+  for (const auto& i : islands) {
+    out += (out.empty() ? "" : "; ") + message_number(i.low) + " to " + message_number(i.high);
+  }
+  return out;
+}
+
+}  // namespace
+
 Table StabilityResult::table() const {
   Table t;
   t.name = "stability";
-  t.title = "Stability: largest stable dt";
+  t.title = "Stability: largest dt below which every dt is stable";
   // New columns go at the end: reports/odeval_report reads these by name,
   // and older tables must stay readable.
-  t.columns = {"problem", "integrator",  "span", "largest_stable_dt",   "theoretical_dt",
-               "ratio",   "theory_note", "runs", "stable_at_frame_time"};
+  t.columns = {"problem",   "integrator",  "span", "largest_stable_dt",    "theoretical_dt",
+               "ratio",     "theory_note", "runs", "stable_at_frame_time", "islands",
+               "linear_dt", "resolution"};
   for (const auto& c : cases) {
     std::vector<Cell> row = {c.problem, c.integrator, c.span};
     if (c.largest_stable_dt) {
@@ -216,17 +368,33 @@ Table StabilityResult::table() const {
     row.emplace_back(c.theory_note);
     row.emplace_back(static_cast<std::int64_t>(c.runs));
     row.emplace_back(c.stable_at_frame_time ? Cell{*c.stable_at_frame_time} : Cell{});
+    row.emplace_back(islands_text(c.islands));
+    if (c.linear_dt) {
+      row.emplace_back(*c.linear_dt);
+    } else {
+      row.emplace_back(c.linear_unstable ? Cell{std::string("none")} : Cell{});
+    }
+    row.emplace_back(c.resolution);
     add_row(t, c.case_index, std::move(row));
   }
   t.notes.push_back(
-      "Stable: over the span the state stays finite and within 10 of its initial scale; bisection to "
-      "0.1%, from a bracket of theoretical_dt +-2% where that holds (runs confirm it; else widened by "
-      "factors of 2), else from T/10. theoretical_dt = (h w)_max / w_max: 2 for the symplectic Eulers "
-      "and Verlet, 2 sqrt(2) for rk4, 1.5734 for forest-ruth; w_max stated on undamped springs, "
-      "computed (largest eigenvalue of M^-1 K at t0) on stiff problems. Implicit methods: A-stable, no "
-      "linear limit (a measured limit is nonlinear: where Newton stops converging, or the midpoint "
-      "rule's energy instability). stable_at_frame_time: one run at dt = 1/60 s, stiff problems only "
-      "(\"not bisected\": an implicit method on a stiff problem, run at the frame time only).");
+      "largest_stable_dt: every dt up to it stable (over the span the state stays finite and within 10 of its "
+      "initial scale). Found by bisection to 0.1% (from theoretical_dt +-2% where a formula gives it, else from "
+      "T/10 doubled or halved), then every dt below checked on a grid of ratio 1.01 (resolution): on spring "
+      "problems up to 20 free particles by the growth over the span of the one-step map of the linearisation, down "
+      "to the floor; else on [h/2, h] and at h/4, by the map's growth estimated by power iteration (larger spring "
+      "problems) or by runs. A run confirms each instability the map shows; the lowest ends the stretch and its "
+      "edge is bisected. islands: stable dt above it (grid resolution; the topmost ends at the bisection's "
+      "result). \"none\": no stable dt down to the floor, or the linear map is unstable at every h (explicit "
+      "Euler without damping), the finite span's figure then in theory_note.");
+  t.notes.push_back(
+      "theoretical_dt = (h w)_max / w_max: 2 for the symplectic Eulers and Verlet, 2 sqrt(2) for rk4, 1.5734 for "
+      "forest-ruth; w_max stated on undamped springs, computed (largest eigenvalue of M^-1 K at t0) on stiff "
+      "problems; elsewhere the linear limit. linear_dt: the smallest h where the spectral radius of the one-step map "
+      "of the linearisation at t0 exceeds 1 (bisected to 1e-6; \"none\": already at the floor). Implicit methods: "
+      "A-stable, no linear limit (a measured limit is nonlinear: where Newton stops converging, or the midpoint "
+      "rule's energy instability). stable_at_frame_time: one run at dt = 1/60 s, stiff problems only (\"not "
+      "bisected\": an implicit method on a stiff problem, run at the frame time only).");
   return t;
 }
 

@@ -92,8 +92,9 @@ TEST(StiffStability, TheFrameTimeColumnComesLastAndOnlyForStiffProblems) {
                                {builtin_integrator("symplectic-euler")}, {}, RunControl{1});
   const Table t = r.table();
   // The report reads the first columns by name; new ones are appended.
-  const std::vector<std::string> expected = {"problem", "integrator",  "span", "largest_stable_dt",   "theoretical_dt",
-                                             "ratio",   "theory_note", "runs", "stable_at_frame_time"};
+  const std::vector<std::string> expected = {
+      "problem", "integrator",           "span",    "largest_stable_dt", "theoretical_dt", "ratio", "theory_note",
+      "runs",    "stable_at_frame_time", "islands", "linear_dt",         "resolution"};
   EXPECT_EQ(t.columns, expected);
   ASSERT_EQ(t.rows.size(), 2u);
   const std::size_t frame = column(t, "stable_at_frame_time");

@@ -8,7 +8,9 @@
 // level past it, for the fit). The errors are fitted by C h^p over their
 // asymptotic range (fit_order's rule); the fit is solved for the h where it
 // meets the target, rounded down onto the grid G / n and capped at the
-// largest stable dt over the span (the stability study's bisection). Then the
+// stability study's limit over the span: the largest dt below which every dt
+// is stable (an island of stability above an unstable gap is never used:
+// every run the advisor makes is at or below the cap). Then the
 // recommendation is verified by a run at that dt. Where the run misses the
 // target (the fit did not hold), or where there is no fit, the answer is
 // bisected (over n) between the largest dt seen to meet the target and the
@@ -92,7 +94,7 @@ struct AdviceCase {
   Real constant = 0;  // C in C h^p (scaled units)
   std::string fit_why;
   std::optional<Real> fit_dt;              // where the fit meets the target, before rounding and capping
-  std::optional<Real> stable_dt;           // largest stable dt over the span; empty: none
+  std::optional<Real> stable_dt;           // every dt up to it stable over the span; empty: none
   std::optional<std::size_t> recommended;  // index into points
   std::string status;
   [[nodiscard]] const AdvicePoint* recommendation() const { return recommended ? &points[*recommended] : nullptr; }
