@@ -145,13 +145,16 @@ class CaseAdvisor {
   }
 
  private:
-  // The stability study's contiguous limit over this case's span.
+  // The stability study's contiguous limit over this case's span. Where no
+  // h is stable in theory (explicit Euler without damping) the study says
+  // "none", but over a finite span the figure it bisected holds.
   std::optional<Real> largest_stable_dt() const {
     StabilitySettings ss;
     ss.periods = c_.span / p_.scales.time;
     RunControl one;
     one.stop = stop_;
-    return run_stability({p_}, {choice_}, ss, one).cases.at(0).largest_stable_dt;
+    const StabilityCase c = run_stability({p_}, {choice_}, ss, one).cases.at(0);
+    return c.largest_stable_dt ? c.largest_stable_dt : c.finite_span_dt;
   }
 
   const AdvicePoint& at(std::int64_t n) const { return c_.points[index_.at(n)]; }

@@ -165,8 +165,10 @@ TEST_P(AdviceMeetsItsTarget, ForEveryBuiltInIntegratorWithinAFactorTwoOfTheLarge
     EXPECT_FALSE(again.diverged);
     EXPECT_LE(again.error, c.target);
     EXPECT_EQ(again.error, rec->error);  // the same run, bit for bit
-    // Never beyond the stability limit.
-    const auto& stable = limits.cases.at(i).largest_stable_dt;
+    // Never beyond the stability limit over the span (explicit Euler on the
+    // undamped spring: "none" in theory, the finite span's figure here).
+    const StabilityCase& limit = limits.cases.at(i);
+    const auto stable = limit.largest_stable_dt ? limit.largest_stable_dt : limit.finite_span_dt;
     ASSERT_TRUE(stable.has_value());
     EXPECT_LE(rec->dt, *stable);
     // Within a factor 2 of the largest dt (on the grid, and stable) that meets it.

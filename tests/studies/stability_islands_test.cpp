@@ -125,6 +125,27 @@ TEST(StabilityIslands, ExplicitEulerOnTheUndampedSpringHasNoStableDt) {
   EXPECT_NEAR(*damped->dt, 0.2, 1e-5);
 }
 
+// Power iteration (the map of large networks) against the dense spectral
+// radius: in forest-ruth's gap one eigenvalue dominates (rho = 3.68998 at
+// h w = 2, from the 2 x 2 map written out independently), and inside the
+// stable interval (rho = 0.87536 at h w = 1) the estimate stays below 1.
+TEST(StabilityIslands, PowerIterationFindsTheGapsGrowth) {
+  auto map = LinearStepMap::make(make_problem("spring-damped-under"), builtin_integrator("forest-ruth"), 0.5);
+  ASSERT_TRUE(map);
+  ASSERT_TRUE(map->dense());
+  const Real rho = map->spectral_radius(2);
+  EXPECT_NEAR(rho, 3.68998, 1e-5);
+  EXPECT_NEAR(map->growth_estimate(2), rho, 1e-3 * rho);
+  EXPECT_NEAR(map->spectral_radius(1), 0.87536, 1e-5);
+  EXPECT_LT(map->growth_estimate(1), 1);
+  // The default cloth is past the dense limit: its check below the bisected
+  // dt is by power iteration.
+  const auto r = run_stability({make_problem("cloth")}, {builtin_integrator("symplectic-euler")}, {}, RunControl{1});
+  ASSERT_EQ(r.cases.size(), 1u);
+  EXPECT_NE(r.cases[0].resolution.find("power iteration"), std::string::npos) << r.cases[0].resolution;
+  EXPECT_TRUE(r.cases[0].largest_stable_dt);
+}
+
 // Problems that are not spring networks have no map: orbits are checked by
 // runs.
 TEST(StabilityIslands, OrbitsHaveNoLinearMap) {

@@ -382,12 +382,14 @@ TEST(Stability, LargestStableDtMatchesTheOscillatorLimits) {
     EXPECT_LE(hw, limits[i] * 1.001) << r.cases[i].integrator;
     EXPECT_GE(hw, limits[i] * 0.97) << r.cases[i].integrator;
   }
-  // Explicit Euler has no stable h in theory; over a finite span S it stays
-  // within the bound while its amplitude growth exp(h w^2 S / 2) stays below
-  // 9 to 10 (|x - x0| <= 10 L is met when the amplitude reaches 9 L, |v| <=
-  // 10 V at 10 L): h w^2 S between ln 81 and ln 100, with 5% margin.
-  ASSERT_TRUE(r.cases[5].largest_stable_dt);
-  const Real growth = *r.cases[5].largest_stable_dt * w * w * r.cases[5].span;
+  // Explicit Euler has no stable h in theory ("none"); over a finite span S
+  // it stays within the bound while its amplitude growth exp(h w^2 S / 2)
+  // stays below 9 to 10 (|x - x0| <= 10 L is met when the amplitude reaches
+  // 9 L, |v| <= 10 V at 10 L): h w^2 S between ln 81 and ln 100, with 5%
+  // margin. That figure is a note, not the limit.
+  EXPECT_FALSE(r.cases[5].largest_stable_dt);
+  ASSERT_TRUE(r.cases[5].finite_span_dt);
+  const Real growth = *r.cases[5].finite_span_dt * w * w * r.cases[5].span;
   EXPECT_GE(growth, std::log(81.0) * 0.95);
   EXPECT_LE(growth, std::log(100.0) * 1.05);
   EXPECT_FALSE(r.cases[5].theoretical_dt);
