@@ -217,7 +217,15 @@ Real LinearStepMap::spectral_radius(Real h) {
   if (!m.allFinite()) return std::numeric_limits<Real>::infinity();
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(m, false);
   if (solver.info() != Eigen::Success) return std::numeric_limits<Real>::infinity();
-  return solver.eigenvalues().cwiseAbs().maxCoeff();
+  // Eigenvalues within kRigidEigenvalueDistance of 1 are rigid motions (a
+  // free pair's translation and rotation): a Jordan block at 1, whose
+  // motion grows linearly in t, and whose computed eigenvalues scatter by
+  // sqrt(rounding) ~ 1e-8 about 1, some above it. They are not counted.
+  Real rho = 0;
+  for (const auto& lambda : solver.eigenvalues()) {
+    if (std::abs(lambda - 1.0) > kRigidEigenvalueDistance) rho = std::max(rho, std::abs(lambda));
+  }
+  return rho;
 }
 
 }  // namespace odeval

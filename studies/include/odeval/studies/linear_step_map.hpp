@@ -42,6 +42,12 @@ namespace odeval {
 // study solves hundreds of them per integrator.
 inline constexpr Index kDenseMapParticleLimit = 20;
 
+// Eigenvalues this close to 1 are rigid motions, not counted in the
+// spectral radius (LinearStepMap::spectral_radius). A mode of frequency w
+// has |lambda - 1| ~ h w, so only modes with h w below it are left out;
+// explicit Euler's growth 1 + (h w)^2 / 2 on them is below 1e-12 a step.
+inline constexpr Real kRigidEigenvalueDistance = 1e-6;
+
 // Steps of the power iteration's estimate of the largest growth.
 inline constexpr int kPowerIterations = 64;
 
@@ -58,8 +64,9 @@ class LinearStepMap {
   // The 2F x 2F matrix of one step of size h (F coordinates reached):
   // coordinates first, then velocities.
   [[nodiscard]] Eigen::MatrixXd matrix(Real h);
-  // max |lambda| of matrix(h) when dense(), else its power-iteration
-  // estimate (growth_estimate); infinity when a step throws or is not finite.
+  // max |lambda| of matrix(h) when dense() (rigid motions aside: see
+  // kRigidEigenvalueDistance), else its power-iteration estimate
+  // (growth_estimate); infinity when a step throws or is not finite.
   [[nodiscard]] Real spectral_radius(Real h);
   // The growth per step of a fixed start vector over the second half of
   // kPowerIterations steps: a lower estimate of the spectral radius, close
