@@ -146,6 +146,20 @@ TEST(StabilityIslands, PowerIterationFindsTheGapsGrowth) {
   EXPECT_TRUE(r.cases[0].largest_stable_dt);
 }
 
+// A free pair has rigid motions (translation, rotation): eigenvalue 1 in a
+// Jordan block, whose computed eigenvalues scatter above 1 by ~1e-8. They
+// must not make every h unstable: the pair's limit is its axial damped
+// oscillator's, 2 (sqrt(1 + zeta^2) - zeta) for symplectic Euler (the trace
+// condition of its 2 x 2 map), w = 1, zeta = 1/30.
+TEST(StabilityIslands, RigidMotionsDoNotCountAsInstability) {
+  const auto linear =
+      linear_stability_limit(make_problem("spring-pair"), builtin_integrator("symplectic-euler"), 1e-3, 10);
+  ASSERT_TRUE(linear);
+  ASSERT_TRUE(linear->dt);
+  const Real zeta = Real{1} / 30;
+  EXPECT_NEAR(*linear->dt, 2 * (std::sqrt(1 + zeta * zeta) - zeta), 1e-4);
+}
+
 // Problems that are not spring networks have no map: orbits are checked by
 // runs.
 TEST(StabilityIslands, OrbitsHaveNoLinearMap) {
