@@ -145,13 +145,16 @@ class CaseAdvisor {
   }
 
  private:
-  // The stability study's bisection over this case's span.
+  // The stability study's contiguous limit over this case's span. Where no
+  // h is stable in theory (explicit Euler without damping) the study says
+  // "none", but over a finite span the figure it bisected holds.
   std::optional<Real> largest_stable_dt() const {
     StabilitySettings ss;
     ss.periods = c_.span / p_.scales.time;
     RunControl one;
     one.stop = stop_;
-    return run_stability({p_}, {choice_}, ss, one).cases.at(0).largest_stable_dt;
+    const StabilityCase c = run_stability({p_}, {choice_}, ss, one).cases.at(0);
+    return c.largest_stable_dt ? c.largest_stable_dt : c.finite_span_dt;
   }
 
   const AdvicePoint& at(std::int64_t n) const { return c_.points[index_.at(n)]; }
@@ -473,7 +476,8 @@ Table AdviceResult::table() const {
       "order, constant: the fit error = C dt^p over the ladder's asymptotic range; fit_dt: where it meets 0.9 of the "
       "target (a margin for the fit's own error); predicted_error: the fit at dt, beside the achieved_error. "
       "dt: the recommendation, the largest dt run that met the target (achieved_error), never above stable_dt, the "
-      "largest stable dt over the span (stability study). force_evaluations: its cost over the span; cheapest: the "
+      "largest dt below which every dt is stable over the span (stability study; islands above it are not used). "
+      "force_evaluations: its cost over the span; cheapest: the "
       "fewest on the problem (implicit methods also solve linear systems, not counted). reference_error: the "
       "reference's measured error in the target's metric; no target may lie within 100 times it.");
   t.notes.push_back(
