@@ -135,15 +135,21 @@ def stability_cell(rows):
     r = rows[0]
     measured = r.get("largest_stable_dt")
     theory = finite_number(r.get("theoretical_dt"))
+    if theory is None:
+        theory = finite_number(r.get("linear_dt"))
     text = number(measured) if finite_number(measured) is not None else str(measured or "—")
-    return f"{text} ({number(theory)})" if theory is not None else text
+    if theory is not None:
+        text += f" ({number(theory)})"
+    if r.get("islands"):
+        text += f"; islands {r['islands']}"
+    return text
 
 
 def stability_section(stability):
-    unit = stability.notes[0] if stability.notes else ""
     return ["## Largest stable dt", "",
-            "The measured limit, with the linear theory's in brackets where there is one "
-            f"([stability.md](stability.md)). {unit}".rstrip(), "",
+            "The largest dt below which every dt is stable, in the problem's time unit, with the linear "
+            "theory's limit in brackets where there is one, and the stable stretches above it "
+            "([stability.md](stability.md)).", "",
             matrix(stability, stability_cell), ""]
 
 
