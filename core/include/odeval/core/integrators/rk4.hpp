@@ -30,47 +30,61 @@ class BasicRungeKutta4 final : public BasicIntegrator<S> {
     // separate vector expressions they cost sixteen passes over memory a
     // step, which on a 256 x 256 cloth cost more than the arithmetic.
     const Index m = 3 * n;
-    // Seven distinct buffers: __restrict lets the compiler vectorise the
-    // loops without run-time alias checks.
-    S* __restrict x = s.data().data();
-    S* __restrict v = x + m;
-    S* __restrict xs = stage_.data().data();
-    S* __restrict vs = xs + m;
-    S* __restrict sx = sum_.data().data();  // k1 + 2 k2 + 2 k3 + k4, position part
-    S* __restrict sv = sx + m;              // the same, velocity part
-    const S* __restrict a = a_.data();
+    S* x = s.data().data();
+    S* xs = stage_.data().data();
+    S* sx = sum_.data().data();  // k1 + 2 k2 + 2 k3 + k4: position part, then velocity part
+    const S* a = a_.data();
     const S h2 = h / 2;
 
     this->accelerations(system, t, s.x(), s.v(), a_);  // k1 = (v, a)
-    for (Index k = 0; k < m; ++k) {
-      sx[k] = v[k];
-      sv[k] = a[k];
-      xs[k] = x[k] + h2 * v[k];
-      vs[k] = v[k] + h2 * a[k];
-    }
+    first_stage(m, h2, x, x + m, a, xs, xs + m, sx, sx + m);
     this->accelerations(system, t + h2, stage_.x(), stage_.v(), a_);  // k2 = (vs, a)
-    for (Index k = 0; k < m; ++k) {
-      sx[k] += 2 * vs[k];
-      sv[k] += 2 * a[k];
-      xs[k] = x[k] + h2 * vs[k];  // k2's velocity, before vs is overwritten
-      vs[k] = v[k] + h2 * a[k];
-    }
+    middle_stage(m, h2, x, x + m, a, xs, xs + m, sx, sx + m);
     this->accelerations(system, t + h2, stage_.x(), stage_.v(), a_);  // k3
-    for (Index k = 0; k < m; ++k) {
-      sx[k] += 2 * vs[k];
-      sv[k] += 2 * a[k];
-      xs[k] = x[k] + h * vs[k];
-      vs[k] = v[k] + h * a[k];
-    }
+    middle_stage(m, h, x, x + m, a, xs, xs + m, sx, sx + m);
     this->accelerations(system, t + h, stage_.x(), stage_.v(), a_);  // k4
-    const S h6 = h / 6;
-    for (Index k = 0; k < m; ++k) {
-      x[k] += h6 * (sx[k] + vs[k]);
-      v[k] += h6 * (sv[k] + a[k]);
-    }
+    last_stage(m, h / 6, a, xs + m, sx, sx + m, x, x + m);
   }
 
  private:
+  // The fused loops. Within one call the seven arrays are distinct (the
+  // state's and stage's halves, the sums, the accelerations) and no other
+  // path reads or writes them while it runs, so __restrict on the parameters
+  // is true, and lets the compiler vectorise without run-time alias checks.
+  // (On pointers declared in step() it would not be: accelerations() reads
+  // and writes the same buffers through the states and a_.)
+
+  // After k1 = (v, a): the sum starts at k1, the stage is y + c k1.
+  static void first_stage(Index m, S c, const S* __restrict x, const S* __restrict v, const S* __restrict a,
+                          S* __restrict xs, S* __restrict vs, S* __restrict sx, S* __restrict sv) {
+    for (Index k = 0; k < m; ++k) {
+      sx[k] = v[k];
+      sv[k] = a[k];
+      xs[k] = x[k] + c * v[k];
+      vs[k] = v[k] + c * a[k];
+    }
+  }
+
+  // After k2 or k3 = (vs, a): the sum gains 2 k, the stage becomes y + c k.
+  static void middle_stage(Index m, S c, const S* __restrict x, const S* __restrict v, const S* __restrict a,
+                           S* __restrict xs, S* __restrict vs, S* __restrict sx, S* __restrict sv) {
+    for (Index k = 0; k < m; ++k) {
+      sx[k] += 2 * vs[k];
+      sv[k] += 2 * a[k];
+      xs[k] = x[k] + c * vs[k];  // the stage's velocity, before vs is overwritten
+      vs[k] = v[k] + c * a[k];
+    }
+  }
+
+  // After k4 = (vs, a): y += h/6 (k1 + 2 k2 + 2 k3 + k4), c = h/6.
+  static void last_stage(Index m, S c, const S* __restrict a, const S* __restrict vs, const S* __restrict sx,
+                         const S* __restrict sv, S* __restrict x, S* __restrict v) {
+    for (Index k = 0; k < m; ++k) {
+      x[k] += c * (sx[k] + vs[k]);
+      v[k] += c * (sv[k] + a[k]);
+    }
+  }
+
   State stage_;
   State sum_;
   typename Shapes<S>::Matrix3X a_;
