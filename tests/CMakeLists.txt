@@ -26,6 +26,7 @@ odeval_test(core_tests
     core/integrator_properties_test.cpp
     core/integrate_test.cpp
     core/implicit_test.cpp
+    core/baraff_witkin_test.cpp
     core/newton_matrix_reuse_test.cpp
     core/step_matrix_test.cpp
     core/pairwise_test.cpp

@@ -3,6 +3,7 @@
 #include <odeval/core/integrators/forest_ruth.hpp>
 #include <odeval/core/integrators/implicit_euler.hpp>
 #include <odeval/core/integrators/implicit_euler_linear.hpp>
+#include <odeval/core/integrators/implicit_euler_linear_full.hpp>
 #include <odeval/core/integrators/implicit_midpoint.hpp>
 #include <odeval/core/integrators/rk4.hpp>
 #include <odeval/core/integrators/symplectic_euler.hpp>
@@ -44,7 +45,10 @@ std::span<const IntegratorEntry> integrator_catalog() {
       any_scalar<BasicForestRuth>("Forest-Ruth triple-jump composition of Verlet (order 4, symplectic)"),
       entry<ImplicitEuler>("backward Euler by Newton's method (order 1, L-stable, damps)"),
       entry<ImplicitMidpoint>("implicit midpoint rule by Newton's method (order 2, symplectic, A-stable)"),
-      entry<ImplicitEulerLinear>("Baraff-Witkin linearised backward Euler, one solve a step (order 1)"),
+      entry<ImplicitEulerLinear>(
+          "linearised backward Euler, one solve a step, with the definite part of df/dx (Choi-Ko 2002) (order 1)"),
+      entry<ImplicitEulerLinearFull>(
+          "linearised backward Euler, one solve a step, with Baraff-Witkin's full df/dx (may be indefinite) (order 1)"),
   };
   return catalog;
 }

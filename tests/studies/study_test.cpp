@@ -22,9 +22,16 @@ namespace {
 
 // The theory of each scheme (DESIGN.md section 3), written here, not read
 // from the code.
-const std::map<std::string, int> kTheoryPositionOnly = {
-    {"explicit-euler", 1}, {"symplectic-euler", 1}, {"symplectic-euler-x", 1}, {"velocity-verlet", 2},      {"rk4", 4},
-    {"forest-ruth", 4},    {"implicit-euler", 1},   {"implicit-midpoint", 2},  {"implicit-euler-linear", 1}};
+const std::map<std::string, int> kTheoryPositionOnly = {{"explicit-euler", 1},
+                                                        {"symplectic-euler", 1},
+                                                        {"symplectic-euler-x", 1},
+                                                        {"velocity-verlet", 2},
+                                                        {"rk4", 4},
+                                                        {"forest-ruth", 4},
+                                                        {"implicit-euler", 1},
+                                                        {"implicit-midpoint", 2},
+                                                        {"implicit-euler-linear", 1},
+                                                        {"implicit-euler-linear-full", 1}};
 
 // A tabular copy with the wall-time column blanked: everything else must be
 // bit-identical between runs.
