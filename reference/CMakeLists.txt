@@ -10,6 +10,7 @@ add_library(odeval_reference
   src/closed_forms.cpp
   src/closed_form_reference.cpp
   src/cvode_reference.cpp
+  src/timed_linear_solver.cpp
   src/gsl_reference.cpp
   src/odeint_reference.cpp
   src/catalog.cpp)

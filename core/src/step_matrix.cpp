@@ -68,7 +68,10 @@ void StepMatrix::add(Index row, Index col, Real c, const Mat3& block) {
 bool StepMatrix::finish() {
   if (dense_) {
     coupling_ = (dense_matrix_ - Eigen::MatrixXd::Identity(3 * n_, 3 * n_)).cwiseAbs().rowwise().sum().maxCoeff();
-    dense_lu_.compute(dense_matrix_);
+    (void)factor([&] {
+      dense_lu_.compute(dense_matrix_);
+      return true;
+    });
     return true;
   }
   if (reuse_pattern_ && (pattern_broken_ || next_block_ != slots_.size())) {
@@ -110,6 +113,8 @@ void StepMatrix::record_pattern() {
 }
 
 bool StepMatrix::solve(ConstPoints r, Points y, Real accuracy) {
+  const Timing timing(work_.solve_seconds, work_.factorisation_seconds);
+  ++work_.solves;
   const Index n = r.cols();
   Eigen::Map<Matrix3X>(rhs_.data(), 3, n) = r;
   const auto finite = [&] { return solution_.allFinite(); };
@@ -202,10 +207,10 @@ bool StepMatrix::solve_direct() {
     }
     // Only the definite part is symmetric by construction; the exact
     // Jacobian of a damped spring is not.
-    if (definite_ && factor_symmetric()) {
+    if (definite_ && factor([&] { return factor_symmetric(); })) {
       factors_ = Factors::symmetric;
     } else {
-      if (!factor_lu()) return false;
+      if (!factor([&] { return factor_lu(); })) return false;
       factors_ = Factors::lu;
     }
   }
@@ -214,7 +219,7 @@ bool StepMatrix::solve_direct() {
     if (solve_symmetric()) return true;
     // Not accurate enough on this right-hand side: the LU, for the rest of
     // this assembly.
-    if (!factor_lu()) return false;
+    if (!factor([&] { return factor_lu(); })) return false;
     factors_ = Factors::lu;
   }
   method_ = "sparse LU";

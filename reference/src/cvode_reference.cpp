@@ -27,6 +27,7 @@
 #include "defaults.hpp"
 #include "factories.hpp"
 #include "jacobian.hpp"
+#include "timed_linear_solver.hpp"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
@@ -47,6 +48,7 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <memory>
@@ -163,6 +165,13 @@ class CvodeIntegration {
   VectorPtr serial_template_;
   MatrixPtr matrix_;
   LinearSolverPtr linear_solver_;
+  // BDF: the solver CVODE sees, linear_solver_ with its setups and solves
+  // timed; and the times of the force and Jacobian evaluations, the unit and
+  // the other part of the cost (SolverStatistics).
+  detail::LinearSolverTimes linear_solver_times_;
+  LinearSolverPtr timed_solver_;
+  double rhs_seconds_ = 0;
+  double jacobian_seconds_ = 0;
   NonlinearSolverPtr nonlinear_solver_;
   CvodeMemoryPtr memory_;
 };
@@ -229,11 +238,17 @@ void CvodeIntegration::setup_linear_solver() {
     serial_template_.reset(require(N_VMake_Serial(dim, y_.data().data(), context_.get()), "N_VMake_Serial"));
     matrix_template = serial_template_.get();
   }
+  const auto timed = [this] {
+    timed_solver_.reset(
+        require(detail::make_timed_linear_solver(linear_solver_.get(), &linear_solver_times_, context_.get()),
+                "make_timed_linear_solver"));
+    return timed_solver_.get();
+  };
   switch (solver_) {
     case LinearSolver::dense:
       matrix_.reset(require(SUNDenseMatrix(dim, dim, context_.get()), "SUNDenseMatrix"));
       linear_solver_.reset(require(SUNLinSol_Dense(matrix_template, matrix_.get(), context_.get()), "SUNLinSol_Dense"));
-      check_ls(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+      check_ls(CVodeSetLinearSolver(memory_.get(), timed(), matrix_.get()), "CVodeSetLinearSolver");
       check_ls(CVodeSetJacFn(memory_.get(), dense_jacobian), "CVodeSetJacFn");
       jacobian_storage_ = static_cast<long>(dim) * static_cast<long>(dim);
       break;
@@ -253,7 +268,7 @@ void CvodeIntegration::setup_linear_solver() {
       if (SUNLinSol_KLUSetOrdering(linear_solver_.get(), 0) != SUNLS_SUCCESS) {
         fail("SUNLS_ILL_INPUT", "SUNLinSol_KLUSetOrdering");
       }
-      check_ls(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+      check_ls(CVodeSetLinearSolver(memory_.get(), timed(), matrix_.get()), "CVodeSetLinearSolver");
       check_ls(CVodeSetJacFn(memory_.get(), sparse_jacobian), "CVodeSetJacFn");
       jacobian_storage_ = static_cast<long>(nnz);
       break;
@@ -262,7 +277,7 @@ void CvodeIntegration::setup_linear_solver() {
       // maxl = 0: SPGMR's default Krylov dimension (5).
       linear_solver_.reset(
           require(SUNLinSol_SPGMR(y_vector_.get(), SUN_PREC_NONE, 0, context_.get()), "SUNLinSol_SPGMR"));
-      check_ls(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), nullptr), "CVodeSetLinearSolver");
+      check_ls(CVodeSetLinearSolver(memory_.get(), timed(), nullptr), "CVodeSetLinearSolver");
       check_ls(CVodeSetJacTimes(memory_.get(), nullptr, jacobian_times), "CVodeSetJacTimes");
       jacobian_storage_ = 0;
       break;
@@ -302,6 +317,15 @@ ReferenceSolution CvodeIntegration::solve(std::span<const Real> times) {
   }
   st.rhs_evaluations = rhs_evaluations;
   st.jacobian_storage = jacobian_storage_;
+  if (solver_ != LinearSolver::none) {
+    // One solve per Newton iteration (counted by the wrapper, so whatever
+    // the solver); the times are measured in this solve.
+    st.linear_solves = linear_solver_times_.solves;
+    st.rhs_seconds = rhs_seconds_;
+    st.jacobian_seconds = jacobian_seconds_;
+    st.linear_setup_seconds = linear_solver_times_.setup_seconds;
+    st.linear_solve_seconds = linear_solver_times_.solve_seconds;
+  }
   out.relative_tolerance = settings_.rtol;
   out.absolute_tolerance = settings_.atol;
   out.settings = describe();
@@ -351,7 +375,13 @@ int CvodeIntegration::rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
     PointsMap dx(out, 3, n);
     PointsMap dv(out + 3 * n, 3, n);
     dx = v;
+    if (self.solver_ == LinearSolver::none) {
+      self.system_.accelerations(t, x, v, dv);
+      return;
+    }
+    const auto start = std::chrono::steady_clock::now();
     self.system_.accelerations(t, x, v, dv);
+    self.rhs_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
 }
 
@@ -364,10 +394,12 @@ int CvodeIntegration::dense_jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SU
                                      N_Vector, N_Vector) {
   auto& self = *static_cast<CvodeIntegration*>(user);
   return self.guarded([&] {
+    const auto start = std::chrono::steady_clock::now();
     self.load(y);
     SUNMatZero(J);
     detail::for_each_jacobian_entry(self.system_, t, self.scratch_,
                                     [J](Index r, Index c, Real value) { SM_ELEMENT_D(J, r, c) += value; });
+    self.jacobian_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
 }
 
@@ -391,6 +423,7 @@ int CvodeIntegration::sparse_jacobian(realtype t, N_Vector y, N_Vector /*fy*/, S
                                       N_Vector, N_Vector) {
   auto& self = *static_cast<CvodeIntegration*>(user);
   return self.guarded([&] {
+    const auto start = std::chrono::steady_clock::now();
     self.load(y);
     self.assemble_sparse(t, self.scratch_);
     const sunindextype nnz = self.sparse_.nonZeros();
@@ -414,6 +447,7 @@ int CvodeIntegration::sparse_jacobian(realtype t, N_Vector y, N_Vector /*fy*/, S
       }
     }
     std::copy(self.sparse_.valuePtr(), self.sparse_.valuePtr() + nnz, SM_DATA_S(J));
+    self.jacobian_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
 }
 

@@ -25,6 +25,7 @@
 #include <gsl/gsl_version.h>
 
 #include <algorithm>
+#include <chrono>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -164,6 +165,11 @@ class GslIntegration {
   std::vector<double> scale_abs_;
   long rhs_evaluations_ = 0;
   long jacobian_evaluations_ = 0;
+  // msbdf: the seconds in the force and Jacobian evaluations
+  // (SolverStatistics), timed only for it.
+  bool timed_ = false;
+  double rhs_seconds_ = 0;
+  double jacobian_seconds_ = 0;
   std::exception_ptr callback_error_;
   gsl_odeiv2_system system_{};
   std::unique_ptr<gsl_odeiv2_driver, DriverDeleter> driver_;
@@ -179,6 +185,7 @@ GslIntegration::GslIntegration(const ParticleSystem& particles, const GslSetting
       scratch_(initial),
       scale_abs_(detail::absolute_tolerance_vector(n_, 1, settings.options)) {
   particles_.hold_pinned(y_);
+  timed_ = settings_.stepper == Stepper::msbdf;
   system_.function = function;
   system_.jacobian = jacobian;
   system_.dimension = static_cast<std::size_t>(6 * n_);
@@ -203,6 +210,7 @@ ReferenceSolution GslIntegration::solve(std::span<const Real> times) {
   out.states.reserve(times.size());
   gsl_odeiv2_driver* d = driver_.get();
   double t = t0_;
+  const auto start = std::chrono::steady_clock::now();
   for (const Real tout : times) {
     if (tout != t0_) {
       const int status = gsl_odeiv2_driver_apply(d, &t, tout, y_.data().data());
@@ -220,6 +228,16 @@ ReferenceSolution GslIntegration::solve(std::span<const Real> times) {
   st.rhs_evaluations = rhs_evaluations_;
   st.jacobian_evaluations = jacobian_evaluations_;
   st.jacobian_storage = settings_.stepper == Stepper::msbdf ? static_cast<long>(36 * n_ * n_) : 0;
+  if (timed_) {
+    // msbdf factors and solves inside its stepper, unseen and uncounted:
+    // its linear algebra is the rest of the solve (reference.hpp).
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    st.linear_setups = -1;
+    st.linear_solves = -1;
+    st.rhs_seconds = rhs_seconds_;
+    st.jacobian_seconds = jacobian_seconds_;
+    st.linear_setup_seconds = std::max(0.0, total - rhs_seconds_ - jacobian_seconds_);
+  }
   out.relative_tolerance = settings_.rtol;
   out.absolute_tolerance = settings_.atol;
   out.settings = describe();
@@ -246,13 +264,20 @@ int GslIntegration::function(double t, const double y[], double dydt[], void* pa
     PointsMap dx(dydt, 3, n);
     PointsMap dv(dydt + 3 * n, 3, n);
     dx = v;
+    if (!self.timed_) {
+      self.particles_.accelerations(t, x, v, dv);
+      return;
+    }
+    const auto start = std::chrono::steady_clock::now();
     self.particles_.accelerations(t, x, v, dv);
+    self.rhs_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
 }
 
 int GslIntegration::jacobian(double t, const double y[], double* dfdy, double dfdt[], void* params) {
   auto& self = *static_cast<GslIntegration*>(params);
   return self.guarded([&] {
+    const auto start = std::chrono::steady_clock::now();
     ++self.jacobian_evaluations_;
     const Index dim = 6 * self.n_;
     std::copy(y, y + dim, self.scratch_.data().data());
@@ -261,6 +286,7 @@ int GslIntegration::jacobian(double t, const double y[], double* dfdy, double df
     // GSL's dfdy is row-major: dfdy[r * dim + c] = d f_r / d y_c.
     detail::for_each_jacobian_entry(self.particles_, t, self.scratch_,
                                     [dfdy, dim](Index r, Index c, Real value) { dfdy[r * dim + c] += value; });
+    self.jacobian_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
 }
 

@@ -80,6 +80,42 @@ TEST(NumericalReferences, ImplicitOnesUseTheirJacobian) {
   EXPECT_GT(adams.statistics.nonlinear_iterations, 0);
 }
 
+// The linear algebra of the implicit references, counted: CVODE's Newton
+// iteration with a direct solver solves once per iteration with the matrix of
+// its last setup (a factorisation each), and evaluates a Jacobian at no more
+// setups than it makes. With matrix-free SPGMR there is no setup, and CVODE
+// skips the solve of an iteration whose residual is already within the
+// Krylov tolerance: at most one solve per iteration. GSL msbdf counts only
+// its Jacobians. (The seconds beside are measurements, not checked.)
+TEST(NumericalReferences, CountTheirLinearAlgebra) {
+  const ExactProblem p = spring_oscillator(1, 1, 0.3, 1, 0.2, 2);
+  const std::vector<Real> times{1, 2};
+  for (const char* solver : {"dense", "klu", "spgmr"}) {
+    ReferenceOptions options;
+    options.linear_solver = solver;
+    const SolverStatistics s = make_reference("cvode-bdf", options)->solve(p.system, p.initial, 0, times).statistics;
+    if (std::string(solver) == "spgmr") {
+      EXPECT_LE(s.linear_solves, s.nonlinear_iterations);
+      EXPECT_GT(s.linear_solves, 0);
+      EXPECT_EQ(s.linear_setups, 0);
+    } else {
+      EXPECT_EQ(s.linear_solves, s.nonlinear_iterations) << solver;
+      EXPECT_GT(s.linear_setups, 0) << solver;
+      EXPECT_LE(s.jacobian_evaluations, s.linear_setups) << solver;
+    }
+  }
+  const SolverStatistics msbdf = make_reference("gsl-msbdf")->solve(p.system, p.initial, 0, times).statistics;
+  EXPECT_GT(msbdf.jacobian_evaluations, 0);
+  EXPECT_EQ(msbdf.linear_setups, -1);  // not reported
+  EXPECT_EQ(msbdf.linear_solves, -1);
+  for (const char* name : {"cvode-adams", "gsl-rk8pd"}) {
+    const SolverStatistics s = make_reference(name)->solve(p.system, p.initial, 0, times).statistics;
+    EXPECT_EQ(s.linear_solves, 0) << name;
+    EXPECT_EQ(s.linear_setups, 0) << name;
+    EXPECT_EQ(s.rhs_seconds, 0) << name;  // untimed: no linear algebra to weigh
+  }
+}
+
 TEST(NumericalReferences, MaxOrderReachesCvode) {
   // BDF capped at order 1 (backward Euler) needs far more steps for the same
   // tolerance than the default variable order 1-5.

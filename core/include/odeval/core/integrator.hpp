@@ -29,6 +29,22 @@ class StepFailure : public std::runtime_error {
   Real time_;
 };
 
+// What an implicit method does beside evaluating forces, since its
+// construction: its linear algebra, counted and timed, and the time of its
+// force evaluations for scale (all zero for the explicit methods). The times
+// are what the cost of a step is measured in: a Jacobian evaluation, a
+// factorisation or a solve costs (its seconds / its count) / (force_seconds /
+// force evaluations) force evaluations, on this problem and in this run.
+struct LinearAlgebraWork {
+  std::uint64_t jacobian_evaluations = 0;  // force Jacobians, each assembled into a step matrix
+  std::uint64_t factorisations = 0;        // LU or LDL^T factorisations of a step matrix
+  std::uint64_t solves = 0;                // linear solves (by a factorisation or by BiCGSTAB)
+  double force_seconds = 0;                // in force evaluations
+  double jacobian_seconds = 0;             // evaluating and assembling the Jacobians
+  double factorisation_seconds = 0;
+  double solve_seconds = 0;
+};
+
 struct IntegratorTraits {
   std::string_view name;
   // Order of the global error for position-only forces, and with
@@ -64,6 +80,14 @@ class BasicIntegrator {
   [[nodiscard]] std::uint64_t force_evaluations() const { return evaluations_; }
   // Evaluations of the force Jacobian (implicit methods) since construction.
   [[nodiscard]] std::uint64_t jacobian_evaluations() const { return jacobian_evaluations_; }
+
+  // Its linear algebra since construction (implicit methods; see
+  // LinearAlgebraWork). The default: the Jacobian count only, untimed.
+  [[nodiscard]] virtual LinearAlgebraWork linear_algebra() const {
+    LinearAlgebraWork w;
+    w.jacobian_evaluations = jacobian_evaluations_;
+    return w;
+  }
 
   // Expected order of this scheme on `system`.
   [[nodiscard]] int order_on(const ParticleSystem& system) const {

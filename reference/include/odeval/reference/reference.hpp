@@ -36,6 +36,26 @@ struct SolverStatistics {
   // the number of stored nonzeros for a sparse one, 0 when none is formed
   // (explicit and fixed-point methods, matrix-free Krylov).
   long jacobian_storage = 0;
+  // The Newton iterations' linear algebra, where the method has one (CVODE
+  // BDF, GSL msbdf): factorisations are linear_setups (CVODE's direct
+  // solvers factor at every setup; with matrix-free SPGMR there are none),
+  // and linear_solves the solves with the Newton matrix (one per Newton
+  // iteration with a direct solver; with SPGMR CVODE skips an iteration's
+  // solve when its residual is already within the Krylov tolerance); -1
+  // where the solver does not report the count (GSL msbdf reports neither).
+  long linear_solves = 0;
+  // Seconds measured in the solve (0 where the method has no linear
+  // algebra: they are the unit and the parts of its cost, not its wall
+  // time): in the right-hand side's force evaluations, in the Jacobian
+  // evaluations, in the linear solver's setups and in its solves. GSL msbdf
+  // factors and solves inside its stepper: linear_setup_seconds is then the
+  // rest of the solve beyond the force and Jacobian evaluations (its LU
+  // factorisations and solves and its own step bookkeeping), and
+  // linear_solve_seconds 0.
+  double rhs_seconds = 0;
+  double jacobian_seconds = 0;
+  double linear_setup_seconds = 0;
+  double linear_solve_seconds = 0;
 };
 
 struct ReferenceSolution {

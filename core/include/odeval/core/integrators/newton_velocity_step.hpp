@@ -37,6 +37,7 @@
 #include <odeval/core/integrator.hpp>
 #include <odeval/core/integrators/step_matrix.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -83,6 +84,13 @@ class NewtonVelocityStep : public Integrator {
   // The next step evaluates its own Newton matrix.
   void reset() override { kept_.valid = false; }
 
+  [[nodiscard]] LinearAlgebraWork linear_algebra() const override {
+    LinearAlgebraWork w = matrix_.work();
+    w.jacobian_evaluations = jacobian_evaluations();
+    w.force_seconds = force_seconds_;
+    return w;
+  }
+
  protected:
   // The linearised step (Baraff and Witkin's, for backward Euler): a
   // expanded about (x0, v0, t) turns R(dv) = 0 into
@@ -100,7 +108,7 @@ class NewtonVelocityStep : public Integrator {
     a_.resize(3, n);
     rhs_.resize(3, n);
     dv_.resize(3, n);
-    accelerations(system, t, s.x(), s.v(), a_);
+    timed_accelerations(system, t, s.x(), s.v(), a_);
     v0_ = s.v();
     count_jacobian();
     matrix_.assemble(
@@ -129,7 +137,7 @@ class NewtonVelocityStep : public Integrator {
     const auto residual_at = [&](const Matrix3X& dv, Matrix3X& r) {
       stage_.x() = s.x() + h * (c.p0 * s.v() + c.p1 * dv);
       stage_.v() = s.v() + c.q * dv;
-      accelerations(system, ts, stage_.x(), stage_.v(), a_);
+      timed_accelerations(system, ts, stage_.x(), stage_.v(), a_);
       r = dv - h * a_;
       return r.cwiseAbs().maxCoeff();
     };
@@ -250,6 +258,14 @@ class NewtonVelocityStep : public Integrator {
   Matrix3X& dv() { return dv_; }
 
  private:
+  // The force evaluations, timed: the unit the linear algebra's cost is
+  // measured in (LinearAlgebraWork).
+  void timed_accelerations(const ParticleSystem& system, Real t, ConstPoints x, ConstPoints v, Points a) {
+    const auto start = std::chrono::steady_clock::now();
+    accelerations(system, t, x, v, a);
+    force_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  double force_seconds_ = 0;
   NewtonOptions options_;
   int iterations_ = 0;
   // What the Newton matrix in matrix_ was evaluated for.

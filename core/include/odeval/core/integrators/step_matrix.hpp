@@ -42,6 +42,7 @@
 // assemblies add the values in place instead of sorting coordinates again (a
 // changed block sequence is detected and rebuilds the pattern).
 
+#include <odeval/core/integrator.hpp>
 #include <odeval/core/integrators/block_sparse_matrix.hpp>
 #include <odeval/core/particle_system.hpp>
 
@@ -50,6 +51,7 @@
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
+#include <chrono>
 #include <string>
 #include <utility>
 #include <vector>
@@ -83,6 +85,8 @@ class StepMatrix {
   template <class Evaluate>
   void assemble(const ParticleSystem& system, Real cv, Real cx, Evaluate&& evaluate, const Matrix3X* u = nullptr,
                 Matrix3X* wku = nullptr) {
+    // The dense LU is factored within (finish()): its time is the factorisation's.
+    const Timing timing(work_.jacobian_seconds, work_.factorisation_seconds);
     u_ = u;
     wku_ = wku;
     if (wku_) wku_->setZero(3, system.size());
@@ -118,7 +122,44 @@ class StepMatrix {
   // used.
   [[nodiscard]] const char* method() const { return method_; }
 
+  // Factorisations and solves since construction, and the seconds spent in
+  // them and in the assemblies (each with its Jacobian evaluation): the
+  // implicit steps' cost beside their force evaluations. The force fields
+  // and jacobian_evaluations are left to the caller, which counts them.
+  [[nodiscard]] const LinearAlgebraWork& work() const { return work_; }
+
  private:
+  // Adds the seconds of its scope to `total`, less what `nested` gained in
+  // it (a factorisation inside an assembly or a solve is counted once, as a
+  // factorisation).
+  class Timing {
+   public:
+    Timing(double& total, const double& nested)
+        : total_(total), nested_(nested), nested_start_(nested), start_(std::chrono::steady_clock::now()) {}
+    Timing(const Timing&) = delete;
+    Timing& operator=(const Timing&) = delete;
+    ~Timing() {
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      total_ += seconds - (nested_ - nested_start_);
+    }
+
+   private:
+    double& total_;
+    const double& nested_;
+    double nested_start_;
+    std::chrono::steady_clock::time_point start_;
+  };
+  LinearAlgebraWork work_;
+  // Times one factorisation: returns f().
+  template <class F>
+  bool factor(F&& f) {
+    const auto start = std::chrono::steady_clock::now();
+    const bool ok = f();
+    work_.factorisation_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++work_.factorisations;
+    return ok;
+  }
+
   class Sink final : public JacobianSink {
    public:
     StepMatrix* owner = nullptr;
