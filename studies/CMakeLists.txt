@@ -34,6 +34,7 @@ add_library(odeval_studies
   src/drift.cpp
   src/stability.cpp
   src/workprecision.cpp
+  src/cost.cpp
   src/advice.cpp
   src/trajectories.cpp
   src/merge.cpp

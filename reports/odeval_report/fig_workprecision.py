@@ -1,6 +1,8 @@
-"""Work-precision: error against force evaluations and against wall time,
-fixed-step integrators (one point per dt) and reference solvers (one point
-per tolerance) on the same axes."""
+"""Work-precision: error against work and against wall time, fixed-step
+integrators (one point per dt) and reference solvers (one point per
+tolerance) on the same axes. Work is in force evaluations, the implicit
+methods' linear algebra included at its measured cost (the table's `work`
+column; a table without it is drawn against its force evaluations)."""
 
 import matplotlib.pyplot as plt
 
@@ -9,7 +11,17 @@ from .figure_common import (FigureRecord, figure_legend_below, log_limits, metho
 from .style import integrator_sort_key, save_figure
 from .tables import positive_number
 
-PANELS = [("force_evaluations", "force evaluations"), ("wall_seconds", "wall time [s]")]
+PANELS = [("work", "work [force evaluations, linear algebra included]"), ("wall_seconds", "wall time [s]")]
+
+
+def work_of(row):
+    """The row's work, or its force evaluations in a table written before work was a column."""
+    work = positive_number(row.get("work"))
+    return work if work is not None else positive_number(row.get("force_evaluations"))
+
+
+def x_of(row, column):
+    return work_of(row) if column == "work" else positive_number(row.get(column))
 
 
 def methods_of(rows):
@@ -29,9 +41,9 @@ def method_points(rows, kind, method, x_column):
     for r in rows:
         if r.get("method") != method or (r.get("kind") or "integrator") != kind:
             continue
-        x, y = positive_number(r.get(x_column)), positive_number(r.get("error_position"))
+        x, y = x_of(r, x_column), positive_number(r.get("error_position"))
         if x is not None and y is not None:
-            points.append((positive_number(r.get("force_evaluations")) or x, x, y))
+            points.append((work_of(r) or x, x, y))
     points.sort()  # by work, so a line joins the points in order of cost
     return [(x, y) for _, x, y in points]
 
@@ -74,7 +86,9 @@ def workprecision_figure(problem, table, styles, folder):
     fig.suptitle(f"{problem}: work against precision", fontsize=13, fontweight="bold")
     png, svg = save_figure(fig, folder, f"workprecision_{slug(problem)}")
     caption = ("Error against cost: lower-left is better. Fixed-step integrators: one point per dt; reference "
-               "solvers (black/grey): one point per tolerance. Wall times are single runs and noisy.")
+               "solvers (black/grey): one point per tolerance. Work: force evaluations plus the implicit methods' "
+               "Jacobian evaluations, factorisations and linear solves, each weighted by its cost in force "
+               "evaluations as measured in the same run. Wall times are single runs and noisy.")
     return FigureRecord("workprecision", problem, f"{problem}: work-precision", caption, png, svg)
 
 

@@ -2,6 +2,7 @@
 
 #include <odeval/studies/advice.hpp>
 #include <odeval/studies/convergence.hpp>
+#include <odeval/studies/cost.hpp>
 #include <odeval/studies/drift.hpp>
 #include <odeval/studies/fit.hpp>
 #include <odeval/studies/interrupt.hpp>
@@ -189,6 +190,7 @@ class CaseAdvisor {
       const ConvergencePoint cp = run_convergence_point(p_, choice_, dt, *ref_, stop_);
       pt.steps = cp.steps;
       pt.force_evaluations = cp.force_evaluations;
+      pt.linear_algebra = cp.linear_algebra;
       pt.diverged = cp.diverged;
       pt.error = s_.target.is_velocity() ? cp.error_velocity : cp.error_position;
       pt.rounding = s_.target.is_velocity() ? cp.rounding_velocity : cp.rounding_position;
@@ -425,15 +427,25 @@ AdviceResult run_advice(const std::vector<Problem>& problems, const std::vector<
 
 namespace {
 
-// Per problem, the integrator whose recommendation costs the fewest force
-// evaluations.
+// A run's cost (cost.hpp): its force evaluations, plus its linear algebra
+// where it was measured.
+RunCost point_cost(const AdvicePoint& pt) {
+  if (pt.linear_algebra) return integrator_cost(pt.force_evaluations, *pt.linear_algebra);
+  RunCost c;
+  c.force_evaluations = static_cast<std::int64_t>(pt.force_evaluations);
+  c.work = static_cast<Real>(pt.force_evaluations);
+  return c;
+}
+
+// Per problem, the integrator whose recommendation costs the least work.
 std::map<std::string, std::string> cheapest(const std::vector<AdviceCase>& cases) {
-  std::map<std::string, std::pair<std::uint64_t, std::string>> best;
+  std::map<std::string, std::pair<Real, std::string>> best;
   for (const auto& c : cases) {
     const AdvicePoint* r = c.recommendation();
     if (!r) continue;
-    auto [it, fresh] = best.try_emplace(c.problem, r->force_evaluations, c.integrator);
-    if (!fresh && r->force_evaluations < it->second.first) it->second = {r->force_evaluations, c.integrator};
+    const Real work = point_cost(*r).work;
+    auto [it, fresh] = best.try_emplace(c.problem, work, c.integrator);
+    if (!fresh && work < it->second.first) it->second = {work, c.integrator};
   }
   std::map<std::string, std::string> names;
   for (const auto& [problem, b] : best) names[problem] = b.second;
@@ -446,22 +458,37 @@ Table AdviceResult::table() const {
   Table t;
   t.name = "advice";
   t.title = "dt advice: the largest dt that meets " + target.text();
-  t.columns = {"problem",        "integrator",      "target",   "order", "constant",
-               "fit_dt",         "stable_dt",       "dt",       "steps", "force_evaluations",
-               "achieved_error", "predicted_error", "cheapest", "runs",  "status",
-               "reference_error"};
+  t.columns = {"problem", "integrator", "target", "order", "constant", "fit_dt", "stable_dt", "dt", "steps"};
+  const std::vector<std::string> cost = cost_columns();
+  t.columns.insert(t.columns.end(), cost.begin(), cost.end());
+  for (const char* c :
+       {"wall_seconds", "achieved_error", "predicted_error", "cheapest", "runs", "status", "reference_error"}) {
+    t.columns.push_back(c);
+  }
   const auto best = cheapest(cases);
   for (const auto& c : cases) {
     const AdvicePoint* r = c.recommendation();
     const auto b = best.find(c.problem);
-    add_row(t, c.case_index,
-            {c.problem, c.integrator, c.target, c.fit_ok ? Cell{c.order} : Cell{}, c.fit_ok ? Cell{c.constant} : Cell{},
-             c.fit_dt ? Cell{*c.fit_dt} : Cell{}, c.stable_dt ? Cell{*c.stable_dt} : Cell{std::string("none")},
-             r ? Cell{r->dt} : Cell{}, r ? Cell{r->steps} : Cell{},
-             r ? Cell{static_cast<std::int64_t>(r->force_evaluations)} : Cell{}, r ? Cell{r->error} : Cell{},
-             r && c.fit_ok ? Cell{c.constant * std::pow(r->dt, c.order)} : Cell{},
-             b != best.end() && b->second == c.integrator, static_cast<std::int64_t>(c.points.size()), c.status,
-             std::isfinite(c.reference_error) ? Cell{c.reference_error} : Cell{}});
+    std::vector<Cell> row = {c.problem,
+                             c.integrator,
+                             c.target,
+                             c.fit_ok ? Cell{c.order} : Cell{},
+                             c.fit_ok ? Cell{c.constant} : Cell{},
+                             c.fit_dt ? Cell{*c.fit_dt} : Cell{},
+                             c.stable_dt ? Cell{*c.stable_dt} : Cell{std::string("none")},
+                             r ? Cell{r->dt} : Cell{},
+                             r ? Cell{r->steps} : Cell{}};
+    if (r) {
+      const std::vector<Cell> cells = cost_cells(point_cost(*r));
+      row.insert(row.end(), cells.begin(), cells.end());
+    } else {
+      row.insert(row.end(), cost.size(), Cell{});
+    }
+    row.insert(row.end(), {r ? Cell{r->wall_seconds} : Cell{}, r ? Cell{r->error} : Cell{},
+                           r && c.fit_ok ? Cell{c.constant * std::pow(r->dt, c.order)} : Cell{},
+                           b != best.end() && b->second == c.integrator, static_cast<std::int64_t>(c.points.size()),
+                           c.status, std::isfinite(c.reference_error) ? Cell{c.reference_error} : Cell{}});
+    add_row(t, c.case_index, std::move(row));
   }
   for (const auto& f : reference_failures) t.notes.push_back("Not measured: the reference failed on " + f + ".");
   t.notes.push_back(
@@ -473,8 +500,11 @@ Table AdviceResult::table() const {
       "order, constant: the fit error = C dt^p over the ladder's asymptotic range; fit_dt: where it meets 0.9 of the "
       "target (a margin for the fit's own error); predicted_error: the fit at dt, beside the achieved_error. "
       "dt: the recommendation, the largest dt run that met the target (achieved_error), never above stable_dt, the "
-      "largest stable dt over the span (stability study). force_evaluations: its cost over the span; cheapest: the "
-      "fewest on the problem (implicit methods also solve linear systems, not counted). reference_error: the "
+      "largest stable dt over the span (stability study). force_evaluations, jacobian_evaluations, factorisations, "
+      "linear_solves: its cost over the span, the last three an implicit method's linear algebra, each weighted by "
+      "its measured cost in force evaluations (jacobian_cost, factorisation_cost, solve_cost: measured in that run) "
+      "into work; wall_seconds beside it; cheapest: the least work on the problem. An energy target's drift runs "
+      "report force evaluations only: there work is the force evaluations. reference_error: the "
       "reference's measured error in the target's metric; no target may lie within 100 times it.");
   t.notes.push_back(
       "status: \"fit held\" when the run at the fit's dt met the target; \"at the stability limit\" when the fit's dt "
@@ -487,15 +517,16 @@ Table AdviceResult::points_table() const {
   Table t;
   t.name = "advice_points";
   t.title = "dt advice: every run, error against cost";
-  t.columns = {"problem", "integrator",  "dt",     "steps",  "force_evaluations", "error", "target",
+  t.columns = {"problem", "integrator",  "dt",     "steps",  "force_evaluations", "work", "error", "target",
                "role",    "recommended", "in_fit", "status", "wall_seconds"};
   for (const auto& c : cases) {
     for (std::size_t k = 0; k < c.points.size(); ++k) {
       const AdvicePoint& pt = c.points[k];
       add_row(t, c.case_index,
               {c.problem, c.integrator, pt.dt, pt.steps, static_cast<std::int64_t>(pt.force_evaluations),
-               pt.diverged ? Cell{} : Cell{pt.error}, c.target, pt.role, c.recommended && *c.recommended == k,
-               pt.in_fit, pt.diverged ? pt.failure : (pt.meets(c.target) ? "meets" : "misses"), pt.wall_seconds});
+               point_cost(pt).work, pt.diverged ? Cell{} : Cell{pt.error}, c.target, pt.role,
+               c.recommended && *c.recommended == k, pt.in_fit,
+               pt.diverged ? pt.failure : (pt.meets(c.target) ? "meets" : "misses"), pt.wall_seconds});
     }
   }
   t.notes.push_back(

@@ -53,6 +53,7 @@ namespace {
 struct RunErrors {
   std::int64_t steps = 0;
   std::uint64_t force_evaluations = 0;
+  LinearAlgebraWork linear_algebra;
   Real position = 0;
   Real velocity = 0;
   bool diverged = false;
@@ -101,6 +102,7 @@ RunErrors run_against(const Problem& p, const BasicParticleSystem<S>& system, Ba
       });
   r.steps = out.steps;
   r.force_evaluations = integrator.force_evaluations();
+  r.linear_algebra = integrator.linear_algebra();
   if (out.diverged || blown) {
     r.diverged = true;
     r.diverged_at = out.time;
@@ -132,6 +134,7 @@ ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice&
   pt.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
   pt.steps = r.steps;
   pt.force_evaluations = r.force_evaluations;
+  pt.linear_algebra = r.linear_algebra;
   pt.diverged = r.diverged;
   pt.diverged_at = r.diverged_at;
   pt.failure = r.failure;

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the layout below changes: an old file is then a miss.
-constexpr std::string_view kMagic = "odeval reference cache entry, format 2\n";
+constexpr std::string_view kMagic = "odeval reference cache entry, format 3\n";
 
 // Little-endian fields, whatever the host's byte order.
 class Writer {
@@ -80,6 +80,8 @@ void write_statistics(Writer& w, const SolverStatistics& s) {
                  s.jacobian_storage}) {
     w.i64(x);
   }
+  w.i64(s.linear_solves);
+  for (double x : {s.rhs_seconds, s.jacobian_seconds, s.linear_setup_seconds, s.linear_solve_seconds}) w.f64(x);
 }
 
 SolverStatistics read_statistics(Reader& r) {
@@ -88,6 +90,10 @@ SolverStatistics read_statistics(Reader& r) {
                   &s.nonlinear_iterations, &s.nonlinear_failures, &s.linear_iterations, &s.jacobian_vector_products,
                   &s.jacobian_storage}) {
     *x = static_cast<long>(r.i64());
+  }
+  s.linear_solves = static_cast<long>(r.i64());
+  for (double* x : {&s.rhs_seconds, &s.jacobian_seconds, &s.linear_setup_seconds, &s.linear_solve_seconds}) {
+    *x = r.f64();
   }
   return s;
 }
@@ -160,7 +166,7 @@ std::optional<ProblemReference> ReferenceCache::load(const std::string& key_text
   const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   try {
     if (in.bad()) throw std::runtime_error("cannot read it");
-    if (file.compare(0, kMagic.size(), kMagic) != 0) throw std::runtime_error("not an odeval cache entry of format 1");
+    if (file.compare(0, kMagic.size(), kMagic) != 0) throw std::runtime_error("not an odeval cache entry of format 3");
     std::string_view rest = std::string_view(file).substr(kMagic.size());
     Reader header(rest.substr(0, std::min<std::size_t>(8, rest.size())));
     const std::uint64_t size = header.u64();

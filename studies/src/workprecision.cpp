@@ -1,3 +1,4 @@
+#include <odeval/studies/cost.hpp>
 #include <odeval/studies/metrics.hpp>
 #include <odeval/studies/parallel.hpp>
 #include <odeval/studies/progress.hpp>
@@ -14,23 +15,20 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   Table& t = result.table;
   t.name = "workprecision";
   t.title = "Work-precision: error against cost";
-  t.columns = {"problem",           "method",         "kind",         "dt",     "tolerance",
-               "force_evaluations", "error_position", "wall_seconds", "status", "reference_error"};
+  t.columns = {"problem", "method", "kind", "dt", "tolerance"};
+  for (auto& c : cost_columns()) t.columns.push_back(c);
+  for (const char* c : {"error_position", "wall_seconds", "status", "reference_error"}) t.columns.push_back(c);
+  const std::size_t blank_cost = cost_columns().size();
   // The error of the reference every row is judged against (measured).
   const auto judged_by = [](const ReferenceError& e) { return e.measured() ? Cell{e.position} : Cell{}; };
   for (const auto& c : convergence.cases) {
     for (const auto& pt : c.points) {
-      add_row(t, c.case_index,
-              {c.problem,
-               c.integrator,
-               "integrator",
-               pt.dt,
-               {},
-               static_cast<std::int64_t>(pt.force_evaluations),
-               pt.diverged ? Cell{} : Cell{pt.error_position},
-               pt.wall_seconds,
-               pt.diverged ? "diverged" : "ok",
-               judged_by(c.reference_error)});
+      std::vector<Cell> row = {c.problem, c.integrator, "integrator", pt.dt, {}};
+      const std::vector<Cell> cost = cost_cells(integrator_cost(pt.force_evaluations, pt.linear_algebra));
+      row.insert(row.end(), cost.begin(), cost.end());
+      row.insert(row.end(), {pt.diverged ? Cell{} : Cell{pt.error_position}, pt.wall_seconds,
+                             pt.diverged ? "diverged" : "ok", judged_by(c.reference_error)});
+      add_row(t, c.case_index, std::move(row));
     }
   }
   struct Job {
@@ -71,7 +69,8 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
     if (!truth.ok()) {
       failed[n] = true;
       const ReferenceFailure why(truth.name, "reference-failed", 0, truth.failure);
-      row.insert(row.end(), {Cell{}, Cell{}, Cell{}, std::string("failed: ") + why.what()});
+      row.insert(row.end(), blank_cost, Cell{});
+      row.insert(row.end(), {Cell{}, Cell{}, std::string("failed: ") + why.what()});
     } else {
       // Solved once per problem, solver and tolerance, like every reference
       // (and served from the cache with the wall time it took when solved).
@@ -82,11 +81,13 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
         for (std::size_t k = 0; k < truth.times.size(); ++k) {
           worst = std::max(worst, position_error(sol.states[k], truth.states[k], p.scales));
         }
-        row.insert(row.end(),
-                   {static_cast<std::int64_t>(sol.statistics.rhs_evaluations), worst, sol.solve_seconds, "ok"});
+        const std::vector<Cell> cost = cost_cells(reference_cost(sol.statistics));
+        row.insert(row.end(), cost.begin(), cost.end());
+        row.insert(row.end(), {worst, sol.solve_seconds, "ok"});
       } else {
         failed[n] = true;
-        row.insert(row.end(), {Cell{}, Cell{}, Cell{}, "failed: " + sol.failure});
+        row.insert(row.end(), blank_cost, Cell{});
+        row.insert(row.end(), {Cell{}, Cell{}, "failed: " + sol.failure});
       }
     }
     row.push_back(judged_by(truth.error));
@@ -104,6 +105,13 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
       "(difference-quotient Jacobian evaluations, if any, excluded); a reference's wall_seconds is its solve's, as "
       "measured when it was solved (a cached reference keeps it). On stiff problems only CVODE BDF is "
       "swept: the explicit references would take steps below the explicit integrators' stability limit.");
+  t.notes.push_back(
+      "Cost (docs/metrics.md): jacobian_evaluations, factorisations and linear_solves are the implicit methods' "
+      "(odeval's implicit integrators, CVODE BDF, GSL msbdf); jacobian_cost, factorisation_cost and solve_cost what "
+      "one of each took in force evaluations, measured in that run against its own force evaluations; work = "
+      "force_evaluations + the linear algebra so weighted, the figure's work axis. GSL msbdf reports no "
+      "factorisations or solves: its linear algebra is the rest of its solve beyond the force and Jacobian "
+      "evaluations. Explicit methods: work = force_evaluations.");
   return result;
 }
 

@@ -579,3 +579,24 @@ def test_tables_without_a_run_record_beside_recorded_ones_are_named(tmp_path, ca
     page = report_page(folder)
     section = page[page.index('<section id="table-gates">'):]
     assert "Run: not recorded" in section[:section.index("</section>")]
+
+
+def _workprecision_points(rows, method, column):
+    from odeval_report import fig_workprecision
+    return fig_workprecision.method_points(rows, "integrator", method, column)
+
+
+def test_workprecision_points_take_work_not_force_evaluations():
+    """The figure's work axis is the table's work (the implicit methods' linear algebra included); a table
+    without that column is drawn against its force evaluations."""
+    from odeval_report import fig_workprecision
+    assert fig_workprecision.PANELS[0][0] == "work"
+    rows = [{"method": "implicit-euler", "kind": "integrator", "force_evaluations": 100, "work": 900.0,
+             "error_position": 1e-3, "wall_seconds": 0.1},
+            {"method": "implicit-euler", "kind": "integrator", "force_evaluations": 200, "work": 1800.0,
+             "error_position": 5e-4, "wall_seconds": 0.2},
+            {"method": "rk4", "kind": "integrator", "force_evaluations": 400, "error_position": 1e-6,
+             "wall_seconds": 0.05}]
+    assert _workprecision_points(rows, "implicit-euler", "work") == [(900.0, 1e-3), (1800.0, 5e-4)]
+    assert _workprecision_points(rows, "rk4", "work") == [(400, 1e-6)]  # no work column: its force evaluations
+    assert _workprecision_points(rows, "implicit-euler", "wall_seconds") == [(0.1, 1e-3), (0.2, 5e-4)]

@@ -66,6 +66,9 @@ struct AdvicePoint {
   Real dt = 0;
   std::int64_t steps = 0;
   std::uint64_t force_evaluations = 0;
+  // An implicit method's linear algebra (position and velocity targets; the
+  // drift runs of an energy target report force evaluations only).
+  std::optional<LinearAlgebraWork> linear_algebra;
   Real error = 0;  // NaN when diverged
   bool diverged = false;
   std::string failure;  // "diverged at t = ..." or a failed step's message

@@ -31,6 +31,7 @@ struct ConvergencePoint {
   Real dt = 0;
   std::int64_t steps = 0;
   std::uint64_t force_evaluations = 0;
+  LinearAlgebraWork linear_algebra;  // an implicit method's, in the double run (integrator.hpp)
   Real error_position = 0;
   Real error_velocity = 0;
   // The same run in long double (NaN when not run: only a point whose error
