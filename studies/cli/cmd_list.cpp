@@ -19,20 +19,20 @@ void add_list(CLI::App& app, Invocation& inv) {
       if (show("problems")) {
         std::cout << "Problems:\n";
         for (const auto& e : problem_catalog()) {
-          std::cout << "  " << std::left << std::setw(24) << e.name << e.description << "\n";
+          std::cout << "  " << std::left << std::setw(28) << e.name << e.description << "\n";
         }
       }
       if (show("integrators")) {
         std::cout << "Integrators:\n";
         for (const auto& e : integrator_catalog()) {
-          std::cout << "  " << std::left << std::setw(24) << e.name << e.summary << "\n";
+          std::cout << "  " << std::left << std::setw(28) << e.name << e.summary << "\n";
         }
       }
       if (show("references")) {
-        std::cout << "References:\n  " << std::left << std::setw(24) << "closed-form"
+        std::cout << "References:\n  " << std::left << std::setw(28) << "closed-form"
                   << "the exact solution, where the problem has one\n";
         for (const auto& e : reference_catalog()) {
-          std::cout << "  " << std::left << std::setw(24) << e.name << e.summary << "\n";
+          std::cout << "  " << std::left << std::setw(28) << e.name << e.summary << "\n";
         }
         std::cout << "Extended precision: long double only (no __float128 reference: in software it costs 45 "
                      "times\nlong double's time a spring evaluation, and rkf78-long-double's error, measured in every "
