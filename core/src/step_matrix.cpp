@@ -68,11 +68,7 @@ void StepMatrix::add(Index row, Index col, Real c, const Mat3& block) {
 bool StepMatrix::finish() {
   if (dense_) {
     coupling_ = (dense_matrix_ - Eigen::MatrixXd::Identity(3 * n_, 3 * n_)).cwiseAbs().rowwise().sum().maxCoeff();
-    (void)factor([&] {
-      dense_lu_.compute(dense_matrix_);
-      return true;
-    });
-    return true;
+    return true;  // factored by assemble()
   }
   if (reuse_pattern_ && (pattern_broken_ || next_block_ != slots_.size())) {
     // The forces emitted other blocks than last time: assemble this Jacobian
@@ -113,12 +109,19 @@ void StepMatrix::record_pattern() {
 }
 
 bool StepMatrix::solve(ConstPoints r, Points y, Real accuracy) {
-  const Timing timing(work_.solve_seconds, work_.factorisation_seconds);
   ++work_.solves;
+  why_.clear();
+  // A direct solve's factorisation is timed as a factorisation, not as part
+  // of the solve (a BiCGSTAB solve that falls back to the LU, rarely, still
+  // includes it).
+  if (!dense_ && direct_ && factors_ == Factors::none && !factor_direct()) return false;
+  return solve_timer_.run([&] { return solve_untimed(r, y, accuracy); });
+}
+
+bool StepMatrix::solve_untimed(ConstPoints r, Points y, Real accuracy) {
   const Index n = r.cols();
   Eigen::Map<Matrix3X>(rhs_.data(), 3, n) = r;
   const auto finite = [&] { return solution_.allFinite(); };
-  why_.clear();
   if (dense_) {
     method_ = "dense LU";
     // PartialPivLU does not report singularity: check the pivots.
@@ -199,21 +202,24 @@ bool StepMatrix::solve_iterative(Real tolerance, int max_iterations) {
   return r_.squaredNorm() <= tolerance2;
 }
 
-bool StepMatrix::solve_direct() {
-  if (factors_ == Factors::none) {
-    if (sparse_.to_compressed(compressed_)) {
-      sparse_lu_ready_ = false;
-      symmetric_ready_ = false;
-    }
-    // Only the definite part is symmetric by construction; the exact
-    // Jacobian of a damped spring is not.
-    if (definite_ && factor([&] { return factor_symmetric(); })) {
-      factors_ = Factors::symmetric;
-    } else {
-      if (!factor([&] { return factor_lu(); })) return false;
-      factors_ = Factors::lu;
-    }
+bool StepMatrix::factor_direct() {
+  if (sparse_.to_compressed(compressed_)) {
+    sparse_lu_ready_ = false;
+    symmetric_ready_ = false;
   }
+  // Only the definite part is symmetric by construction; the exact
+  // Jacobian of a damped spring is not.
+  if (definite_ && factor([&] { return factor_symmetric(); })) {
+    factors_ = Factors::symmetric;
+    return true;
+  }
+  if (!factor([&] { return factor_lu(); })) return false;
+  factors_ = Factors::lu;
+  return true;
+}
+
+bool StepMatrix::solve_direct() {
+  if (factors_ == Factors::none && !factor_direct()) return false;
   if (factors_ == Factors::symmetric) {
     method_ = "sparse LDLT";
     if (solve_symmetric()) return true;

@@ -48,7 +48,6 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <memory>
@@ -140,6 +139,7 @@ class CvodeIntegration {
 
   void load(N_Vector y);  // copies y into scratch_ (add_jacobian reads a State)
   void assemble_sparse(Real t, const State& s);
+  void fill_sparse_jacobian(Real t, N_Vector y, SUNMatrix J);
   void setup_linear_solver();
   [[nodiscard]] std::string describe() const;
 
@@ -170,8 +170,8 @@ class CvodeIntegration {
   // the other part of the cost (SolverStatistics).
   detail::LinearSolverTimes linear_solver_times_;
   LinearSolverPtr timed_solver_;
-  double rhs_seconds_ = 0;
-  double jacobian_seconds_ = 0;
+  SampledTimer rhs_timer_;
+  SampledTimer jacobian_timer_;
   NonlinearSolverPtr nonlinear_solver_;
   CvodeMemoryPtr memory_;
 };
@@ -320,11 +320,11 @@ ReferenceSolution CvodeIntegration::solve(std::span<const Real> times) {
   if (solver_ != LinearSolver::none) {
     // One solve per Newton iteration (counted by the wrapper, so whatever
     // the solver); the times are measured in this solve.
-    st.linear_solves = linear_solver_times_.solves;
-    st.rhs_seconds = rhs_seconds_;
-    st.jacobian_seconds = jacobian_seconds_;
-    st.linear_setup_seconds = linear_solver_times_.setup_seconds;
-    st.linear_solve_seconds = linear_solver_times_.solve_seconds;
+    st.linear_solves = static_cast<long>(linear_solver_times_.solves.calls());
+    st.rhs_evaluation_seconds = rhs_timer_.typical();
+    st.jacobian_evaluation_seconds = jacobian_timer_.typical();
+    st.linear_setup_seconds = linear_solver_times_.setups.typical();
+    st.linear_solve_seconds = linear_solver_times_.solves.typical();
   }
   out.relative_tolerance = settings_.rtol;
   out.absolute_tolerance = settings_.atol;
@@ -379,9 +379,7 @@ int CvodeIntegration::rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
       self.system_.accelerations(t, x, v, dv);
       return;
     }
-    const auto start = std::chrono::steady_clock::now();
-    self.system_.accelerations(t, x, v, dv);
-    self.rhs_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    self.rhs_timer_.run([&] { self.system_.accelerations(t, x, v, dv); });
   });
 }
 
@@ -394,12 +392,12 @@ int CvodeIntegration::dense_jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SU
                                      N_Vector, N_Vector) {
   auto& self = *static_cast<CvodeIntegration*>(user);
   return self.guarded([&] {
-    const auto start = std::chrono::steady_clock::now();
-    self.load(y);
-    SUNMatZero(J);
-    detail::for_each_jacobian_entry(self.system_, t, self.scratch_,
-                                    [J](Index r, Index c, Real value) { SM_ELEMENT_D(J, r, c) += value; });
-    self.jacobian_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    self.jacobian_timer_.run([&] {
+      self.load(y);
+      SUNMatZero(J);
+      detail::for_each_jacobian_entry(self.system_, t, self.scratch_,
+                                      [J](Index r, Index c, Real value) { SM_ELEMENT_D(J, r, c) += value; });
+    });
   });
 }
 
@@ -422,33 +420,33 @@ void CvodeIntegration::assemble_sparse(Real t, const State& s) {
 int CvodeIntegration::sparse_jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector,
                                       N_Vector, N_Vector) {
   auto& self = *static_cast<CvodeIntegration*>(user);
-  return self.guarded([&] {
-    const auto start = std::chrono::steady_clock::now();
-    self.load(y);
-    self.assemble_sparse(t, self.scratch_);
-    const sunindextype nnz = self.sparse_.nonZeros();
-    const sunindextype columns = self.sparse_.cols();
-    const bool same_pattern =
-        nnz <= SM_NNZ_S(J) &&
-        std::equal(self.sparse_.outerIndexPtr(), self.sparse_.outerIndexPtr() + columns + 1, SM_INDEXPTRS_S(J)) &&
-        std::equal(self.sparse_.innerIndexPtr(), self.sparse_.innerIndexPtr() + nnz, SM_INDEXVALS_S(J));
-    if (!same_pattern) {
-      // Only a force that emits blocks depending on the state gets here
-      // (after the first call, whose pattern KLU has not seen yet either).
-      if (nnz > SM_NNZ_S(J)) {
-        if (SUNSparseMatrix_Reallocate(J, nnz) != 0) throw std::runtime_error("SUNSparseMatrix_Reallocate failed");
-        self.jacobian_storage_ = std::max(self.jacobian_storage_, static_cast<long>(nnz));
-      }
-      std::copy(self.sparse_.outerIndexPtr(), self.sparse_.outerIndexPtr() + columns + 1, SM_INDEXPTRS_S(J));
-      std::copy(self.sparse_.innerIndexPtr(), self.sparse_.innerIndexPtr() + nnz, SM_INDEXVALS_S(J));
-      // A new pattern needs a new symbolic factorization.
-      if (SUNLinSol_KLUReInit(self.linear_solver_.get(), J, SM_NNZ_S(J), SUNKLU_REINIT_PARTIAL) != 0) {
-        throw std::runtime_error("SUNLinSol_KLUReInit failed");
-      }
+  return self.guarded([&] { self.jacobian_timer_.run([&] { self.fill_sparse_jacobian(t, y, J); }); });
+}
+
+void CvodeIntegration::fill_sparse_jacobian(Real t, N_Vector y, SUNMatrix J) {
+  load(y);
+  assemble_sparse(t, scratch_);
+  const sunindextype nnz = sparse_.nonZeros();
+  const sunindextype columns = sparse_.cols();
+  const bool same_pattern =
+      nnz <= SM_NNZ_S(J) &&
+      std::equal(sparse_.outerIndexPtr(), sparse_.outerIndexPtr() + columns + 1, SM_INDEXPTRS_S(J)) &&
+      std::equal(sparse_.innerIndexPtr(), sparse_.innerIndexPtr() + nnz, SM_INDEXVALS_S(J));
+  if (!same_pattern) {
+    // Only a force that emits blocks depending on the state gets here
+    // (after the first call, whose pattern KLU has not seen yet either).
+    if (nnz > SM_NNZ_S(J)) {
+      if (SUNSparseMatrix_Reallocate(J, nnz) != 0) throw std::runtime_error("SUNSparseMatrix_Reallocate failed");
+      jacobian_storage_ = std::max(jacobian_storage_, static_cast<long>(nnz));
     }
-    std::copy(self.sparse_.valuePtr(), self.sparse_.valuePtr() + nnz, SM_DATA_S(J));
-    self.jacobian_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  });
+    std::copy(sparse_.outerIndexPtr(), sparse_.outerIndexPtr() + columns + 1, SM_INDEXPTRS_S(J));
+    std::copy(sparse_.innerIndexPtr(), sparse_.innerIndexPtr() + nnz, SM_INDEXVALS_S(J));
+    // A new pattern needs a new symbolic factorization.
+    if (SUNLinSol_KLUReInit(linear_solver_.get(), J, SM_NNZ_S(J), SUNKLU_REINIT_PARTIAL) != 0) {
+      throw std::runtime_error("SUNLinSol_KLUReInit failed");
+    }
+  }
+  std::copy(sparse_.valuePtr(), sparse_.valuePtr() + nnz, SM_DATA_S(J));
 }
 
 int CvodeIntegration::jacobian_times(N_Vector v, N_Vector Jv, realtype t, N_Vector y, N_Vector /*fy*/, void* user,

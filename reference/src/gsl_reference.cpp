@@ -15,6 +15,8 @@
 
 #include <odeval/reference/reference.hpp>
 
+#include <odeval/core/sampled_timer.hpp>
+
 #include "common.hpp"
 #include "defaults.hpp"
 #include "factories.hpp"
@@ -168,8 +170,8 @@ class GslIntegration {
   // msbdf: the seconds in the force and Jacobian evaluations
   // (SolverStatistics), timed only for it.
   bool timed_ = false;
-  double rhs_seconds_ = 0;
-  double jacobian_seconds_ = 0;
+  SampledTimer rhs_timer_;
+  SampledTimer jacobian_timer_;
   std::exception_ptr callback_error_;
   gsl_odeiv2_system system_{};
   std::unique_ptr<gsl_odeiv2_driver, DriverDeleter> driver_;
@@ -234,9 +236,11 @@ ReferenceSolution GslIntegration::solve(std::span<const Real> times) {
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     st.linear_setups = -1;
     st.linear_solves = -1;
-    st.rhs_seconds = rhs_seconds_;
-    st.jacobian_seconds = jacobian_seconds_;
-    st.linear_setup_seconds = std::max(0.0, total - rhs_seconds_ - jacobian_seconds_);
+    st.rhs_evaluation_seconds = rhs_timer_.typical();
+    st.jacobian_evaluation_seconds = jacobian_timer_.typical();
+    st.linear_algebra_seconds =
+        std::max(0.0, total - static_cast<double>(rhs_evaluations_) * st.rhs_evaluation_seconds -
+                          static_cast<double>(jacobian_evaluations_) * st.jacobian_evaluation_seconds);
   }
   out.relative_tolerance = settings_.rtol;
   out.absolute_tolerance = settings_.atol;
@@ -268,25 +272,23 @@ int GslIntegration::function(double t, const double y[], double dydt[], void* pa
       self.particles_.accelerations(t, x, v, dv);
       return;
     }
-    const auto start = std::chrono::steady_clock::now();
-    self.particles_.accelerations(t, x, v, dv);
-    self.rhs_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    self.rhs_timer_.run([&] { self.particles_.accelerations(t, x, v, dv); });
   });
 }
 
 int GslIntegration::jacobian(double t, const double y[], double* dfdy, double dfdt[], void* params) {
   auto& self = *static_cast<GslIntegration*>(params);
   return self.guarded([&] {
-    const auto start = std::chrono::steady_clock::now();
     ++self.jacobian_evaluations_;
-    const Index dim = 6 * self.n_;
-    std::copy(y, y + dim, self.scratch_.data().data());
-    std::fill(dfdy, dfdy + dim * dim, 0.0);
-    std::fill(dfdt, dfdt + dim, 0.0);
-    // GSL's dfdy is row-major: dfdy[r * dim + c] = d f_r / d y_c.
-    detail::for_each_jacobian_entry(self.particles_, t, self.scratch_,
-                                    [dfdy, dim](Index r, Index c, Real value) { dfdy[r * dim + c] += value; });
-    self.jacobian_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    self.jacobian_timer_.run([&] {
+      const Index dim = 6 * self.n_;
+      std::copy(y, y + dim, self.scratch_.data().data());
+      std::fill(dfdy, dfdy + dim * dim, 0.0);
+      std::fill(dfdt, dfdt + dim, 0.0);
+      // GSL's dfdy is row-major: dfdy[r * dim + c] = d f_r / d y_c.
+      detail::for_each_jacobian_entry(self.particles_, t, self.scratch_,
+                                      [dfdy, dim](Index r, Index c, Real value) { dfdy[r * dim + c] += value; });
+    });
   });
 }
 

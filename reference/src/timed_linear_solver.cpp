@@ -1,6 +1,5 @@
 #include "timed_linear_solver.hpp"
 
-#include <chrono>
 #include <new>
 
 namespace odeval::detail {
@@ -15,10 +14,6 @@ struct Content {
 Content& content(SUNLinearSolver s) { return *static_cast<Content*>(s->content); }
 SUNLinearSolver inner(SUNLinearSolver s) { return content(s).inner; }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 SUNLinearSolver_Type gettype(SUNLinearSolver s) { return inner(s)->ops->gettype(inner(s)); }
 SUNLinearSolver_ID getid(SUNLinearSolver s) { return inner(s)->ops->getid(inner(s)); }
 int setatimes(SUNLinearSolver s, void* data, SUNATimesFn f) { return inner(s)->ops->setatimes(inner(s), data, f); }
@@ -31,17 +26,10 @@ int setscalingvectors(SUNLinearSolver s, N_Vector s1, N_Vector s2) {
 int setzeroguess(SUNLinearSolver s, booleantype onoff) { return inner(s)->ops->setzeroguess(inner(s), onoff); }
 int initialize(SUNLinearSolver s) { return inner(s)->ops->initialize(inner(s)); }
 int setup(SUNLinearSolver s, SUNMatrix a) {
-  const auto start = std::chrono::steady_clock::now();
-  const int flag = inner(s)->ops->setup(inner(s), a);
-  content(s).times->setup_seconds += seconds_since(start);
-  return flag;
+  return content(s).times->setups.run([&] { return inner(s)->ops->setup(inner(s), a); });
 }
 int solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, realtype tol) {
-  const auto start = std::chrono::steady_clock::now();
-  const int flag = inner(s)->ops->solve(inner(s), a, x, b, tol);
-  content(s).times->solve_seconds += seconds_since(start);
-  ++content(s).times->solves;
-  return flag;
+  return content(s).times->solves.run([&] { return inner(s)->ops->solve(inner(s), a, x, b, tol); });
 }
 int numiters(SUNLinearSolver s) { return inner(s)->ops->numiters(inner(s)); }
 realtype resnorm(SUNLinearSolver s) { return inner(s)->ops->resnorm(inner(s)); }

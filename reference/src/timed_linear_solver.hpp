@@ -4,14 +4,15 @@
 // CVODE BDF step costs beside its force and Jacobian evaluations, measured
 // in the solve itself. Internal to the reference library.
 
+#include <odeval/core/sampled_timer.hpp>
+
 #include <sundials/sundials_linearsolver.h>
 
 namespace odeval::detail {
 
 struct LinearSolverTimes {
-  double setup_seconds = 0;
-  double solve_seconds = 0;
-  long solves = 0;
+  SampledTimer setups;
+  SampledTimer solves;  // solves.calls(): the solves made
 };
 
 // A new solver over `inner` (which stays the caller's, and must outlive

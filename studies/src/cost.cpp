@@ -8,10 +8,13 @@ namespace {
 
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
 
-// Seconds of `count` operations against `unit` seconds a force evaluation:
-// the cost of one, in force evaluations.
-Real each(double seconds, std::int64_t count, double unit) {
-  return count > 0 && unit > 0 ? seconds / static_cast<double>(count) / unit : kNaN;
+// One operation of `seconds` against `unit` seconds a force evaluation: its
+// cost in force evaluations (NaN where none was made or nothing was timed).
+Real each(double seconds, std::int64_t count, double unit) { return count > 0 && unit > 0 ? seconds / unit : kNaN; }
+
+// count x cost, 0 where there are none.
+Real times(std::int64_t count, Real cost) {
+  return count > 0 && std::isfinite(cost) ? static_cast<Real>(count) * cost : 0;
 }
 
 }  // namespace
@@ -25,12 +28,12 @@ RunCost integrator_cost(std::uint64_t force_evaluations, const LinearAlgebraWork
   c.factorisations = static_cast<std::int64_t>(w.factorisations);
   c.linear_solves = static_cast<std::int64_t>(w.solves);
   // The unit: this run's own force evaluations (timed by the method).
-  const double unit = force_evaluations > 0 ? w.force_seconds / static_cast<double>(force_evaluations) : 0;
-  if (!(unit > 0)) return c;
+  const double unit = w.force_evaluation_seconds;
   c.jacobian_cost = each(w.jacobian_seconds, *c.jacobian_evaluations, unit);
   c.factorisation_cost = each(w.factorisation_seconds, *c.factorisations, unit);
   c.solve_cost = each(w.solve_seconds, *c.linear_solves, unit);
-  c.linear_algebra = (w.jacobian_seconds + w.factorisation_seconds + w.solve_seconds) / unit;
+  c.linear_algebra = times(*c.jacobian_evaluations, c.jacobian_cost) + times(*c.factorisations, c.factorisation_cost) +
+                     times(*c.linear_solves, c.solve_cost);
   c.work += c.linear_algebra;
   return c;
 }
@@ -44,12 +47,19 @@ RunCost reference_cost(const SolverStatistics& s) {
   c.jacobian_evaluations = s.jacobian_evaluations;
   if (s.linear_setups >= 0) c.factorisations = s.linear_setups;
   if (s.linear_solves >= 0) c.linear_solves = s.linear_solves;
-  const double unit = s.rhs_evaluations > 0 ? s.rhs_seconds / static_cast<double>(s.rhs_evaluations) : 0;
-  if (!(unit > 0)) return c;  // not timed (a solve cached before the times were kept has them)
-  c.jacobian_cost = each(s.jacobian_seconds, s.jacobian_evaluations, unit);
-  if (c.factorisations) c.factorisation_cost = each(s.linear_setup_seconds, *c.factorisations, unit);
-  if (c.linear_solves) c.solve_cost = each(s.linear_solve_seconds, *c.linear_solves, unit);
-  c.linear_algebra = (s.jacobian_seconds + s.linear_setup_seconds + s.linear_solve_seconds) / unit;
+  const double unit = s.rhs_evaluation_seconds;
+  if (!(unit > 0)) return c;  // nothing timed
+  c.jacobian_cost = each(s.jacobian_evaluation_seconds, s.jacobian_evaluations, unit);
+  c.linear_algebra = times(s.jacobian_evaluations, c.jacobian_cost);
+  if (c.factorisations) {
+    c.factorisation_cost = each(s.linear_setup_seconds, *c.factorisations, unit);
+    c.linear_algebra += times(*c.factorisations, c.factorisation_cost);
+  }
+  if (c.linear_solves) {
+    c.solve_cost = each(s.linear_solve_seconds, *c.linear_solves, unit);
+    c.linear_algebra += times(*c.linear_solves, c.solve_cost);
+  }
+  c.linear_algebra += s.linear_algebra_seconds / unit;  // GSL msbdf's unseparated rest
   c.work += c.linear_algebra;
   return c;
 }

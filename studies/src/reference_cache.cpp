@@ -81,7 +81,10 @@ void write_statistics(Writer& w, const SolverStatistics& s) {
     w.i64(x);
   }
   w.i64(s.linear_solves);
-  for (double x : {s.rhs_seconds, s.jacobian_seconds, s.linear_setup_seconds, s.linear_solve_seconds}) w.f64(x);
+  for (double x : {s.rhs_evaluation_seconds, s.jacobian_evaluation_seconds, s.linear_setup_seconds,
+                   s.linear_solve_seconds, s.linear_algebra_seconds}) {
+    w.f64(x);
+  }
 }
 
 SolverStatistics read_statistics(Reader& r) {
@@ -92,7 +95,8 @@ SolverStatistics read_statistics(Reader& r) {
     *x = static_cast<long>(r.i64());
   }
   s.linear_solves = static_cast<long>(r.i64());
-  for (double* x : {&s.rhs_seconds, &s.jacobian_seconds, &s.linear_setup_seconds, &s.linear_solve_seconds}) {
+  for (double* x : {&s.rhs_evaluation_seconds, &s.jacobian_evaluation_seconds, &s.linear_setup_seconds,
+                    &s.linear_solve_seconds, &s.linear_algebra_seconds}) {
     *x = r.f64();
   }
   return s;

@@ -112,7 +112,7 @@ TEST(NumericalReferences, CountTheirLinearAlgebra) {
     const SolverStatistics s = make_reference(name)->solve(p.system, p.initial, 0, times).statistics;
     EXPECT_EQ(s.linear_solves, 0) << name;
     EXPECT_EQ(s.linear_setups, 0) << name;
-    EXPECT_EQ(s.rhs_seconds, 0) << name;  // untimed: no linear algebra to weigh
+    EXPECT_EQ(s.rhs_evaluation_seconds, 0) << name;  // untimed: no linear algebra to weigh
   }
 }
 

@@ -18,19 +18,19 @@
 namespace odeval {
 namespace {
 
-// 10 force evaluations in 1 ms: 0.1 ms each, the unit. 2 Jacobians in
-// 0.4 ms cost 2 each, 4 factorisations in 1.2 ms 3 each, 8 solves in 0.4 ms
-// half of one each: 0.4 + 1.2 + 0.4 ms = 20 force evaluations of linear
-// algebra, 30 in all.
+// A force evaluation of 0.1 ms, the unit: a Jacobian evaluation of 0.2 ms
+// costs 2, a factorisation of 0.3 ms 3, a solve of 0.05 ms half of one.
+// 2 x 2 + 4 x 3 + 8 x 0.5 = 20 force evaluations of linear algebra; 30 with
+// the run's 10 force evaluations.
 TEST(RunCost, WeighsEachOperationByItsTimeAgainstAForceEvaluation) {
   LinearAlgebraWork w;
   w.jacobian_evaluations = 2;
   w.factorisations = 4;
   w.solves = 8;
-  w.force_seconds = 1e-3;
-  w.jacobian_seconds = 4e-4;
-  w.factorisation_seconds = 1.2e-3;
-  w.solve_seconds = 4e-4;
+  w.force_evaluation_seconds = 1e-4;
+  w.jacobian_seconds = 2e-4;
+  w.factorisation_seconds = 3e-4;
+  w.solve_seconds = 5e-5;
   const RunCost c = integrator_cost(10, w);
   EXPECT_EQ(c.force_evaluations, 10);
   EXPECT_EQ(c.jacobian_evaluations, 2);
@@ -59,9 +59,9 @@ TEST(RunCost, AReferenceWithoutFactorisationCountsStillPaysForThem) {
   s.jacobian_evaluations = 5;
   s.linear_setups = -1;
   s.linear_solves = -1;
-  s.rhs_seconds = 1e-3;  // 10 us each
-  s.jacobian_seconds = 1e-4;
-  s.linear_setup_seconds = 2e-3;
+  s.rhs_evaluation_seconds = 1e-5;       // the unit
+  s.jacobian_evaluation_seconds = 2e-5;  // 2 each
+  s.linear_algebra_seconds = 2e-3;       // 200 in all
   const RunCost c = reference_cost(s);
   EXPECT_EQ(c.jacobian_evaluations, 5);
   EXPECT_FALSE(c.factorisations);
@@ -154,10 +154,10 @@ TEST(Advice, CheapestIsByWorkWithTheLinearAlgebraIncluded) {
     c.recommended = 0;
     return c;
   };
-  LinearAlgebraWork w;  // 50 evaluations, 100 more of linear algebra
+  LinearAlgebraWork w;  // 50 evaluations, 100 more of linear algebra (50 factorisations of 2 each)
   w.jacobian_evaluations = w.factorisations = w.solves = 50;
-  w.force_seconds = 5e-4;
-  w.factorisation_seconds = 1e-3;
+  w.force_evaluation_seconds = 1e-5;
+  w.factorisation_seconds = 2e-5;
   r.cases = {with("rk4", 100, std::nullopt), with("implicit-euler-linear", 50, w)};
   const Table t = r.table();
   const std::size_t cheapest = column(t, "cheapest"), work = column(t, "work");

@@ -30,19 +30,20 @@ class StepFailure : public std::runtime_error {
 };
 
 // What an implicit method does beside evaluating forces, since its
-// construction: its linear algebra, counted and timed, and the time of its
-// force evaluations for scale (all zero for the explicit methods). The times
-// are what the cost of a step is measured in: a Jacobian evaluation, a
-// factorisation or a solve costs (its seconds / its count) / (force_seconds /
-// force evaluations) force evaluations, on this problem and in this run.
+// construction: its linear algebra, counted, with the typical time of one
+// operation of each kind and of one force evaluation for scale (all zero for
+// the explicit methods). A Jacobian evaluation, a factorisation or a solve
+// costs its seconds / force_evaluation_seconds force evaluations, on this
+// problem and in this run. The times are medians over a sample of the calls
+// (sampled_timer.hpp): robust to a thread descheduled mid-call.
 struct LinearAlgebraWork {
   std::uint64_t jacobian_evaluations = 0;  // force Jacobians, each assembled into a step matrix
   std::uint64_t factorisations = 0;        // LU or LDL^T factorisations of a step matrix
   std::uint64_t solves = 0;                // linear solves (by a factorisation or by BiCGSTAB)
-  double force_seconds = 0;                // in force evaluations
-  double jacobian_seconds = 0;             // evaluating and assembling the Jacobians
-  double factorisation_seconds = 0;
-  double solve_seconds = 0;
+  double force_evaluation_seconds = 0;     // one force evaluation
+  double jacobian_seconds = 0;             // evaluating and assembling one Jacobian
+  double factorisation_seconds = 0;        // one factorisation
+  double solve_seconds = 0;                // one solve
 };
 
 struct IntegratorTraits {

@@ -44,18 +44,19 @@ struct SolverStatistics {
   // solve when its residual is already within the Krylov tolerance); -1
   // where the solver does not report the count (GSL msbdf reports neither).
   long linear_solves = 0;
-  // Seconds measured in the solve (0 where the method has no linear
-  // algebra: they are the unit and the parts of its cost, not its wall
-  // time): in the right-hand side's force evaluations, in the Jacobian
-  // evaluations, in the linear solver's setups and in its solves. GSL msbdf
-  // factors and solves inside its stepper: linear_setup_seconds is then the
-  // rest of the solve beyond the force and Jacobian evaluations (its LU
-  // factorisations and solves and its own step bookkeeping), and
-  // linear_solve_seconds 0.
-  double rhs_seconds = 0;
-  double jacobian_seconds = 0;
+  // Measured in the solve, where the method has linear algebra (0
+  // otherwise): the typical seconds of one right-hand side evaluation, one
+  // Jacobian evaluation, one linear-solver setup and one linear solve
+  // (medians over a sample of the calls, odeval/core/sampled_timer.hpp).
+  // GSL msbdf factors and solves inside its stepper, unseen: for it
+  // linear_algebra_seconds is the rest of the solve beyond its force and
+  // Jacobian evaluations (its LU factorisations and solves and its own step
+  // bookkeeping), a total; 0 for the others.
+  double rhs_evaluation_seconds = 0;
+  double jacobian_evaluation_seconds = 0;
   double linear_setup_seconds = 0;
   double linear_solve_seconds = 0;
+  double linear_algebra_seconds = 0;
 };
 
 struct ReferenceSolution {

@@ -37,7 +37,6 @@
 #include <odeval/core/integrator.hpp>
 #include <odeval/core/integrators/step_matrix.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -87,7 +86,7 @@ class NewtonVelocityStep : public Integrator {
   [[nodiscard]] LinearAlgebraWork linear_algebra() const override {
     LinearAlgebraWork w = matrix_.work();
     w.jacobian_evaluations = jacobian_evaluations();
-    w.force_seconds = force_seconds_;
+    w.force_evaluation_seconds = force_timer_.typical();
     return w;
   }
 
@@ -261,11 +260,9 @@ class NewtonVelocityStep : public Integrator {
   // The force evaluations, timed: the unit the linear algebra's cost is
   // measured in (LinearAlgebraWork).
   void timed_accelerations(const ParticleSystem& system, Real t, ConstPoints x, ConstPoints v, Points a) {
-    const auto start = std::chrono::steady_clock::now();
-    accelerations(system, t, x, v, a);
-    force_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    force_timer_.run([&] { accelerations(system, t, x, v, a); });
   }
-  double force_seconds_ = 0;
+  SampledTimer force_timer_;
   NewtonOptions options_;
   int iterations_ = 0;
   // What the Newton matrix in matrix_ was evaluated for.

@@ -45,13 +45,13 @@
 #include <odeval/core/integrator.hpp>
 #include <odeval/core/integrators/block_sparse_matrix.hpp>
 #include <odeval/core/particle_system.hpp>
+#include <odeval/core/sampled_timer.hpp>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
-#include <chrono>
 #include <string>
 #include <utility>
 #include <vector>
@@ -85,18 +85,26 @@ class StepMatrix {
   template <class Evaluate>
   void assemble(const ParticleSystem& system, Real cv, Real cx, Evaluate&& evaluate, const Matrix3X* u = nullptr,
                 Matrix3X* wku = nullptr) {
-    // The dense LU is factored within (finish()): its time is the factorisation's.
-    const Timing timing(work_.jacobian_seconds, work_.factorisation_seconds);
     u_ = u;
     wku_ = wku;
-    if (wku_) wku_->setZero(3, system.size());
-    begin(system, cv, cx);
-    evaluate(static_cast<JacobianSink&>(sink_));
-    if (!finish()) {  // the forces' blocks changed: once more, from scratch
-      if (wku_) wku_->setZero();
+    assembly_timer_.run([&] {
+      if (wku_) wku_->setZero(3, system.size());
       begin(system, cv, cx);
       evaluate(static_cast<JacobianSink&>(sink_));
-      (void)finish();
+      if (!finish()) {  // the forces' blocks changed: once more, from scratch
+        if (wku_) wku_->setZero();
+        begin(system, cv, cx);
+        evaluate(static_cast<JacobianSink&>(sink_));
+        (void)finish();
+      }
+    });
+    // A dense matrix is factored at once (its solves reuse the LU); a sparse
+    // one at its first direct solve.
+    if (dense_) {
+      (void)factor([&] {
+        dense_lu_.compute(dense_matrix_);
+        return true;
+      });
     }
   }
 
@@ -122,42 +130,30 @@ class StepMatrix {
   // used.
   [[nodiscard]] const char* method() const { return method_; }
 
-  // Factorisations and solves since construction, and the seconds spent in
-  // them and in the assemblies (each with its Jacobian evaluation): the
+  // Factorisations and solves since construction, and the typical seconds
+  // of one of them and of one assembly (with its Jacobian evaluation): the
   // implicit steps' cost beside their force evaluations. The force fields
   // and jacobian_evaluations are left to the caller, which counts them.
-  [[nodiscard]] const LinearAlgebraWork& work() const { return work_; }
+  [[nodiscard]] LinearAlgebraWork work() const {
+    LinearAlgebraWork w = work_;
+    w.jacobian_seconds = assembly_timer_.typical();
+    w.factorisation_seconds = factorisation_timer_.typical();
+    w.solve_seconds = solve_timer_.typical();
+    return w;
+  }
 
  private:
-  // Adds the seconds of its scope to `total`, less what `nested` gained in
-  // it (a factorisation inside an assembly or a solve is counted once, as a
-  // factorisation).
-  class Timing {
-   public:
-    Timing(double& total, const double& nested)
-        : total_(total), nested_(nested), nested_start_(nested), start_(std::chrono::steady_clock::now()) {}
-    Timing(const Timing&) = delete;
-    Timing& operator=(const Timing&) = delete;
-    ~Timing() {
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-      total_ += seconds - (nested_ - nested_start_);
-    }
-
-   private:
-    double& total_;
-    const double& nested_;
-    double nested_start_;
-    std::chrono::steady_clock::time_point start_;
-  };
+  // The linear algebra's counts; the typical times of one assembly, one
+  // factorisation and one solve (work()).
   LinearAlgebraWork work_;
-  // Times one factorisation: returns f().
+  SampledTimer assembly_timer_;
+  SampledTimer factorisation_timer_;
+  SampledTimer solve_timer_;
+  // Times and counts one factorisation: returns f().
   template <class F>
   bool factor(F&& f) {
-    const auto start = std::chrono::steady_clock::now();
-    const bool ok = f();
-    work_.factorisation_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++work_.factorisations;
-    return ok;
+    return factorisation_timer_.run(f);
   }
 
   class Sink final : public JacobianSink {
@@ -237,6 +233,8 @@ class StepMatrix {
   enum class Factors { none, symmetric, lu };
   Factors factors_ = Factors::none;
   [[nodiscard]] bool solve_direct();
+  [[nodiscard]] bool factor_direct();  // this assembly's sparse factors
+  [[nodiscard]] bool solve_untimed(ConstPoints r, Points y, Real accuracy);
   [[nodiscard]] bool factor_lu();
   // M J on the free particles (the identity on the pinned ones), the
   // pattern of compressed_; rows scaled by the masses, the columns of pinned
