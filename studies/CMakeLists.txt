@@ -35,6 +35,7 @@ add_library(odeval_studies
   src/stability.cpp
   src/linear_step_map.cpp
   src/workprecision.cpp
+  src/cost.cpp
   src/advice.cpp
   src/trajectories.cpp
   src/merge.cpp

@@ -27,6 +27,7 @@
 #include "defaults.hpp"
 #include "factories.hpp"
 #include "jacobian.hpp"
+#include "timed_linear_solver.hpp"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
@@ -138,6 +139,7 @@ class CvodeIntegration {
 
   void load(N_Vector y);  // copies y into scratch_ (add_jacobian reads a State)
   void assemble_sparse(Real t, const State& s);
+  void fill_sparse_jacobian(Real t, N_Vector y, SUNMatrix J);
   void setup_linear_solver();
   [[nodiscard]] std::string describe() const;
 
@@ -163,6 +165,13 @@ class CvodeIntegration {
   VectorPtr serial_template_;
   MatrixPtr matrix_;
   LinearSolverPtr linear_solver_;
+  // BDF: the solver CVODE sees, linear_solver_ with its setups and solves
+  // timed; and the times of the force and Jacobian evaluations, the unit and
+  // the other part of the cost (SolverStatistics).
+  detail::LinearSolverTimes linear_solver_times_;
+  LinearSolverPtr timed_solver_;
+  SampledTimer rhs_timer_;
+  SampledTimer jacobian_timer_;
   NonlinearSolverPtr nonlinear_solver_;
   CvodeMemoryPtr memory_;
 };
@@ -229,11 +238,17 @@ void CvodeIntegration::setup_linear_solver() {
     serial_template_.reset(require(N_VMake_Serial(dim, y_.data().data(), context_.get()), "N_VMake_Serial"));
     matrix_template = serial_template_.get();
   }
+  const auto timed = [this] {
+    timed_solver_.reset(
+        require(detail::make_timed_linear_solver(linear_solver_.get(), &linear_solver_times_, context_.get()),
+                "make_timed_linear_solver"));
+    return timed_solver_.get();
+  };
   switch (solver_) {
     case LinearSolver::dense:
       matrix_.reset(require(SUNDenseMatrix(dim, dim, context_.get()), "SUNDenseMatrix"));
       linear_solver_.reset(require(SUNLinSol_Dense(matrix_template, matrix_.get(), context_.get()), "SUNLinSol_Dense"));
-      check_ls(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+      check_ls(CVodeSetLinearSolver(memory_.get(), timed(), matrix_.get()), "CVodeSetLinearSolver");
       check_ls(CVodeSetJacFn(memory_.get(), dense_jacobian), "CVodeSetJacFn");
       jacobian_storage_ = static_cast<long>(dim) * static_cast<long>(dim);
       break;
@@ -253,7 +268,7 @@ void CvodeIntegration::setup_linear_solver() {
       if (SUNLinSol_KLUSetOrdering(linear_solver_.get(), 0) != SUNLS_SUCCESS) {
         fail("SUNLS_ILL_INPUT", "SUNLinSol_KLUSetOrdering");
       }
-      check_ls(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+      check_ls(CVodeSetLinearSolver(memory_.get(), timed(), matrix_.get()), "CVodeSetLinearSolver");
       check_ls(CVodeSetJacFn(memory_.get(), sparse_jacobian), "CVodeSetJacFn");
       jacobian_storage_ = static_cast<long>(nnz);
       break;
@@ -262,7 +277,7 @@ void CvodeIntegration::setup_linear_solver() {
       // maxl = 0: SPGMR's default Krylov dimension (5).
       linear_solver_.reset(
           require(SUNLinSol_SPGMR(y_vector_.get(), SUN_PREC_NONE, 0, context_.get()), "SUNLinSol_SPGMR"));
-      check_ls(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), nullptr), "CVodeSetLinearSolver");
+      check_ls(CVodeSetLinearSolver(memory_.get(), timed(), nullptr), "CVodeSetLinearSolver");
       check_ls(CVodeSetJacTimes(memory_.get(), nullptr, jacobian_times), "CVodeSetJacTimes");
       jacobian_storage_ = 0;
       break;
@@ -302,6 +317,15 @@ ReferenceSolution CvodeIntegration::solve(std::span<const Real> times) {
   }
   st.rhs_evaluations = rhs_evaluations;
   st.jacobian_storage = jacobian_storage_;
+  if (solver_ != LinearSolver::none) {
+    // One solve per Newton iteration (counted by the wrapper, so whatever
+    // the solver); the times are measured in this solve.
+    st.linear_solves = static_cast<long>(linear_solver_times_.solves.calls());
+    st.rhs_evaluation_seconds = rhs_timer_.typical();
+    st.jacobian_evaluation_seconds = jacobian_timer_.typical();
+    st.linear_setup_seconds = linear_solver_times_.setups.typical();
+    st.linear_solve_seconds = linear_solver_times_.solves.typical();
+  }
   out.relative_tolerance = settings_.rtol;
   out.absolute_tolerance = settings_.atol;
   out.settings = describe();
@@ -351,7 +375,11 @@ int CvodeIntegration::rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
     PointsMap dx(out, 3, n);
     PointsMap dv(out + 3 * n, 3, n);
     dx = v;
-    self.system_.accelerations(t, x, v, dv);
+    if (self.solver_ == LinearSolver::none) {
+      self.system_.accelerations(t, x, v, dv);
+      return;
+    }
+    self.rhs_timer_.run([&] { self.system_.accelerations(t, x, v, dv); });
   });
 }
 
@@ -364,10 +392,12 @@ int CvodeIntegration::dense_jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SU
                                      N_Vector, N_Vector) {
   auto& self = *static_cast<CvodeIntegration*>(user);
   return self.guarded([&] {
-    self.load(y);
-    SUNMatZero(J);
-    detail::for_each_jacobian_entry(self.system_, t, self.scratch_,
-                                    [J](Index r, Index c, Real value) { SM_ELEMENT_D(J, r, c) += value; });
+    self.jacobian_timer_.run([&] {
+      self.load(y);
+      SUNMatZero(J);
+      detail::for_each_jacobian_entry(self.system_, t, self.scratch_,
+                                      [J](Index r, Index c, Real value) { SM_ELEMENT_D(J, r, c) += value; });
+    });
   });
 }
 
@@ -390,31 +420,33 @@ void CvodeIntegration::assemble_sparse(Real t, const State& s) {
 int CvodeIntegration::sparse_jacobian(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* user, N_Vector,
                                       N_Vector, N_Vector) {
   auto& self = *static_cast<CvodeIntegration*>(user);
-  return self.guarded([&] {
-    self.load(y);
-    self.assemble_sparse(t, self.scratch_);
-    const sunindextype nnz = self.sparse_.nonZeros();
-    const sunindextype columns = self.sparse_.cols();
-    const bool same_pattern =
-        nnz <= SM_NNZ_S(J) &&
-        std::equal(self.sparse_.outerIndexPtr(), self.sparse_.outerIndexPtr() + columns + 1, SM_INDEXPTRS_S(J)) &&
-        std::equal(self.sparse_.innerIndexPtr(), self.sparse_.innerIndexPtr() + nnz, SM_INDEXVALS_S(J));
-    if (!same_pattern) {
-      // Only a force that emits blocks depending on the state gets here
-      // (after the first call, whose pattern KLU has not seen yet either).
-      if (nnz > SM_NNZ_S(J)) {
-        if (SUNSparseMatrix_Reallocate(J, nnz) != 0) throw std::runtime_error("SUNSparseMatrix_Reallocate failed");
-        self.jacobian_storage_ = std::max(self.jacobian_storage_, static_cast<long>(nnz));
-      }
-      std::copy(self.sparse_.outerIndexPtr(), self.sparse_.outerIndexPtr() + columns + 1, SM_INDEXPTRS_S(J));
-      std::copy(self.sparse_.innerIndexPtr(), self.sparse_.innerIndexPtr() + nnz, SM_INDEXVALS_S(J));
-      // A new pattern needs a new symbolic factorization.
-      if (SUNLinSol_KLUReInit(self.linear_solver_.get(), J, SM_NNZ_S(J), SUNKLU_REINIT_PARTIAL) != 0) {
-        throw std::runtime_error("SUNLinSol_KLUReInit failed");
-      }
+  return self.guarded([&] { self.jacobian_timer_.run([&] { self.fill_sparse_jacobian(t, y, J); }); });
+}
+
+void CvodeIntegration::fill_sparse_jacobian(Real t, N_Vector y, SUNMatrix J) {
+  load(y);
+  assemble_sparse(t, scratch_);
+  const sunindextype nnz = sparse_.nonZeros();
+  const sunindextype columns = sparse_.cols();
+  const bool same_pattern =
+      nnz <= SM_NNZ_S(J) &&
+      std::equal(sparse_.outerIndexPtr(), sparse_.outerIndexPtr() + columns + 1, SM_INDEXPTRS_S(J)) &&
+      std::equal(sparse_.innerIndexPtr(), sparse_.innerIndexPtr() + nnz, SM_INDEXVALS_S(J));
+  if (!same_pattern) {
+    // Only a force that emits blocks depending on the state gets here
+    // (after the first call, whose pattern KLU has not seen yet either).
+    if (nnz > SM_NNZ_S(J)) {
+      if (SUNSparseMatrix_Reallocate(J, nnz) != 0) throw std::runtime_error("SUNSparseMatrix_Reallocate failed");
+      jacobian_storage_ = std::max(jacobian_storage_, static_cast<long>(nnz));
     }
-    std::copy(self.sparse_.valuePtr(), self.sparse_.valuePtr() + nnz, SM_DATA_S(J));
-  });
+    std::copy(sparse_.outerIndexPtr(), sparse_.outerIndexPtr() + columns + 1, SM_INDEXPTRS_S(J));
+    std::copy(sparse_.innerIndexPtr(), sparse_.innerIndexPtr() + nnz, SM_INDEXVALS_S(J));
+    // A new pattern needs a new symbolic factorization.
+    if (SUNLinSol_KLUReInit(linear_solver_.get(), J, SM_NNZ_S(J), SUNKLU_REINIT_PARTIAL) != 0) {
+      throw std::runtime_error("SUNLinSol_KLUReInit failed");
+    }
+  }
+  std::copy(sparse_.valuePtr(), sparse_.valuePtr() + nnz, SM_DATA_S(J));
 }
 
 int CvodeIntegration::jacobian_times(N_Vector v, N_Vector Jv, realtype t, N_Vector y, N_Vector /*fy*/, void* user,

@@ -15,6 +15,8 @@
 
 #include <odeval/reference/reference.hpp>
 
+#include <odeval/core/sampled_timer.hpp>
+
 #include "common.hpp"
 #include "defaults.hpp"
 #include "factories.hpp"
@@ -25,6 +27,7 @@
 #include <gsl/gsl_version.h>
 
 #include <algorithm>
+#include <chrono>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -164,6 +167,11 @@ class GslIntegration {
   std::vector<double> scale_abs_;
   long rhs_evaluations_ = 0;
   long jacobian_evaluations_ = 0;
+  // msbdf: the seconds in the force and Jacobian evaluations
+  // (SolverStatistics), timed only for it.
+  bool timed_ = false;
+  SampledTimer rhs_timer_;
+  SampledTimer jacobian_timer_;
   std::exception_ptr callback_error_;
   gsl_odeiv2_system system_{};
   std::unique_ptr<gsl_odeiv2_driver, DriverDeleter> driver_;
@@ -179,6 +187,7 @@ GslIntegration::GslIntegration(const ParticleSystem& particles, const GslSetting
       scratch_(initial),
       scale_abs_(detail::absolute_tolerance_vector(n_, 1, settings.options)) {
   particles_.hold_pinned(y_);
+  timed_ = settings_.stepper == Stepper::msbdf;
   system_.function = function;
   system_.jacobian = jacobian;
   system_.dimension = static_cast<std::size_t>(6 * n_);
@@ -203,6 +212,7 @@ ReferenceSolution GslIntegration::solve(std::span<const Real> times) {
   out.states.reserve(times.size());
   gsl_odeiv2_driver* d = driver_.get();
   double t = t0_;
+  const auto start = std::chrono::steady_clock::now();
   for (const Real tout : times) {
     if (tout != t0_) {
       const int status = gsl_odeiv2_driver_apply(d, &t, tout, y_.data().data());
@@ -220,6 +230,18 @@ ReferenceSolution GslIntegration::solve(std::span<const Real> times) {
   st.rhs_evaluations = rhs_evaluations_;
   st.jacobian_evaluations = jacobian_evaluations_;
   st.jacobian_storage = settings_.stepper == Stepper::msbdf ? static_cast<long>(36 * n_ * n_) : 0;
+  if (timed_) {
+    // msbdf factors and solves inside its stepper, unseen and uncounted:
+    // its linear algebra is the rest of the solve (reference.hpp).
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    st.linear_setups = -1;
+    st.linear_solves = -1;
+    st.rhs_evaluation_seconds = rhs_timer_.typical();
+    st.jacobian_evaluation_seconds = jacobian_timer_.typical();
+    st.linear_algebra_seconds =
+        std::max(0.0, total - static_cast<double>(rhs_evaluations_) * st.rhs_evaluation_seconds -
+                          static_cast<double>(jacobian_evaluations_) * st.jacobian_evaluation_seconds);
+  }
   out.relative_tolerance = settings_.rtol;
   out.absolute_tolerance = settings_.atol;
   out.settings = describe();
@@ -246,7 +268,11 @@ int GslIntegration::function(double t, const double y[], double dydt[], void* pa
     PointsMap dx(dydt, 3, n);
     PointsMap dv(dydt + 3 * n, 3, n);
     dx = v;
-    self.particles_.accelerations(t, x, v, dv);
+    if (!self.timed_) {
+      self.particles_.accelerations(t, x, v, dv);
+      return;
+    }
+    self.rhs_timer_.run([&] { self.particles_.accelerations(t, x, v, dv); });
   });
 }
 
@@ -254,13 +280,15 @@ int GslIntegration::jacobian(double t, const double y[], double* dfdy, double df
   auto& self = *static_cast<GslIntegration*>(params);
   return self.guarded([&] {
     ++self.jacobian_evaluations_;
-    const Index dim = 6 * self.n_;
-    std::copy(y, y + dim, self.scratch_.data().data());
-    std::fill(dfdy, dfdy + dim * dim, 0.0);
-    std::fill(dfdt, dfdt + dim, 0.0);
-    // GSL's dfdy is row-major: dfdy[r * dim + c] = d f_r / d y_c.
-    detail::for_each_jacobian_entry(self.particles_, t, self.scratch_,
-                                    [dfdy, dim](Index r, Index c, Real value) { dfdy[r * dim + c] += value; });
+    self.jacobian_timer_.run([&] {
+      const Index dim = 6 * self.n_;
+      std::copy(y, y + dim, self.scratch_.data().data());
+      std::fill(dfdy, dfdy + dim * dim, 0.0);
+      std::fill(dfdt, dfdt + dim, 0.0);
+      // GSL's dfdy is row-major: dfdy[r * dim + c] = d f_r / d y_c.
+      detail::for_each_jacobian_entry(self.particles_, t, self.scratch_,
+                                      [dfdy, dim](Index r, Index c, Real value) { dfdy[r * dim + c] += value; });
+    });
   });
 }
 

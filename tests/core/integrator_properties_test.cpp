@@ -36,6 +36,7 @@ const std::map<std::string_view, Theory>& theory_table() {
       {"implicit-euler", {1, 1, false}},
       {"implicit-midpoint", {2, 2, true}},
       {"implicit-euler-linear", {1, 1, false}},
+      {"implicit-euler-linear-full", {1, 1, false}},
   };
   return table;
 }

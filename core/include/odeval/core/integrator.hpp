@@ -29,6 +29,23 @@ class StepFailure : public std::runtime_error {
   Real time_;
 };
 
+// What an implicit method does beside evaluating forces, since its
+// construction: its linear algebra, counted, with the typical time of one
+// operation of each kind and of one force evaluation for scale (all zero for
+// the explicit methods). A Jacobian evaluation, a factorisation or a solve
+// costs its seconds / force_evaluation_seconds force evaluations, on this
+// problem and in this run. The times are medians over a sample of the calls
+// (sampled_timer.hpp): robust to a thread descheduled mid-call.
+struct LinearAlgebraWork {
+  std::uint64_t jacobian_evaluations = 0;  // force Jacobians, each assembled into a step matrix
+  std::uint64_t factorisations = 0;        // LU or LDL^T factorisations of a step matrix
+  std::uint64_t solves = 0;                // linear solves (by a factorisation or by BiCGSTAB)
+  double force_evaluation_seconds = 0;     // one force evaluation
+  double jacobian_seconds = 0;             // evaluating and assembling one Jacobian
+  double factorisation_seconds = 0;        // one factorisation
+  double solve_seconds = 0;                // one solve
+};
+
 struct IntegratorTraits {
   std::string_view name;
   // Order of the global error for position-only forces, and with
@@ -64,6 +81,14 @@ class BasicIntegrator {
   [[nodiscard]] std::uint64_t force_evaluations() const { return evaluations_; }
   // Evaluations of the force Jacobian (implicit methods) since construction.
   [[nodiscard]] std::uint64_t jacobian_evaluations() const { return jacobian_evaluations_; }
+
+  // Its linear algebra since construction (implicit methods; see
+  // LinearAlgebraWork). The default: the Jacobian count only, untimed.
+  [[nodiscard]] virtual LinearAlgebraWork linear_algebra() const {
+    LinearAlgebraWork w;
+    w.jacobian_evaluations = jacobian_evaluations_;
+    return w;
+  }
 
   // Expected order of this scheme on `system`.
   [[nodiscard]] int order_on(const ParticleSystem& system) const {

@@ -36,6 +36,27 @@ struct SolverStatistics {
   // the number of stored nonzeros for a sparse one, 0 when none is formed
   // (explicit and fixed-point methods, matrix-free Krylov).
   long jacobian_storage = 0;
+  // The Newton iterations' linear algebra, where the method has one (CVODE
+  // BDF, GSL msbdf): factorisations are linear_setups (CVODE's direct
+  // solvers factor at every setup; with matrix-free SPGMR there are none),
+  // and linear_solves the solves with the Newton matrix (one per Newton
+  // iteration with a direct solver; with SPGMR CVODE skips an iteration's
+  // solve when its residual is already within the Krylov tolerance); -1
+  // where the solver does not report the count (GSL msbdf reports neither).
+  long linear_solves = 0;
+  // Measured in the solve, where the method has linear algebra (0
+  // otherwise): the typical seconds of one right-hand side evaluation, one
+  // Jacobian evaluation, one linear-solver setup and one linear solve
+  // (medians over a sample of the calls, odeval/core/sampled_timer.hpp).
+  // GSL msbdf factors and solves inside its stepper, unseen: for it
+  // linear_algebra_seconds is the rest of the solve beyond its force and
+  // Jacobian evaluations (its LU factorisations and solves and its own step
+  // bookkeeping), a total; 0 for the others.
+  double rhs_evaluation_seconds = 0;
+  double jacobian_evaluation_seconds = 0;
+  double linear_setup_seconds = 0;
+  double linear_solve_seconds = 0;
+  double linear_algebra_seconds = 0;
 };
 
 struct ReferenceSolution {

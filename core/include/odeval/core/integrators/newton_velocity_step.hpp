@@ -83,6 +83,13 @@ class NewtonVelocityStep : public Integrator {
   // The next step evaluates its own Newton matrix.
   void reset() override { kept_.valid = false; }
 
+  [[nodiscard]] LinearAlgebraWork linear_algebra() const override {
+    LinearAlgebraWork w = matrix_.work();
+    w.jacobian_evaluations = jacobian_evaluations();
+    w.force_evaluation_seconds = force_timer_.typical();
+    return w;
+  }
+
  protected:
   // The linearised step (Baraff and Witkin's, for backward Euler): a
   // expanded about (x0, v0, t) turns R(dv) = 0 into
@@ -100,7 +107,7 @@ class NewtonVelocityStep : public Integrator {
     a_.resize(3, n);
     rhs_.resize(3, n);
     dv_.resize(3, n);
-    accelerations(system, t, s.x(), s.v(), a_);
+    timed_accelerations(system, t, s.x(), s.v(), a_);
     v0_ = s.v();
     count_jacobian();
     matrix_.assemble(
@@ -129,7 +136,7 @@ class NewtonVelocityStep : public Integrator {
     const auto residual_at = [&](const Matrix3X& dv, Matrix3X& r) {
       stage_.x() = s.x() + h * (c.p0 * s.v() + c.p1 * dv);
       stage_.v() = s.v() + c.q * dv;
-      accelerations(system, ts, stage_.x(), stage_.v(), a_);
+      timed_accelerations(system, ts, stage_.x(), stage_.v(), a_);
       r = dv - h * a_;
       return r.cwiseAbs().maxCoeff();
     };
@@ -250,6 +257,12 @@ class NewtonVelocityStep : public Integrator {
   Matrix3X& dv() { return dv_; }
 
  private:
+  // The force evaluations, timed: the unit the linear algebra's cost is
+  // measured in (LinearAlgebraWork).
+  void timed_accelerations(const ParticleSystem& system, Real t, ConstPoints x, ConstPoints v, Points a) {
+    force_timer_.run([&] { accelerations(system, t, x, v, a); });
+  }
+  SampledTimer force_timer_;
   NewtonOptions options_;
   int iterations_ = 0;
   // What the Newton matrix in matrix_ was evaluated for.

@@ -42,8 +42,10 @@
 // assemblies add the values in place instead of sorting coordinates again (a
 // changed block sequence is detected and rebuilds the pattern).
 
+#include <odeval/core/integrator.hpp>
 #include <odeval/core/integrators/block_sparse_matrix.hpp>
 #include <odeval/core/particle_system.hpp>
+#include <odeval/core/sampled_timer.hpp>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
@@ -85,14 +87,24 @@ class StepMatrix {
                 Matrix3X* wku = nullptr) {
     u_ = u;
     wku_ = wku;
-    if (wku_) wku_->setZero(3, system.size());
-    begin(system, cv, cx);
-    evaluate(static_cast<JacobianSink&>(sink_));
-    if (!finish()) {  // the forces' blocks changed: once more, from scratch
-      if (wku_) wku_->setZero();
+    assembly_timer_.run([&] {
+      if (wku_) wku_->setZero(3, system.size());
       begin(system, cv, cx);
       evaluate(static_cast<JacobianSink&>(sink_));
-      (void)finish();
+      if (!finish()) {  // the forces' blocks changed: once more, from scratch
+        if (wku_) wku_->setZero();
+        begin(system, cv, cx);
+        evaluate(static_cast<JacobianSink&>(sink_));
+        (void)finish();
+      }
+    });
+    // A dense matrix is factored at once (its solves reuse the LU); a sparse
+    // one at its first direct solve.
+    if (dense_) {
+      (void)factor([&] {
+        dense_lu_.compute(dense_matrix_);
+        return true;
+      });
     }
   }
 
@@ -118,7 +130,32 @@ class StepMatrix {
   // used.
   [[nodiscard]] const char* method() const { return method_; }
 
+  // Factorisations and solves since construction, and the typical seconds
+  // of one of them and of one assembly (with its Jacobian evaluation): the
+  // implicit steps' cost beside their force evaluations. The force fields
+  // and jacobian_evaluations are left to the caller, which counts them.
+  [[nodiscard]] LinearAlgebraWork work() const {
+    LinearAlgebraWork w = work_;
+    w.jacobian_seconds = assembly_timer_.typical();
+    w.factorisation_seconds = factorisation_timer_.typical();
+    w.solve_seconds = solve_timer_.typical();
+    return w;
+  }
+
  private:
+  // The linear algebra's counts; the typical times of one assembly, one
+  // factorisation and one solve (work()).
+  LinearAlgebraWork work_;
+  SampledTimer assembly_timer_;
+  SampledTimer factorisation_timer_;
+  SampledTimer solve_timer_;
+  // Times and counts one factorisation: returns f().
+  template <class F>
+  bool factor(F&& f) {
+    ++work_.factorisations;
+    return factorisation_timer_.run(f);
+  }
+
   class Sink final : public JacobianSink {
    public:
     StepMatrix* owner = nullptr;
@@ -196,6 +233,8 @@ class StepMatrix {
   enum class Factors { none, symmetric, lu };
   Factors factors_ = Factors::none;
   [[nodiscard]] bool solve_direct();
+  [[nodiscard]] bool factor_direct();  // this assembly's sparse factors
+  [[nodiscard]] bool solve_untimed(ConstPoints r, Points y, Real accuracy);
   [[nodiscard]] bool factor_lu();
   // M J on the free particles (the identity on the pinned ones), the
   // pattern of compressed_; rows scaled by the masses, the columns of pinned
