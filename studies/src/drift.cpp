@@ -489,29 +489,6 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
   return result;
 }
 
-namespace {
-
-// A note on the runs whose dt does not divide their span: they end at
-// t0 + n dt, off the requested end, and the note says by how much.
-std::string end_misses(const std::vector<DriftCase>& cases) {
-  std::string listed;
-  int count = 0;
-  for (const auto& c : cases) {
-    if (c.t_end_miss == 0) continue;
-    if (++count <= 5) {
-      listed += std::string(count > 1 ? "; " : "") + c.problem + " at dt = " + message_number(c.dt) +
-                " ends at t = " + message_number(c.t_end) + " (" + message_number(std::abs(c.t_end_miss)) +
-                (c.t_end_miss > 0 ? " past" : " short of") + " t = " + message_number(c.t_end - c.t_end_miss) + ")";
-    }
-  }
-  if (count == 0) return {};
-  if (count > 5) listed += "; and " + std::to_string(count - 5) + " more";
-  return "t_end is t0 + n dt, where the last step ends; dt does not divide the span of " + std::to_string(count) +
-         (count == 1 ? " run: " : " runs: ") + listed + ".";
-}
-
-}  // namespace
-
 bool DriftResult::complete() const {
   for (const auto& c : cases) {
     if (!c.reference_failure.empty()) return false;
@@ -584,7 +561,11 @@ Table DriftResult::summary_table() const {
       "position error within 100 times it is flagged in the status.");
   t.notes.push_back(
       "With damping or drag the energy budget |E(t) + W(t) - E(0)| / E_s is measured, W by Simpson's rule.");
-  if (const std::string misses = end_misses(cases); !misses.empty()) t.notes.push_back(misses);
+  // One note for every table, whatever its cases: a note that counted the
+  // runs would differ between a sweep's shards and its whole run.
+  t.notes.push_back(
+      "t_end is t0 + n dt, where the last step ends: where dt does not divide the span, past or short of the "
+      "requested end by less than dt.");
   t.notes.push_back(
       "energy_trend: loss (every sample below E(0): the method damps), gain, mixed, or rounding (never beyond "
       "1e-11 E_s).");

@@ -273,9 +273,7 @@ TEST(Drift, ARunWhoseStepDoesNotDivideItsSpanSaysWhereItEnds) {
   EXPECT_EQ(std::get<Real>(t.rows[0][column(t, "t_end")]), r.cases[0].t_end);
   std::string notes;
   for (const auto& n : t.notes) notes += n + "\n";
-  EXPECT_NE(notes.find("dt does not divide the span of 1 run: spring at dt = 0.3 ends at t = 0.9 (0.1 short of t = 1)"),
-            std::string::npos)
-      << notes;
+  EXPECT_NE(notes.find("t_end is t0 + n dt"), std::string::npos) << notes;
 }
 
 TEST(Drift, SampleTimesCoverThePhaseOfTheOrbitInsteadOfLockingOntoIt) {
