@@ -30,6 +30,13 @@
 #include <optional>
 #include <vector>
 
+// The instruction set of GridSprings' AVX2 kernel, where it is built.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ODEVAL_AVX2_TARGET __attribute__((target("avx2")))
+#else
+#define ODEVAL_AVX2_TARGET
+#endif
+
 namespace odeval {
 
 template <class S>
@@ -120,7 +127,10 @@ class BasicGridSprings final : public BasicForce<S> {
   template <int Lanes>
   void accumulate_tiles(const S* x, const S* v, S* f) const;
   void accumulate_baseline(const S* x, const S* v, S* f) const;
-  void accumulate_avx2(const S* x, const S* v, S* f) const;  // defined and called on x86-64 only
+  // Defined and called on x86-64 only. The target attribute is on the
+  // declaration: on the out-of-class definition of a class template's member
+  // GCC ignores it, and the kernel would be compiled for the baseline.
+  ODEVAL_AVX2_TARGET void accumulate_avx2(const S* x, const S* v, S* f) const;
 
   Index nx_;
   Index ny_;
