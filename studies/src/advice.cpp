@@ -185,6 +185,7 @@ class CaseAdvisor {
       const DriftCase d = run_drift({p_}, {choice_}, ds, one).cases.at(0);
       pt.steps = d.steps;
       pt.force_evaluations = d.force_evaluations;
+      pt.linear_algebra = d.linear_algebra;
       pt.diverged = d.diverged;
       pt.error = d.diverged ? kNaN : d.max_energy_error;
       pt.failure = failure_text(d.diverged, d.failure, d.diverged_at);
@@ -507,8 +508,7 @@ Table AdviceResult::table() const {
       "force_evaluations, jacobian_evaluations, factorisations, "
       "linear_solves: its cost over the span, the last three an implicit method's linear algebra, each weighted by "
       "its measured cost in force evaluations (jacobian_cost, factorisation_cost, solve_cost: measured in that run) "
-      "into work; wall_seconds beside it; cheapest: the least work on the problem. An energy target's drift runs "
-      "report force evaluations only: there work is the force evaluations. reference_error: the "
+      "into work; wall_seconds beside it; cheapest: the least work on the problem. reference_error: the "
       "reference's measured error in the target's metric; no target may lie within 100 times it.");
   t.notes.push_back(
       "status: \"fit held\" when the run at the fit's dt met the target; \"at the stability limit\" when the fit's dt "

@@ -270,6 +270,7 @@ struct SampledRun {
   Real max_momentum_drift = 0;
   Real max_angular_momentum_drift = 0;
   std::uint64_t force_evaluations = 0;
+  LinearAlgebraWork linear_algebra;  // an implicit method's (integrator.hpp)
   Real wall_seconds = 0;
 };
 
@@ -348,6 +349,7 @@ SampledRun sample_run(const Problem& p, const IntegratorChoice& choice, Real dt,
       });
   run.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
   run.force_evaluations = integrator->force_evaluations();
+  run.linear_algebra = integrator->linear_algebra();
   return run;
 }
 
@@ -380,6 +382,7 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
   c.wall_seconds = run.wall_seconds;
   c.steps = run.outcome.steps;
   c.force_evaluations = run.force_evaluations;
+  c.linear_algebra = run.linear_algebra;
   if (run.outcome.diverged || run.blown) {
     c.diverged = true;
     c.diverged_at = run.outcome.time;

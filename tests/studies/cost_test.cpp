@@ -9,6 +9,7 @@
 #include <odeval/studies/advice.hpp>
 #include <odeval/studies/convergence.hpp>
 #include <odeval/studies/cost.hpp>
+#include <odeval/studies/drift.hpp>
 #include <odeval/studies/workprecision.hpp>
 
 #include <gtest/gtest.h>
@@ -92,6 +93,23 @@ TEST(LinearAlgebraCounts, OneOfEachPerLinearisedStep) {
   rk4.step(p.system, s, 0, 0.01);
   EXPECT_EQ(rk4.linear_algebra().solves, 0u);
   EXPECT_EQ(rk4.linear_algebra().jacobian_evaluations, 0u);
+}
+
+// A drift run (what an energy target of the advisor runs) counts the same
+// linear algebra as a convergence run: one of each per linearised step.
+TEST(LinearAlgebraCounts, DriftRunsCountTheirLinearAlgebra) {
+  const Problem p = make_problem("spring-damped-under");
+  DriftSettings s;
+  s.dts = {0.05};
+  s.t_end = p.t0 + 1;
+  s.position_error = false;
+  const DriftResult r = run_drift({p}, {builtin_integrator("implicit-euler-linear")}, s, RunControl{1});
+  ASSERT_EQ(r.cases.size(), 1u);
+  const DriftCase& c = r.cases[0];
+  EXPECT_EQ(c.steps, 20);
+  EXPECT_EQ(c.linear_algebra.jacobian_evaluations, 20u);
+  EXPECT_EQ(c.linear_algebra.factorisations, 20u);
+  EXPECT_EQ(c.linear_algebra.solves, 20u);
 }
 
 // Newton with a kept matrix: a factorisation per Jacobian evaluation, a

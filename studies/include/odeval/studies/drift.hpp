@@ -125,6 +125,7 @@ struct DriftCase {
   std::string reference_failure;
   std::int64_t steps = 0;  // taken (up to the divergence)
   std::uint64_t force_evaluations = 0;
+  LinearAlgebraWork linear_algebra;  // an implicit method's Jacobians, factorisations, solves
   // The reference's measured position error over the run's samples (NaN
   // where no position error is measured, or the reference's is unknown).
   Real reference_error = std::numeric_limits<Real>::quiet_NaN();
