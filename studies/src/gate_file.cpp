@@ -219,7 +219,7 @@ GateFile read_gates(const std::filesystem::path& file) {
   return parse_gates(text.str(), file.string());
 }
 
-GateFile default_gates() { return parse_gates(kDefaultGatesJson, "studies/gates.json (built in)"); }
+GateFile default_gates() { return parse_gates(default_gates_json(), "studies/gates.json (built in)"); }
 
 GateEnvironment builtin_gate_environment() {
   GateEnvironment env;
