@@ -56,55 +56,6 @@ class VelocityVerletWithoutSecondKick final : public Integrator {
   bool valid_ = false;
 };
 
-// Classical RK4 with the weights b = (1/6, 1/2, 1/6, 1/6) instead of
-// (1/6, 1/3, 1/3, 1/6). They still sum to 1 and satisfy sum b c = 1/2 and
-// sum b c^2 = 1/3, but sum b_i a_ij c_j = 1/8, not 1/6: the scheme is
-// exactly second order, which neither a consistency check nor a smoke run
-// notices.
-class RungeKutta4WrongWeights final : public Integrator {
- public:
-  [[nodiscard]] IntegratorTraits traits() const override { return {"rk4", 4, 4, false}; }
-
-  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
-    const Index n = s.size();
-    stage_.resize(n);
-    sum_.resize(n);
-    a_.resize(3, n);
-    auto x = s.x();
-    auto v = s.v();
-    auto xs = stage_.x();
-    auto vs = stage_.v();
-    auto sx = sum_.x();  // k1 + 3 k2 + k3 + k4, position part
-    auto sv = sum_.v();  // the same, velocity part
-
-    accelerations(system, t, x, v, a_);  // k1
-    sx = v;
-    sv = a_;
-    xs = x + (h / 2) * v;
-    vs = v + (h / 2) * a_;
-    accelerations(system, t + h / 2, xs, vs, a_);  // k2
-    sx += 3 * vs;
-    sv += 3 * a_;
-    xs = x + (h / 2) * vs;
-    vs = v + (h / 2) * a_;
-    accelerations(system, t + h / 2, xs, vs, a_);  // k3
-    sx += vs;
-    sv += a_;
-    xs = x + h * vs;
-    vs = v + h * a_;
-    accelerations(system, t + h, xs, vs, a_);  // k4
-    sx += vs;
-    sv += a_;
-    x += (h / 6) * sx;
-    v += (h / 6) * sv;
-  }
-
- private:
-  State stage_;
-  State sum_;
-  Matrix3X a_;
-};
-
 // Explicit Euler that moves with the velocity it has just computed:
 //   v' = v + h a(t, x, v),  x' = x + h v'.
 // The commonest slip of the course's loop: it is symplectic Euler, whose
@@ -186,7 +137,11 @@ class VelocityVerletReusedForce final : public Integrator {
 //     on a driven spring.
 class RungeKutta4Slip final : public Integrator {
  public:
-  enum class Slip { first_weight_third, stage_time_at_start };
+  // weights_1_3_1_1: b = (1/6, 1/2, 1/6, 1/6) instead of (1/6, 1/3, 1/3,
+  // 1/6). They still sum to 1 and satisfy sum b c = 1/2 and sum b c^2 = 1/3,
+  // but sum b_i a_ij c_j = 1/8, not 1/6: exactly second order, which neither
+  // a consistency check nor a smoke run notices.
+  enum class Slip { first_weight_third, weights_1_3_1_1, stage_time_at_start };
   explicit RungeKutta4Slip(Slip slip) : slip_(slip) {}
   [[nodiscard]] IntegratorTraits traits() const override { return {"rk4", 4, 4, false}; }
 
@@ -201,7 +156,10 @@ class RungeKutta4Slip final : public Integrator {
     auto vs = stage_.v();
     auto sx = sum_.x();
     auto sv = sum_.v();
-    const Real b1 = slip_ == Slip::first_weight_third ? Real{2} : Real{1};  // in units of 1/6
+    // The weights in units of 1/6: (1, 2, 2, 1), or the slip's.
+    const Real b1 = slip_ == Slip::first_weight_third ? Real{2} : Real{1};
+    const Real b2 = slip_ == Slip::weights_1_3_1_1 ? Real{3} : Real{2};
+    const Real b3 = slip_ == Slip::weights_1_3_1_1 ? Real{1} : Real{2};
     const Real t2 = slip_ == Slip::stage_time_at_start ? t : t + h / 2;
 
     accelerations(system, t, x, v, a_);  // k1
@@ -210,13 +168,13 @@ class RungeKutta4Slip final : public Integrator {
     xs = x + (h / 2) * v;
     vs = v + (h / 2) * a_;
     accelerations(system, t2, xs, vs, a_);  // k2
-    sx += 2 * vs;
-    sv += 2 * a_;
+    sx += b2 * vs;
+    sv += b2 * a_;
     xs = x + (h / 2) * vs;
     vs = v + (h / 2) * a_;
     accelerations(system, t + h / 2, xs, vs, a_);  // k3
-    sx += 2 * vs;
-    sv += 2 * a_;
+    sx += b3 * vs;
+    sv += b3 * a_;
     xs = x + h * vs;
     vs = v + h * a_;
     accelerations(system, t + h, xs, vs, a_);  // k4

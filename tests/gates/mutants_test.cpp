@@ -179,7 +179,11 @@ std::vector<Mutant> mutants() {
        "spring/velocity-verlet/order"},
       // Exactly second order: the order gate's window [3.8, 4.2] is far off.
       {"rk4_wrong_weights", [] { return gates_of_integrator("rk4"); },
-       [] { return with_integrator("rk4", [] { return std::make_unique<mutants::RungeKutta4WrongWeights>(); }); },
+       [] {
+         return with_integrator("rk4", [] {
+           return std::make_unique<mutants::RungeKutta4Slip>(mutants::RungeKutta4Slip::Slip::weights_1_3_1_1);
+         });
+       },
        "spring/rk4/order"},
       // The closed form does not go through the force code: a reference that
       // solves the mutated equations well disagrees with it.
