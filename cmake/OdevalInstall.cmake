@@ -23,11 +23,14 @@ install(TARGETS odeval_core
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
-# core/include/odeval holds plugin.h and core/ (the public headers); core/src
-# (text.hpp, spring_terms.hpp) stays private.
+# core/include/odeval/core holds the public headers; core/src
+# (spring_terms.hpp) stays private.
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/core/include/odeval"
   DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
-  FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
+  FILES_MATCHING PATTERN "*.hpp")
+# The plugin ABI, from the room that loads plugins.
+install(FILES "${PROJECT_SOURCE_DIR}/studies/plugins/include/odeval/plugin.h"
+  DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/odeval")
 
 install(EXPORT odevalTargets
   NAMESPACE odeval::

@@ -5,7 +5,7 @@
 // Input: the text of a gates file. A GateFileError is the reader's answer to
 // a bad file, a normal outcome. Any other exception or a sanitizer report is a
 // finding.
-#include <odeval/studies/gates.hpp>
+#include <odeval/gates/gates.hpp>
 
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #include <odeval/core/forces/driven.hpp>
 
-#include "text.hpp"
+#include <odeval/core/number_text.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -29,17 +29,17 @@ BasicDrivenForce<S>::BasicDrivenForce(std::vector<Index> driven, const Vec3& amp
   if (!amplitude_.allFinite()) throw std::invalid_argument("driven force: expected a finite amplitude F");
   if (!std::isfinite(frequency_) || frequency_ < 0) {
     throw std::invalid_argument("driven force: frequency W: expected a finite value >= 0, got " +
-                                detail::number(frequency_));
+                                number_text(frequency_, 17));
   }
   if (!std::isfinite(phase_)) {
-    throw std::invalid_argument("driven force: phase phi: expected a finite value, got " + detail::number(phase_));
+    throw std::invalid_argument("driven force: phase phi: expected a finite value, got " + number_text(phase_, 17));
   }
 }
 
 template <class S>
 std::string BasicDrivenForce<S>::describe() const {
-  return "driven force F = (" + detail::number(amplitude_.x()) + ", " + detail::number(amplitude_.y()) + ", " +
-         detail::number(amplitude_.z()) + ") cos(" + detail::number(frequency_) + " t + " + detail::number(phase_) +
+  return "driven force F = (" + number_text(amplitude_.x(), 17) + ", " + number_text(amplitude_.y(), 17) + ", " +
+         number_text(amplitude_.z(), 17) + ") cos(" + number_text(frequency_, 17) + " t + " + number_text(phase_, 17) +
          ") on " + std::to_string(driven_.size()) + (driven_.size() == 1 ? " particle" : " particles");
 }
 

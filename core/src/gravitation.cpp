@@ -1,7 +1,7 @@
 #include <odeval/core/forces/gravitation.hpp>
 #include <odeval/core/forces/pairwise.hpp>
 
-#include "text.hpp"
+#include <odeval/core/number_text.hpp>
 
 #include <cmath>
 #include <stdexcept>
@@ -11,17 +11,17 @@ namespace odeval {
 template <class S>
 BasicGravitation<S>::BasicGravitation(S G, S softening) : G_(G), eps_(softening) {
   if (!std::isfinite(G) || G <= 0) {
-    throw std::invalid_argument("gravitation G: expected a finite value > 0, got " + detail::number(G));
+    throw std::invalid_argument("gravitation G: expected a finite value > 0, got " + number_text(G, 17));
   }
   if (!std::isfinite(softening) || softening < 0) {
     throw std::invalid_argument("gravitation softening: expected a finite value >= 0, got " +
-                                detail::number(softening));
+                                number_text(softening, 17));
   }
 }
 
 template <class S>
 std::string BasicGravitation<S>::describe() const {
-  return "gravitation G = " + detail::number(G_) + ", softening = " + detail::number(eps_);
+  return "gravitation G = " + number_text(G_, 17) + ", softening = " + number_text(eps_, 17);
 }
 
 namespace {

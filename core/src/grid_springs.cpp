@@ -1,7 +1,7 @@
 #include <odeval/core/forces/grid_springs.hpp>
 
+#include <odeval/core/number_text.hpp>
 #include "spring_terms.hpp"
-#include "text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -349,12 +349,12 @@ BasicGridSprings<S>::BasicGridSprings(Index nx, Index ny, std::vector<Family> fa
           "offset " + offset_text(fam.di, fam.dj) + ": expected |di| < nx = " + std::to_string(nx) +
               " and dj < ny = " + std::to_string(ny) + " (a family with no spring)");
     check(std::isfinite(fam.stiffness) && fam.stiffness >= 0, f,
-          "stiffness: expected a finite value >= 0, got " + detail::number(fam.stiffness));
+          "stiffness: expected a finite value >= 0, got " + number_text(fam.stiffness, 17));
     check(std::isfinite(fam.damping) && fam.damping >= 0, f,
-          "damping: expected a finite value >= 0, got " + detail::number(fam.damping));
+          "damping: expected a finite value >= 0, got " + number_text(fam.damping, 17));
     if (fam.rest_length) {
       check(std::isfinite(*fam.rest_length) && *fam.rest_length >= 0, f,
-            "rest length: expected a finite value >= 0, got " + detail::number(*fam.rest_length));
+            "rest length: expected a finite value >= 0, got " + number_text(*fam.rest_length, 17));
     }
     damped_ = damped_ || fam.damping != 0;
     halo_ = std::max(halo_, std::abs(fam.di));

@@ -1,6 +1,6 @@
 #include <odeval/core/forces/linear_drag.hpp>
 
-#include "text.hpp"
+#include <odeval/core/number_text.hpp>
 
 #include <cmath>
 #include <stdexcept>
@@ -10,13 +10,13 @@ namespace odeval {
 template <class S>
 BasicLinearDrag<S>::BasicLinearDrag(S c) : c_(c) {
   if (!std::isfinite(c) || c < 0) {
-    throw std::invalid_argument("drag coefficient: expected a finite value >= 0, got " + detail::number(c));
+    throw std::invalid_argument("drag coefficient: expected a finite value >= 0, got " + number_text(c, 17));
   }
 }
 
 template <class S>
 std::string BasicLinearDrag<S>::describe() const {
-  return "linear drag c = " + detail::number(c_);
+  return "linear drag c = " + number_text(c_, 17);
 }
 
 template <class S>

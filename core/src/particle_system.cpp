@@ -1,6 +1,6 @@
 #include <odeval/core/particle_system.hpp>
 
-#include "text.hpp"
+#include <odeval/core/number_text.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -34,7 +34,7 @@ BasicParticleSystem<S>::BasicParticleSystem(VectorX masses, std::vector<bool> pi
   for (Index i = 0; i < mass_.size(); ++i) {
     if (!std::isfinite(mass_[i]) || mass_[i] <= 0) {
       throw std::invalid_argument("mass of particle " + std::to_string(i) + ": expected a finite value > 0, got " +
-                                  detail::number(mass_[i]));
+                                  number_text(mass_[i], 17));
     }
     inverse_mass_[i] = pinned[static_cast<std::size_t>(i)] ? S{0} : 1 / mass_[i];
   }

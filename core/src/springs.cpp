@@ -1,7 +1,7 @@
 #include <odeval/core/forces/springs.hpp>
 
+#include <odeval/core/number_text.hpp>
 #include "spring_terms.hpp"
-#include "text.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -80,11 +80,11 @@ BasicSpringNetwork<S>::BasicSpringNetwork(std::vector<Spring> springs, Index par
               std::to_string(sp.j) + ")");
     check(sp.i != sp.j, s, "both ends are particle " + std::to_string(sp.i));
     check(std::isfinite(sp.stiffness) && sp.stiffness >= 0, s,
-          "stiffness: expected a finite value >= 0, got " + detail::number(sp.stiffness));
+          "stiffness: expected a finite value >= 0, got " + number_text(sp.stiffness, 17));
     check(std::isfinite(sp.rest_length) && sp.rest_length >= 0, s,
-          "rest length: expected a finite value >= 0, got " + detail::number(sp.rest_length));
+          "rest length: expected a finite value >= 0, got " + number_text(sp.rest_length, 17));
     check(std::isfinite(sp.damping) && sp.damping >= 0, s,
-          "damping: expected a finite value >= 0, got " + detail::number(sp.damping));
+          "damping: expected a finite value >= 0, got " + number_text(sp.damping, 17));
     damped_ = damped_ || sp.damping != 0;
   }
 }

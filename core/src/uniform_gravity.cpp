@@ -1,6 +1,6 @@
 #include <odeval/core/forces/uniform_gravity.hpp>
 
-#include "text.hpp"
+#include <odeval/core/number_text.hpp>
 
 #include <stdexcept>
 
@@ -13,8 +13,8 @@ BasicUniformGravity<S>::BasicUniformGravity(const Vec3& g) : g_(g) {
 
 template <class S>
 std::string BasicUniformGravity<S>::describe() const {
-  return "uniform gravity g = (" + detail::number(g_.x()) + ", " + detail::number(g_.y()) + ", " +
-         detail::number(g_.z()) + ")";
+  return "uniform gravity g = (" + number_text(g_.x(), 17) + ", " + number_text(g_.y(), 17) + ", " +
+         number_text(g_.z(), 17) + ")";
 }
 
 template <class S>

@@ -9,9 +9,9 @@
 // unwritable JUnit folder.
 
 #include <odeval/core/integrator.hpp>
-#include <odeval/studies/gate_run.hpp>
-#include <odeval/studies/output.hpp>
-#include <odeval/studies/parallel.hpp>
+#include <odeval/execution/parallel.hpp>
+#include <odeval/gates/gate_run.hpp>
+#include <odeval/output/output.hpp>
 
 #include <filesystem>
 #include <iostream>

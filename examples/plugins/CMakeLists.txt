@@ -1,6 +1,6 @@
 # Integrators as plugins (docs/plugins.md, "Plugins"): shared
 # libraries that an unmodified odeval binary loads with --plugin. They need
-# nothing of odeval but its C header, core/include/odeval/plugin.h.
+# nothing of odeval but its C header, studies/plugins/include/odeval/plugin.h.
 odeval_plugin_module(leapfrog leapfrog.c)
 odeval_plugin_module(game_loop game_loop.cpp)
 

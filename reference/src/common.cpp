@@ -1,21 +1,14 @@
 #include "common.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
 namespace odeval::detail {
 
-std::string format_number(Real x) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return {buffer, result.ptr};
-}
-
 std::string tolerance_text(Real rtol, Real atol, const ReferenceOptions& options, long max_steps) {
-  return ", rtol " + format_number(rtol) + ", atol " + format_number(atol) +
-         " x (L = " + format_number(options.length_scale) + ", V = " + format_number(options.velocity_scale) +
-         "), max " + std::to_string(max_steps) + " steps per output";
+  return ", rtol " + number_text(rtol) + ", atol " + number_text(atol) +
+         " x (L = " + number_text(options.length_scale) + ", V = " + number_text(options.velocity_scale) + "), max " +
+         std::to_string(max_steps) + " steps per output";
 }
 
 void check_output_times(Real t0, std::span<const Real> times) {
@@ -28,8 +21,8 @@ void check_output_times(Real t0, std::span<const Real> times) {
     const bool ok = std::isfinite(t) && (k == 0 ? t >= t0 : t > previous);
     if (!ok) {
       throw std::invalid_argument(
-          "reference: output time " + std::to_string(k) + " (" + format_number(t) + ") must be finite and " +
-          (k == 0 ? ">= t0 (" + format_number(t0) + ")" : "> the previous one (" + format_number(previous) + ")"));
+          "reference: output time " + std::to_string(k) + " (" + number_text(t) + ") must be finite and " +
+          (k == 0 ? ">= t0 (" + number_text(t0) + ")" : "> the previous one (" + number_text(previous) + ")"));
     }
     previous = t;
   }
@@ -48,11 +41,11 @@ void check_common_options(const ReferenceOptions& options, std::string_view refe
   auto positive_or_zero = [](Real x) { return std::isfinite(x) && x >= 0; };
   if (!positive_or_zero(options.relative_tolerance)) {
     throw std::invalid_argument(who + ": relative tolerance must be finite and >= 0 (0: default), got " +
-                                format_number(options.relative_tolerance));
+                                number_text(options.relative_tolerance));
   }
   if (!positive_or_zero(options.absolute_tolerance)) {
     throw std::invalid_argument(who + ": absolute tolerance must be finite and >= 0 (0: default), got " +
-                                format_number(options.absolute_tolerance));
+                                number_text(options.absolute_tolerance));
   }
   if (!(std::isfinite(options.length_scale) && options.length_scale > 0) ||
       !(std::isfinite(options.velocity_scale) && options.velocity_scale > 0)) {

@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the reference implementations (private to the library).
 
+#include <odeval/core/number_text.hpp>
 #include <odeval/reference/reference.hpp>
 
 #include <span>
@@ -26,9 +27,6 @@ void check_common_options(const ReferenceOptions& options, std::string_view refe
 // The per-component absolute tolerance on the 6N State layout:
 // atol * length_scale for positions, atol * velocity_scale for velocities.
 [[nodiscard]] std::vector<Real> absolute_tolerance_vector(Index particles, Real atol, const ReferenceOptions& options);
-
-// Shortest round-trip text of a number, e.g. "1e-14", "0.5".
-[[nodiscard]] std::string format_number(Real x);
 
 // ", rtol R, atol A x (L = ..., V = ...), max N steps per output": the
 // tolerance part of every numerical reference's settings text.

@@ -157,9 +157,9 @@ class OdeintReference final : public Reference {
       long steps_here = 0;
       for (Extended left = t.until(target); left > 0; left = t.until(target)) {
         if (++steps_here > max_steps_) {
-          throw ReferenceFailure(kName, "max_steps", static_cast<Real>(t.value()),
-                                 "more than " + std::to_string(max_steps_) + " steps before the output time " +
-                                     detail::format_number(target));
+          throw ReferenceFailure(
+              kName, "max_steps", static_cast<Real>(t.value()),
+              "more than " + std::to_string(max_steps_) + " steps before the output time " + number_text(target));
         }
         const bool cut = proposal >= left;  // this step would land on the output time
         Extended step = cut ? left : proposal;
@@ -172,8 +172,7 @@ class OdeintReference final : public Reference {
           if (failures == kMaxRejections || t.value() + step == t.value()) {
             throw ReferenceFailure(kName, "step_adjustment", static_cast<Real>(t.value()),
                                    "no step size meets the tolerance (" + std::to_string(failures + 1) +
-                                       " rejected tries, the last of " +
-                                       detail::format_number(static_cast<Real>(step)) + ")");
+                                       " rejected tries, the last of " + number_text(static_cast<Real>(step)) + ")");
           }
         }
         ++steps;

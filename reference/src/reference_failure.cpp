@@ -5,7 +5,7 @@
 namespace odeval {
 
 ReferenceFailure::ReferenceFailure(std::string solver, std::string flag, Real time_reached, const std::string& detail)
-    : std::runtime_error(solver + " failed with " + flag + " at t = " + odeval::detail::format_number(time_reached) +
+    : std::runtime_error(solver + " failed with " + flag + " at t = " + number_text(time_reached) +
                          (detail.empty() ? std::string() : ": " + detail)),
       solver_(std::move(solver)),
       flag_(std::move(flag)),

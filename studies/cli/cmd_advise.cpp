@@ -2,8 +2,8 @@
 // verified by a run at that dt, and what it costs.
 #include "common.hpp"
 
-#include <odeval/studies/advice.hpp>
-#include <odeval/studies/manifest.hpp>
+#include <odeval/runs/advice.hpp>
+#include <odeval/runs/manifest.hpp>
 
 namespace odeval::cli {
 

@@ -1,8 +1,8 @@
 // odeval convergence: error against dt and observed orders.
 #include "common.hpp"
 
-#include <odeval/studies/convergence.hpp>
-#include <odeval/studies/manifest.hpp>
+#include <odeval/runs/convergence.hpp>
+#include <odeval/runs/manifest.hpp>
 
 #include <iostream>
 #include <sstream>

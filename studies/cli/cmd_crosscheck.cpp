@@ -3,8 +3,8 @@
 // bars they must meet.
 #include "common.hpp"
 
-#include <odeval/studies/crosscheck.hpp>
-#include <odeval/studies/manifest.hpp>
+#include <odeval/runs/crosscheck.hpp>
+#include <odeval/runs/manifest.hpp>
 
 namespace odeval::cli {
 

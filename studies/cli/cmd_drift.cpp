@@ -1,8 +1,8 @@
 // odeval drift: energy error over long runs, and its class.
 #include "common.hpp"
 
-#include <odeval/studies/drift.hpp>
-#include <odeval/studies/manifest.hpp>
+#include <odeval/runs/drift.hpp>
+#include <odeval/runs/manifest.hpp>
 
 namespace odeval::cli {
 

@@ -1,9 +1,9 @@
 // odeval gate: run the accuracy gates of a gates file (default: the built-in
-// studies/gates.json) and say which pass.
+// studies/gates/gates.json) and say which pass.
 #include "common.hpp"
 
-#include <odeval/studies/gate_run.hpp>
-#include <odeval/studies/parallel.hpp>
+#include <odeval/execution/parallel.hpp>
+#include <odeval/gates/gate_run.hpp>
 
 #include <iostream>
 

@@ -2,7 +2,7 @@
 // of one unsharded run.
 #include "common.hpp"
 
-#include <odeval/studies/merge.hpp>
+#include <odeval/output/merge.hpp>
 
 #include <filesystem>
 #include <iostream>

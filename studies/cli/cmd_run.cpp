@@ -1,9 +1,9 @@
 // odeval run: one trajectory as CSV, from an integrator or a reference.
 #include "common.hpp"
 
+#include <odeval/execution/interrupt.hpp>
 #include <odeval/problems/trajectory_csv.hpp>
-#include <odeval/studies/interrupt.hpp>
-#include <odeval/studies/problem_reference.hpp>
+#include <odeval/references/problem_reference.hpp>
 
 #include <cmath>
 #include <iostream>

@@ -2,8 +2,8 @@
 // islands, beside the theoretical and linear limits.
 #include "common.hpp"
 
-#include <odeval/studies/manifest.hpp>
-#include <odeval/studies/stability.hpp>
+#include <odeval/runs/manifest.hpp>
+#include <odeval/runs/stability.hpp>
 
 namespace odeval::cli {
 

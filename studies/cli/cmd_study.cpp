@@ -2,12 +2,12 @@
 // work-precision on the built-in catalog, then the report.
 #include "common.hpp"
 
-#include <odeval/studies/convergence.hpp>
-#include <odeval/studies/drift.hpp>
-#include <odeval/studies/manifest.hpp>
-#include <odeval/studies/stability.hpp>
-#include <odeval/studies/trajectories.hpp>
-#include <odeval/studies/workprecision.hpp>
+#include <odeval/runs/convergence.hpp>
+#include <odeval/runs/drift.hpp>
+#include <odeval/runs/manifest.hpp>
+#include <odeval/runs/stability.hpp>
+#include <odeval/runs/trajectories.hpp>
+#include <odeval/runs/workprecision.hpp>
 
 #include <chrono>
 #include <iomanip>

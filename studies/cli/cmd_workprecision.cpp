@@ -1,8 +1,8 @@
 // odeval workprecision: error against force evaluations and wall time.
 #include "common.hpp"
 
-#include <odeval/studies/manifest.hpp>
-#include <odeval/studies/workprecision.hpp>
+#include <odeval/runs/manifest.hpp>
+#include <odeval/runs/workprecision.hpp>
 
 namespace odeval::cli {
 

@@ -1,10 +1,10 @@
 #include "common.hpp"
 
+#include <odeval/execution/interrupt.hpp>
+#include <odeval/execution/parallel.hpp>
+#include <odeval/execution/progress.hpp>
+#include <odeval/plugins/plugin_integrator.hpp>
 #include <odeval/problems/scene.hpp>
-#include <odeval/studies/interrupt.hpp>
-#include <odeval/studies/parallel.hpp>
-#include <odeval/studies/plugin_integrator.hpp>
-#include <odeval/studies/progress.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -58,9 +58,10 @@ std::vector<IntegratorChoice> Selection::load_integrators() const {
 }
 
 void add_plugin_option(CLI::App& app, std::vector<std::string>& files) {
-  app.add_option("--plugin", files,
-                 "Integrator plugin: a shared library exporting odeval_plugin (core/include/odeval/plugin.h; "
-                 "repeatable); it is named by the name it reports");
+  app.add_option(
+      "--plugin", files,
+      "Integrator plugin: a shared library exporting odeval_plugin (studies/plugins/include/odeval/plugin.h; "
+      "repeatable); it is named by the name it reports");
 }
 
 std::vector<IntegratorChoice> load_plugins(const std::vector<std::string>& files) {

@@ -2,12 +2,12 @@
 // What the subcommands share: problem and integrator selection, run control,
 // output folders and the table printed to stdout.
 
+#include <odeval/execution/study_inputs.hpp>
+#include <odeval/output/output.hpp>
+#include <odeval/output/run_record.hpp>
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/memory_estimate.hpp>
-#include <odeval/studies/output.hpp>
-#include <odeval/studies/reference_source.hpp>
-#include <odeval/studies/run_record.hpp>
-#include <odeval/studies/study_inputs.hpp>
+#include <odeval/references/reference_source.hpp>
+#include <odeval/runs/memory_estimate.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -39,7 +39,7 @@ struct Selection {
   std::vector<std::string> problems;     // --problem (empty: the command's default)
   std::vector<std::string> scenes;       // --scene
   std::vector<std::string> integrators;  // --integrator (empty: all built-in, unless plugins are given)
-  std::vector<std::string> plugins;      // --plugin: shared libraries (core/include/odeval/plugin.h)
+  std::vector<std::string> plugins;      // --plugin: shared libraries (studies/plugins/include/odeval/plugin.h)
   int cloth_size = 16;
   void add_options(CLI::App& app, bool with_integrators = true);
   // Throws UsageError with the valid names on unknown ones.

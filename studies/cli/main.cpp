@@ -2,9 +2,9 @@
 #include "common.hpp"
 #include "signals.hpp"
 
+#include <odeval/gates/gates.hpp>
 #include <odeval/problems/scene.hpp>
 #include <odeval/reference/reference.hpp>
-#include <odeval/studies/gates.hpp>
 
 #include <chrono>
 #include <iomanip>

@@ -4,9 +4,7 @@
 add_library(odeval_problems
   src/catalog.cpp
   src/closed_form.cpp
-  src/did_you_mean.cpp
   src/frequency_bound.cpp
-  src/json_node.cpp
   src/obj_mesh.cpp
   src/scene_closed_form.cpp
   src/scene_forces.cpp
@@ -43,5 +41,5 @@ target_include_directories(odeval_problems PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(odeval_problems
   PUBLIC odeval::core odeval::reference
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE odeval::json_input nlohmann_json::nlohmann_json)
 odeval_target_options(odeval_problems)

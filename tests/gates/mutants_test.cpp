@@ -12,7 +12,7 @@
 #include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/springs.hpp>
 #include <odeval/core/integrator_catalog.hpp>
-#include <odeval/studies/gate_run.hpp>
+#include <odeval/gates/gate_run.hpp>
 
 #include <gtest/gtest.h>
 

@@ -43,7 +43,7 @@ foreach(f
   endif()
 endforeach()
 # Private headers, tests and examples stay out.
-file(GLOB_RECURSE leaked RELATIVE "${prefix}" "${prefix}/*text.hpp" "${prefix}/*spring_terms.hpp" "${prefix}/*_test*"
+file(GLOB_RECURSE leaked RELATIVE "${prefix}" "${prefix}/*spring_terms.hpp" "${prefix}/*json_node.hpp" "${prefix}/*_test*"
      "${prefix}/*example*" "${prefix}/*leapfrog*")
 if(leaked)
   message(FATAL_ERROR "install test: installed what should stay in the tree: ${leaked}")

@@ -88,7 +88,7 @@ if(ODEVAL_PYTHON)
 endif()
 
 
-# The default accuracy gates (studies/gates.json) pass on the built-in
+# The default accuracy gates (studies/gates/gates.json) pass on the built-in
 # integrators and references; the verdicts also go to JUnit XML for CI.
 add_test(NAME gates.default COMMAND $<TARGET_FILE:odeval> gate --no-cache --junit ${CMAKE_BINARY_DIR}/test-results/gates.xml)
 set_tests_properties(gates.default PROPERTIES LABELS gates TIMEOUT 300)
@@ -189,7 +189,7 @@ else()
 endif()
 set_tests_properties(cli.runs PROPERTIES LABELS cli TIMEOUT 120)
 
-# Plugins (core/include/odeval/plugin.h). A library odeval cannot use is bad
+# Plugins (studies/plugins/include/odeval/plugin.h). A library odeval cannot use is bad
 # input: exit code 2, a message naming the file, nothing written.
 odeval_cli_failure(plugin_missing_file 2 "no-such-plugin.so: cannot open shared object file"
                    convergence -p spring --plugin ${_out}/no-such-plugin.so --out ${_out}/plugin_missing_file)

@@ -6,8 +6,8 @@
 // target makes the fit ask for far more than the limit, so the cap decides.
 #include <odeval/problems/catalog.hpp>
 #include <odeval/problems/scene.hpp>
-#include <odeval/studies/advice.hpp>
-#include <odeval/studies/stability.hpp>
+#include <odeval/runs/advice.hpp>
+#include <odeval/runs/stability.hpp>
 
 #include <gtest/gtest.h>
 

@@ -3,11 +3,11 @@
 // limit, and is within a factor 2 of the largest dt that meets the target,
 // found here by bisection.
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/advice.hpp>
-#include <odeval/studies/convergence.hpp>
-#include <odeval/studies/drift.hpp>
-#include <odeval/studies/problem_reference.hpp>
-#include <odeval/studies/stability.hpp>
+#include <odeval/references/problem_reference.hpp>
+#include <odeval/runs/advice.hpp>
+#include <odeval/runs/convergence.hpp>
+#include <odeval/runs/drift.hpp>
+#include <odeval/runs/stability.hpp>
 
 #include <gtest/gtest.h>
 

@@ -6,11 +6,11 @@
 #include <odeval/core/integrators/implicit_euler_linear_full.hpp>
 #include <odeval/core/integrators/rk4.hpp>
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/advice.hpp>
-#include <odeval/studies/convergence.hpp>
-#include <odeval/studies/cost.hpp>
-#include <odeval/studies/drift.hpp>
-#include <odeval/studies/workprecision.hpp>
+#include <odeval/runs/advice.hpp>
+#include <odeval/runs/convergence.hpp>
+#include <odeval/runs/cost.hpp>
+#include <odeval/runs/drift.hpp>
+#include <odeval/runs/workprecision.hpp>
 
 #include <gtest/gtest.h>
 

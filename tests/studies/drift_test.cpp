@@ -3,7 +3,7 @@
 // step, rk4 by 1 - (h w)^6 / 72 + (h w)^8 / 576, backward Euler by
 // 1 / (1 + (h w)^2); the symplectic methods keep a modified energy.
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/drift.hpp>
+#include <odeval/runs/drift.hpp>
 
 #include <gtest/gtest.h>
 

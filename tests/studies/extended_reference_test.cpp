@@ -4,8 +4,8 @@
 #include <odeval/core/scalar_cast.hpp>
 #include <odeval/problems/catalog.hpp>
 #include <odeval/problems/closed_form.hpp>
-#include <odeval/studies/problem_reference.hpp>
-#include <odeval/studies/reference_error.hpp>
+#include <odeval/references/problem_reference.hpp>
+#include <odeval/references/reference_error.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The order-fit rule and the drift classifier on series whose answer is known
 // by construction.
-#include <odeval/studies/drift.hpp>
-#include <odeval/studies/fit.hpp>
+#include <odeval/runs/drift.hpp>
+#include <odeval/runs/fit.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The gates-file reader: every rejection names the place and says what was
 // expected; the default gates cover what the gates issue asks for.
+#include <odeval/gates/gate_run.hpp>
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/gate_run.hpp>
 
 #include <gtest/gtest.h>
 

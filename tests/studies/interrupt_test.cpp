@@ -12,10 +12,10 @@
 // from outside by interrupt_cli.py.
 #include <odeval/core/integrators/newton_velocity_step.hpp>
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/convergence.hpp>
-#include <odeval/studies/drift.hpp>
-#include <odeval/studies/reference_source.hpp>
-#include <odeval/studies/stability.hpp>
+#include <odeval/references/reference_source.hpp>
+#include <odeval/runs/convergence.hpp>
+#include <odeval/runs/drift.hpp>
+#include <odeval/runs/stability.hpp>
 
 #include <gtest/gtest.h>
 

@@ -4,9 +4,9 @@
 // rounding found by a rerun in long double, and cache keys that tell the
 // precisions apart.
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/convergence.hpp>
-#include <odeval/studies/drift.hpp>
-#include <odeval/studies/reference_key.hpp>
+#include <odeval/references/reference_key.hpp>
+#include <odeval/runs/convergence.hpp>
+#include <odeval/runs/drift.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The memory estimate: hand-computed figures for small cases, the default
 // study far below any machine's memory, the refusal's message.
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/memory_estimate.hpp>
+#include <odeval/runs/memory_estimate.hpp>
 
 #include <gtest/gtest.h>
 

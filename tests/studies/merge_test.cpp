@@ -1,8 +1,8 @@
 // odeval merge's checks: the folders must hold whole runs, and each table's
 // copies must be the shards 0/N .. N-1/N of one sweep, each once.
-#include <odeval/studies/merge.hpp>
-#include <odeval/studies/output.hpp>
-#include <odeval/studies/run_record.hpp>
+#include <odeval/output/merge.hpp>
+#include <odeval/output/output.hpp>
+#include <odeval/output/run_record.hpp>
 
 #include <gtest/gtest.h>
 

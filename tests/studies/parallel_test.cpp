@@ -1,6 +1,6 @@
 // parallel_for_after: works wait for their own preparation only, never for a
 // barrier after all of them, and never run after a failed one.
-#include <odeval/studies/parallel.hpp>
+#include <odeval/execution/parallel.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-// Plugin integrators (core/include/odeval/plugin.h) through the adapter: the
+// Plugin integrators (studies/plugins/include/odeval/plugin.h) through the adapter: the
 // same numbers and counts as odeval's own code, failures as results, and
 // every unusable library refused with a message naming it.
 #include <odeval/core/integrate.hpp>
 #include <odeval/core/integrator_catalog.hpp>
 #include <odeval/core/jacobian_product.hpp>
+#include <odeval/plugins/plugin_integrator.hpp>
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/plugin_integrator.hpp>
 
 #include <gtest/gtest.h>
 

@@ -4,8 +4,8 @@
 // problem (self-convergence) and gsl-rk8pd on a stiff one (against
 // rkf78-long-double).
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/problem_reference.hpp>
-#include <odeval/studies/reference_error.hpp>
+#include <odeval/references/problem_reference.hpp>
+#include <odeval/references/reference_error.hpp>
 
 #include <gtest/gtest.h>
 

@@ -2,9 +2,9 @@
 // made to fail in turn (the k-th of them, for every k), and the folder must
 // then hold exactly what it held before, or, once the renames are durable,
 // the new files; the messages name the file and the OS error.
-#include <odeval/studies/output.hpp>
-#include <odeval/studies/publication.hpp>
-#include <odeval/studies/sha256.hpp>
+#include <odeval/output/output.hpp>
+#include <odeval/output/publication.hpp>
+#include <odeval/output/sha256.hpp>
 
 #include <gtest/gtest.h>
 

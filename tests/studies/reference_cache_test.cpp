@@ -1,10 +1,10 @@
 // The reference cache: its hash, its key, its files (round trip bit for bit,
 // misses, corrupt and foreign entries) and the source that counts solves.
+#include <odeval/output/sha256.hpp>
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/reference_cache.hpp>
-#include <odeval/studies/reference_key.hpp>
-#include <odeval/studies/reference_source.hpp>
-#include <odeval/studies/sha256.hpp>
+#include <odeval/references/reference_cache.hpp>
+#include <odeval/references/reference_key.hpp>
+#include <odeval/references/reference_source.hpp>
 
 #include <gtest/gtest.h>
 

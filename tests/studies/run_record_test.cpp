@@ -1,6 +1,6 @@
 // Run records: the run id and the sweep, and the rule that tells whole runs
 // from a publication cut short between its renames.
-#include <odeval/studies/run_record.hpp>
+#include <odeval/output/run_record.hpp>
 
 #include <gtest/gtest.h>
 

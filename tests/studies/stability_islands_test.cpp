@@ -5,8 +5,8 @@
 // the island beside it, and the linear limit from the map.
 #include <odeval/problems/catalog.hpp>
 #include <odeval/problems/scene.hpp>
-#include <odeval/studies/linear_step_map.hpp>
-#include <odeval/studies/stability.hpp>
+#include <odeval/runs/linear_step_map.hpp>
+#include <odeval/runs/stability.hpp>
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // computed w_max, implicit methods as A-stable, and the frame-time column.
 #include <odeval/problems/catalog.hpp>
 #include <odeval/problems/stiffness_spectrum.hpp>
-#include <odeval/studies/stability.hpp>
+#include <odeval/runs/stability.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
 // The studies on small problems: orders, determinism across jobs and shards,
 // diverged runs and failed references as rows.
 #include <odeval/core/forces/springs.hpp>
+#include <odeval/output/merge.hpp>
+#include <odeval/output/output.hpp>
+#include <odeval/output/run_record.hpp>
 #include <odeval/problems/catalog.hpp>
-#include <odeval/studies/convergence.hpp>
-#include <odeval/studies/drift.hpp>
-#include <odeval/studies/merge.hpp>
-#include <odeval/studies/output.hpp>
-#include <odeval/studies/run_record.hpp>
-#include <odeval/studies/stability.hpp>
+#include <odeval/runs/convergence.hpp>
+#include <odeval/runs/drift.hpp>
+#include <odeval/runs/stability.hpp>
 
 #include <gtest/gtest.h>
 

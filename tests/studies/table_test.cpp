@@ -1,5 +1,5 @@
 // Tables in their three formats, and atomic writes.
-#include <odeval/studies/output.hpp>
+#include <odeval/output/output.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include <odeval/problems/catalog.hpp>
 
+#include <odeval/json_input/did_you_mean.hpp>
 #include "builtin/builtin.hpp"
-#include "did_you_mean.hpp"
 
 #include <stdexcept>
 #include <vector>

@@ -2,7 +2,7 @@
 #include <odeval/problems/obj_mesh.hpp>
 #include <odeval/problems/scene.hpp>
 
-#include "number_text.hpp"
+#include <odeval/core/number_text.hpp>
 #include "scene_parts.hpp"
 
 #include <algorithm>

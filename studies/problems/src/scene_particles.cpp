@@ -1,4 +1,4 @@
-#include "number_text.hpp"
+#include <odeval/core/number_text.hpp>
 #include "scene_parts.hpp"
 
 namespace odeval::detail {

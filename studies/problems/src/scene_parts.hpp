@@ -7,7 +7,7 @@
 #include <odeval/problems/closed_form.hpp>
 #include <odeval/problems/scene.hpp>
 
-#include "json_node.hpp"
+#include <odeval/json_input/json_node.hpp>
 
 #include <filesystem>
 #include <memory>

@@ -2,7 +2,7 @@
 #include <odeval/core/forces/uniform_gravity.hpp>
 #include <odeval/problems/scene.hpp>
 
-#include "number_text.hpp"
+#include <odeval/core/number_text.hpp>
 #include "scene_parts.hpp"
 
 #include <algorithm>
@@ -19,6 +19,8 @@ using detail::Node;
 using detail::parse_json;
 using detail::SceneParticles;
 using nlohmann::json;
+
+[[noreturn]] void raise_scene_error(const std::string& message) { throw SceneError(message); }
 
 RunSettings read_run(const Node& node) {
   node.expect_object(
@@ -38,8 +40,8 @@ RunSettings read_run(const Node& node) {
   // The studies sample every dt of the ladder at the same output times.
   if (std::fmod(run.output_interval, run.dt_max) != 0) {
     (node.find("dt_max") ? *node.find("dt_max") : node)
-        .fail("expected a dt_max that divides output_interval (" + detail::number_text(run.output_interval) +
-              ") exactly in binary floating point, found " + detail::number_text(run.dt_max) +
+        .fail("expected a dt_max that divides output_interval (" + number_text(run.output_interval) +
+              ") exactly in binary floating point, found " + number_text(run.dt_max) +
               " (output_interval / 2^j always does)");
   }
   return run;
@@ -110,8 +112,8 @@ void check_closed_form(const Node& node, const Problem& p) {
 
 Problem parse_scene(std::string_view text, std::string_view source_name, const std::filesystem::path& base_directory,
                     const MeshReader& mesh_reader) {
-  const json doc = parse_json(text, source_name);
-  const Node root(doc, source_name);
+  const json doc = parse_json(text, source_name, raise_scene_error);
+  const Node root(doc, source_name, "", raise_scene_error);
   root.expect_object({"schema_version", "name", "description", "t0", "particles", "mesh", "forces", "run", "scales",
                       "stiffness", "conserves", "max_frequency", "closed_form"});
   const Node version = root.at("schema_version");

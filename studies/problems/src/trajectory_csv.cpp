@@ -1,6 +1,6 @@
 #include <odeval/problems/trajectory_csv.hpp>
 
-#include "number_text.hpp"
+#include <odeval/core/number_text.hpp>
 
 namespace odeval {
 
@@ -19,21 +19,21 @@ std::string trajectory_csv_header(Index particles) {
 }
 
 void append_trajectory_csv_row(std::string& out, Real t, const State& state, Real energy) {
-  detail::append_number(out, t);
+  append_number(out, t);
   const auto x = state.x();
   const auto v = state.v();
   for (Index i = 0; i < state.size(); ++i) {
     for (Index c = 0; c < 3; ++c) {
       out += ',';
-      detail::append_number(out, x(c, i));
+      append_number(out, x(c, i));
     }
     for (Index c = 0; c < 3; ++c) {
       out += ',';
-      detail::append_number(out, v(c, i));
+      append_number(out, v(c, i));
     }
   }
   out += ',';
-  detail::append_number(out, energy);
+  append_number(out, energy);
   out += '\n';
 }
 

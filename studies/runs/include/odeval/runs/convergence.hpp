@@ -1,0 +1,93 @@
+#pragma once
+// The convergence study (docs/studies.md): for each problem and integrator,
+// a dt ladder, the global error (docs/metrics.md) against a reference whose
+// own error is measured (the maximum over output times common to the whole
+// ladder), the observed order between successive dt and the order fitted
+// over the asymptotic range (fit.hpp).
+
+#include <odeval/execution/study_inputs.hpp>
+#include <odeval/output/table.hpp>
+#include <odeval/references/problem_reference.hpp>
+#include <odeval/runs/fit.hpp>
+
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace odeval {
+
+struct ConvergenceSettings {
+  std::string reference;         // empty: per problem (default_reference)
+  Real reference_tolerance = 0;  // rtol = atol of a numerical reference (scaled by L, V); 0: its default
+  std::vector<Real> dts;         // explicit ladder (coarse to fine); empty: from below or the problem
+  std::optional<Real> dt_max;    // with levels: dt_max / 2^k
+  std::optional<int> levels;
+  std::optional<Real> t_end;  // span; default: the problem's
+  OrderFitRule fit;
+  long reference_max_steps = 0;  // cap on the reference solver's steps per output (0: default)
+};
+
+struct ConvergencePoint {
+  Real dt = 0;
+  std::int64_t steps = 0;
+  std::uint64_t force_evaluations = 0;
+  LinearAlgebraWork linear_algebra;  // an implicit method's, in the double run (integrator.hpp)
+  Real error_position = 0;
+  Real error_velocity = 0;
+  // The same run in long double (NaN when not run: only a point whose error
+  // is within 100 times its rounding level is rerun, and only an integrator
+  // that exists in long double). Where it differs from the double run's by
+  // more than a tenth, double's rounding limits the point (a tenth of the
+  // finest error moves a 4-point fit's order by about 0.04).
+  Real error_position_long_double = std::numeric_limits<Real>::quiet_NaN();
+  Real error_velocity_long_double = std::numeric_limits<Real>::quiet_NaN();
+  bool rounding_position = false;  // the point is left out of the position fit for rounding
+  bool rounding_velocity = false;
+  bool diverged = false;
+  Real diverged_at = 0;
+  std::string failure;  // a failed step's message (an implicit method's Newton iteration)
+  Real wall_seconds = 0;
+};
+
+struct ConvergenceCase {
+  std::int64_t case_index = 0;  // problem * integrators + integrator, in the unsharded run
+  std::string problem;
+  std::string integrator;
+  int expected_order = 0;  // the theory of the scheme as implemented on this problem
+  std::vector<ConvergencePoint> points;
+  OrderFit fit_position;
+  OrderFit fit_velocity;
+  std::string reference_failure;   // non-empty: the case could not be measured
+  std::string reference;           // its name and settings
+  ReferenceError reference_error;  // measured (reference_error.hpp)
+};
+
+struct ConvergenceResult {
+  std::vector<ConvergenceCase> cases;
+  std::vector<ProblemReference> references;  // one per problem, in problem order
+  std::int64_t total_cases = 0;              // in the unsharded run
+  [[nodiscard]] Table points_table() const;
+  [[nodiscard]] Table fits_table() const;
+  [[nodiscard]] bool complete() const;  // no reference failed
+};
+
+// The ladder a study uses for `p`; throws std::invalid_argument on dt <= 0 or
+// non-finite, dt above the span, levels < 2, or a dt that does not divide the
+// output interval.
+[[nodiscard]] std::vector<Real> convergence_ladder(const Problem& p, const ConvergenceSettings& s);
+
+// One point of a ladder: `choice` at `dt` (which divides p's output
+// interval) over ref's times, its error the maximum over them. A blow-up or a
+// non-finite state is reported as diverged at the step it happens.
+// `coarser`: the point at the next coarser dt of the same ladder, if any (a
+// point finer than one that rounding limits is taken as limited too, not
+// rerun in long double).
+[[nodiscard]] ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice& choice, Real dt,
+                                                     const ProblemReference& ref, const std::stop_token& stop = {},
+                                                     const ConvergencePoint* coarser = nullptr);
+
+[[nodiscard]] ConvergenceResult run_convergence(const std::vector<Problem>& problems,
+                                                const std::vector<IntegratorChoice>& integrators,
+                                                const ConvergenceSettings& settings, const RunControl& control);
+
+}  // namespace odeval

@@ -1,0 +1,151 @@
+#pragma once
+// The energy-drift study (docs/studies.md): long runs, the relative
+// energy error (or, with damping or drag, the energy budget
+// |E(t) + W(t) - E(0)| / E_s) sampled at times that cannot alias with a
+// period, its maximum and final value, the growth of its envelope and a
+// class: bounded, secular (power law t^p), exponential (exp(r t)) or diverged.
+// Also the position error against time and the momentum drifts.
+
+#include <odeval/execution/study_inputs.hpp>
+#include <odeval/output/table.hpp>
+#include <odeval/references/problem_reference.hpp>
+
+#include <limits>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace odeval {
+
+struct DriftSettings {
+  std::vector<Real> dts;        // empty: the problem's drift_dt
+  std::optional<Real> periods;  // span in the problem's time scale
+  std::optional<Real> t_end;    // or an explicit span
+  int samples = 240;            // sample times per run
+  bool position_error = true;   // against the problem's reference (where its run settings allow)
+  std::string reference;        // empty: default_reference
+  // rtol = atol (scaled by L and V) of a numerical reference for the
+  // position errors; 0: the reference's default. The reference's error is
+  // measured (reference_error.hpp), and a position error within 100 times
+  // it is flagged in the status.
+  Real reference_tolerance = 0;
+};
+
+enum class DriftClass { bounded, secular, exponential, diverged };
+[[nodiscard]] const char* to_string(DriftClass c);
+
+struct DriftSample {
+  Real t;
+  Real energy_error;    // |E + W - E0| / E_s
+  Real position_error;  // NaN when not computed
+  Real energy_change;   // (E + W - E0) / E_s, signed: a method that damps loses energy
+  // log((E + W) / E0): the exponent of a geometric growth or decay (NaN where
+  // the ratio is not positive, or E0 or E + W is at the rounding level).
+  Real log_energy_ratio = std::numeric_limits<Real>::quiet_NaN();
+  // Against the reference, where one is measured (NaN otherwise): the
+  // mass-weighted mean displacement of the free particles from it, in
+  // length scales (the direction of an error: free fall's Euler variants
+  // land above or below), and on a free undamped oscillator the phase
+  // error in radians, in (-pi, pi]: positive when the method leads.
+  Vec3 position_offset = Vec3::Constant(std::numeric_limits<Real>::quiet_NaN());
+  Real phase_error = std::numeric_limits<Real>::quiet_NaN();
+};
+
+// The phase error of `s` against the exact state `exact` on a problem whose
+// closed form is an undamped 1-D oscillator (phase theta with
+// xi = A sin theta, xi' = A w cos theta); NaN on any other problem.
+[[nodiscard]] Real oscillator_phase_error(const Problem& p, const State& s, const State& exact);
+
+// The sign of the energy change over a run: "loss" when every sample lies
+// below E0 (backward Euler damps every oscillation, rk4 slightly), "gain"
+// when every one lies above, "mixed" otherwise, "rounding" when the change
+// never leaves the rounding level (1e-11 of the energy scale). The class says
+// how the error grows; the trend says which way.
+[[nodiscard]] const char* energy_trend(const std::vector<DriftSample>& samples);
+
+struct EnvelopeFit {
+  DriftClass kind = DriftClass::bounded;
+  Real exponent = 0;  // power-law p of the envelope
+  // Exponential rate r (1 / time): the slope of log((E + W) / E0) against t
+  // where that series is given, else of the envelope's log.
+  Real rate = 0;
+};
+
+// Classifies an energy-error series (t > 0 increasing, finite), docs/drift.md.
+// The envelope is the maximum over 8 equal windows of the span; the first
+// window (the transient from E(0)) is left out of the power-law fit.
+//   - bounded: the error never leaves the rounding level (1e-11 of the
+//     energy scale: there its growth is the random walk of rounding, t^(1/2),
+//     not drift), or none of the rules below holds and the envelope's
+//     power-law exponent is below 0.3;
+//   - exponential: with `log_ratio` (log((E + W) / E0) at every sample, NaN
+//     where undefined) and `e0` (|E0| / E_s): a line r t + a fitted to the
+//     defined log_ratio (at least 16 samples) predicts the error,
+//     e0 |e^{r t + a} - 1|, closer than the power law fitted to the envelope
+//     (in log, sample by sample where the error is above rounding), and
+//     |r| t_last >= 0.25 (t_last: the last defined sample). Without them the
+//     envelope's own log is fitted by a line in t, which must beat the power
+//     law and grow by e^3;
+//   - secular otherwise: power law t^p, p the exponent.
+[[nodiscard]] EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real>& error,
+                                            const std::vector<Real>& log_ratio = {}, Real e0 = 0);
+
+// The rate of log(E / E0) that theory gives, where it is known: the
+// integrators whose one-step map multiplies a harmonic oscillator's energy
+// by a fixed factor g(h w) (explicit Euler 1 + (h w)^2, rk4
+// 1 - (h w)^6 / 72 + (h w)^8 / 576, backward Euler 1 / (1 + (h w)^2)): ln g / h;
+// and 0 for the symplectic methods, whose energy error stays bounded. Known
+// on problems whose closed form is an undamped, undriven oscillator and that
+// move one particle; empty elsewhere.
+[[nodiscard]] std::optional<Real> theoretical_energy_rate(const Problem& p, std::string_view integrator, Real h);
+
+struct DriftCase {
+  std::int64_t case_index = 0;  // in the unsharded run
+  std::string problem;
+  std::string integrator;
+  Real dt = 0;
+  Real t_end = 0;       // t0 + n dt, where the last step ends
+  Real t_end_miss = 0;  // t_end minus the requested end (0 when dt divides the span)
+  bool budget = false;  // dissipative: the energy budget is measured
+  std::vector<DriftSample> samples;
+  Real max_energy_error = 0;
+  Real final_energy_error = 0;
+  Real max_position_error = 0;
+  Real max_momentum_drift = 0;          // NaN where the problem does not conserve it
+  Real max_angular_momentum_drift = 0;  // likewise
+  EnvelopeFit fit;
+  std::optional<Real> theoretical_rate;  // theoretical_energy_rate, where known
+  // For a diverged run: how the error grew until then, classified on a
+  // second run over the steps before the divergence, sampled as densely as a
+  // whole run (explicit Euler on the spring: exponential at its rate).
+  std::optional<EnvelopeFit> growth_before_divergence;
+  bool diverged = false;
+  Real diverged_at = 0;
+  std::string failure;  // a failed step's message (an implicit method's Newton iteration)
+  std::string reference_failure;
+  std::int64_t steps = 0;  // taken (up to the divergence)
+  std::uint64_t force_evaluations = 0;
+  LinearAlgebraWork linear_algebra;  // an implicit method's Jacobians, factorisations, solves
+  // The reference's measured position error over the run's samples (NaN
+  // where no position error is measured, or the reference's is unknown).
+  Real reference_error = std::numeric_limits<Real>::quiet_NaN();
+  bool position_error_unresolved = false;  // within 100 x the reference's error, or that error unknown
+  Real wall_seconds = 0;
+};
+
+struct DriftResult {
+  std::vector<DriftCase> cases;
+  // The position errors' references, one per (problem, dt) measured, in
+  // problem then dt order.
+  std::vector<ProblemReference> references;
+  [[nodiscard]] Table summary_table() const;
+  [[nodiscard]] Table series_table() const;  // every sample, for the plots
+  [[nodiscard]] bool complete() const;
+};
+
+// Throws std::invalid_argument on a bad dt or span.
+[[nodiscard]] DriftResult run_drift(const std::vector<Problem>& problems,
+                                    const std::vector<IntegratorChoice>& integrators, const DriftSettings& settings,
+                                    const RunControl& control);
+
+}  // namespace odeval

@@ -1,0 +1,405 @@
+#include <odeval/core/number_text.hpp>
+
+#include <odeval/core/scalar_cast.hpp>
+#include <odeval/execution/interrupt.hpp>
+#include <odeval/execution/parallel.hpp>
+#include <odeval/execution/progress.hpp>
+#include <odeval/references/metrics.hpp>
+#include <odeval/references/reference_source.hpp>
+#include <odeval/runs/convergence.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <type_traits>
+
+namespace odeval {
+
+namespace {
+
+constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
+
+Real span_end(const Problem& p, const ConvergenceSettings& s) { return s.t_end ? *s.t_end : p.run.t_end; }
+
+// The number of steps of size dt in `interval`, or 0 when dt does not
+// divide it (the driver's own rule: plan_steps).
+std::int64_t steps_in(Real interval, Real dt) {
+  const StepPlan plan = plan_steps(0, interval, dt);
+  return plan.steps >= 1 && plan.miss == 0 ? plan.steps : 0;
+}
+
+// The case's ladder as the fit sees it: a point is left out for the
+// reference below 100 times the reference's measured error (position or
+// velocity, as fitted).
+OrderFit fit_of(const ConvergenceCase& c, bool velocity, OrderFitRule rule) {
+  std::vector<LadderPoint> ladder;
+  for (const auto& pt : c.points) {
+    ladder.push_back({pt.dt, velocity ? pt.error_velocity : pt.error_position, !pt.diverged,
+                      velocity ? pt.rounding_velocity : pt.rounding_position});
+  }
+  const Real e = velocity ? c.reference_error.velocity : c.reference_error.position;
+  if (std::isfinite(e)) rule.reference_floor = std::max(rule.reference_floor, 100 * e);
+  return fit_order(ladder, rule);
+}
+
+}  // namespace
+
+namespace {
+
+struct RunErrors {
+  std::int64_t steps = 0;
+  std::uint64_t force_evaluations = 0;
+  LinearAlgebraWork linear_algebra;
+  Real position = 0;
+  Real velocity = 0;
+  bool diverged = false;
+  Real diverged_at = 0;
+  std::string failure;
+};
+
+// One run of `integrator` in scalar S at dt, its errors against ref's
+// states (the maximum over ref's times, taken in double). A blow-up or a
+// non-finite state is reported as diverged at the step it happens.
+template <class S>
+RunErrors run_against(const Problem& p, const BasicParticleSystem<S>& system, BasicIntegrator<S>& integrator, Real dt,
+                      const ProblemReference& ref, const std::stop_token& stop) {
+  RunErrors r;
+  const std::int64_t every = steps_in(p.run.output_interval, dt);
+  const std::int64_t steps = every * static_cast<std::int64_t>(ref.times.size());
+  BasicState<S> s = scalar_cast<S>(p.initial);
+  bool blown = false;
+  State here(p.initial.size());
+  const IntegrationOutcome out = integrate_interruptibly(
+      stop, system, integrator, s, p.t0, dt, steps, [&](std::int64_t k, Real, const BasicState<S>& st) {
+        if constexpr (std::is_same_v<S, Real>) {
+          // Every step, not only at output times: a blow-up is reported at
+          // the step it happens.
+          if (excursion(p, st) > kBlowUpExcursion) {
+            blown = true;
+            return false;
+          }
+          if (k == 0 || k % every != 0) return true;
+          const State& at = st;
+          const State& truth = ref.states[static_cast<std::size_t>(k / every - 1)];
+          r.position = std::max(r.position, position_error(at, truth, p.scales));
+          r.velocity = std::max(r.velocity, velocity_error(at, truth, p.scales));
+        } else {
+          if (k == 0 || k % every != 0) return true;
+          here.data() = st.data().template cast<Real>();
+          if (excursion(p, here) > kBlowUpExcursion) {
+            blown = true;
+            return false;
+          }
+          const State& truth = ref.states[static_cast<std::size_t>(k / every - 1)];
+          r.position = std::max(r.position, position_error(here, truth, p.scales));
+          r.velocity = std::max(r.velocity, velocity_error(here, truth, p.scales));
+        }
+        return true;
+      });
+  r.steps = out.steps;
+  r.force_evaluations = integrator.force_evaluations();
+  r.linear_algebra = integrator.linear_algebra();
+  if (out.diverged || blown) {
+    r.diverged = true;
+    r.diverged_at = out.time;
+    r.failure = out.failure;
+    r.position = kNaN;
+    r.velocity = kNaN;
+  }
+  return r;
+}
+
+// Whether double's rounding limits a double error `e`, given the same run's
+// error in long double (NaN: not rerun) and its rounding level.
+bool rounding_limits(Real e, Real e_long_double, Real level) {
+  if (!(e < 100 * level)) return false;
+  if (std::isnan(e_long_double)) return true;  // no long double run: the level decides
+  return std::abs(e - e_long_double) > e / 10;
+}
+
+}  // namespace
+
+ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice& choice, Real dt,
+                                       const ProblemReference& ref, const std::stop_token& stop,
+                                       const ConvergencePoint* coarser) {
+  ConvergencePoint pt;
+  pt.dt = dt;
+  auto integrator = choice.make();
+  const auto start = std::chrono::steady_clock::now();
+  const RunErrors r = run_against<Real>(p, p.system, *integrator, dt, ref, stop);
+  pt.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
+  pt.steps = r.steps;
+  pt.force_evaluations = r.force_evaluations;
+  pt.linear_algebra = r.linear_algebra;
+  pt.diverged = r.diverged;
+  pt.diverged_at = r.diverged_at;
+  pt.failure = r.failure;
+  pt.error_position = r.position;
+  pt.error_velocity = r.velocity;
+  if (pt.diverged) return pt;
+  const Real level = rounding_level(pt.steps, coordinate_magnitude(p));
+  // Rerun in long double where the position error (the fitted one) is
+  // within 100 times the rounding level; not finer than a point that
+  // rounding limits, which limits these too (their truncation error is
+  // smaller, their rounding larger), and the finest runs are the costliest.
+  // The velocity error takes the rerun's verdict where there is one, else
+  // the level's.
+  const bool after_rounding = coarser && coarser->rounding_position;
+  if (!after_rounding && pt.error_position < 100 * level && choice.make_long_double) {
+    try {
+      const BasicParticleSystem<long double> system = scalar_cast<long double>(p.system);
+      auto extended = choice.make_long_double();
+      const RunErrors e = run_against<long double>(p, system, *extended, dt, ref, stop);
+      if (!e.diverged) {
+        pt.error_position_long_double = e.position;
+        pt.error_velocity_long_double = e.velocity;
+      }
+    } catch (const std::invalid_argument&) {
+      // Forces with no long double evaluation: the level alone decides.
+    }
+  }
+  pt.rounding_position = rounding_limits(pt.error_position, pt.error_position_long_double, level);
+  pt.rounding_velocity = rounding_limits(pt.error_velocity, pt.error_velocity_long_double, level);
+  return pt;
+}
+
+std::vector<Real> convergence_ladder(const Problem& p, const ConvergenceSettings& s) {
+  std::vector<Real> dts = s.dts;
+  if (dts.empty()) {
+    const Real dt_max = s.dt_max ? *s.dt_max : p.run.dt_max;
+    const int levels = s.levels ? *s.levels : p.run.levels;
+    if (levels < 2) throw std::invalid_argument("--levels: expected at least 2, got " + std::to_string(levels));
+    for (int k = 0; k < levels; ++k) dts.push_back(std::ldexp(dt_max, -k));
+  }
+  const Real span = span_end(p, s) - p.t0;
+  if (!std::isfinite(span) || span <= 0) throw std::invalid_argument("--t-end: expected a time after t0");
+  if (span < p.run.output_interval) {
+    throw std::invalid_argument("--t-end: the span " + number_text(span, 6) + " is shorter than " + p.name +
+                                "'s output interval " + number_text(p.run.output_interval, 6));
+  }
+  // Errors are compared at the output times, so the last of them must be the
+  // end of the span: a span that is no multiple of the interval would end the
+  // comparison short of it without saying so.
+  if (plan_steps(0, span, p.run.output_interval).miss != 0) {
+    throw std::invalid_argument("--t-end: the span " + number_text(span, 6) + " is not a multiple of " + p.name +
+                                "'s output interval " + number_text(p.run.output_interval, 6) +
+                                " (errors are compared at the output times, the last of them at the end)");
+  }
+  for (Real dt : dts) {
+    if (!std::isfinite(dt) || dt <= 0)
+      throw std::invalid_argument("--dt: expected a finite value > 0, got " + number_text(dt, 6));
+    if (dt > span) {
+      throw std::invalid_argument("--dt: " + number_text(dt, 6) + " is longer than the time span " +
+                                  number_text(span, 6));
+    }
+    if (steps_in(p.run.output_interval, dt) == 0) {
+      throw std::invalid_argument("--dt: " + number_text(dt, 6) + " does not divide " + p.name + "'s output interval " +
+                                  number_text(p.run.output_interval, 6) +
+                                  " (errors are compared at output times common to the whole ladder)");
+    }
+  }
+  return dts;
+}
+
+ConvergenceResult run_convergence(const std::vector<Problem>& problems,
+                                  const std::vector<IntegratorChoice>& integrators, const ConvergenceSettings& settings,
+                                  const RunControl& control) {
+  ConvergenceResult result;
+  std::vector<std::vector<Real>> ladders;
+  for (const auto& p : problems) ladders.push_back(convergence_ladder(p, settings));  // validate first
+
+  struct Job {
+    std::size_t problem, integrator;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    for (std::size_t j = 0; j < integrators.size(); ++j) {
+      if (in_shard(control, i * integrators.size() + j)) jobs.push_back({i, j});
+    }
+  }
+  result.cases.resize(jobs.size());
+  result.total_cases = static_cast<std::int64_t>(problems.size() * integrators.size());
+  Progress progress("convergence", jobs.size(), control.progress);
+  // One reference per problem, shared by every integrator and dt; a case
+  // starts as soon as its own problem's reference is there.
+  result.references.resize(problems.size());
+  const auto solve = [&](std::size_t i) {
+    const Problem& p = problems[i];
+    result.references[i] = solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
+                                           ReferenceRequest{.name = settings.reference,
+                                                            .measure_error = true,
+                                                            .max_steps = settings.reference_max_steps,
+                                                            .tolerance = settings.reference_tolerance});
+  };
+  const auto problem_of = [&](std::size_t n) { return jobs[n].problem; };
+  parallel_for_after(problems.size(), jobs.size(), control.jobs, control.stop, solve, problem_of, [&](std::size_t n) {
+    const Problem& p = problems[jobs[n].problem];
+    const IntegratorChoice& choice = integrators[jobs[n].integrator];
+    const ProblemReference& ref = result.references[jobs[n].problem];
+    ConvergenceCase& c = result.cases[n];
+    c.case_index = static_cast<std::int64_t>(jobs[n].problem * integrators.size() + jobs[n].integrator);
+    c.problem = p.name;
+    c.integrator = choice.name;
+    c.expected_order = choice.make()->order_on(p.system);
+    c.reference = ref.name + (ref.settings.empty() ? "" : " (" + ref.settings + ")");
+    c.reference_error = ref.error;
+    if (!ref.ok()) {
+      c.reference_failure = ref.failure;
+    } else {
+      for (Real dt : ladders[jobs[n].problem]) {
+        const ConvergencePoint* coarser = c.points.empty() ? nullptr : &c.points.back();
+        c.points.push_back(run_convergence_point(p, choice, dt, ref, control.stop, coarser));
+      }
+      c.fit_position = fit_of(c, false, settings.fit);
+      c.fit_velocity = fit_of(c, true, settings.fit);
+    }
+    progress.advance();
+  });
+  return result;
+}
+
+bool ConvergenceResult::complete() const {
+  for (const auto& r : references) {
+    if (!r.ok()) return false;
+  }
+  return true;
+}
+
+Table ConvergenceResult::points_table() const {
+  Table t;
+  t.name = "convergence";
+  t.title = "Convergence: global error against dt";
+  t.columns = {"problem",
+               "integrator",
+               "dt",
+               "steps",
+               "force_evaluations",
+               "error_position",
+               "error_velocity",
+               "local_order",
+               "in_fit",
+               "status",
+               "wall_seconds",
+               "reference_error",
+               "error_position_long_double"};
+  for (const auto& c : cases) {
+    if (!c.reference_failure.empty()) {
+      add_row(t, c.case_index,
+              {c.problem,
+               c.integrator,
+               {},
+               {},
+               {},
+               {},
+               {},
+               {},
+               false,
+               "reference failed: " + c.reference_failure,
+               {},
+               {},
+               {}});
+      continue;
+    }
+    const Cell reference_error = c.reference_error.measured() ? Cell{c.reference_error.position} : Cell{};
+    for (std::size_t k = 0; k < c.points.size(); ++k) {
+      const auto& pt = c.points[k];
+      Cell local;
+      if (k > 0 && !pt.diverged && !c.points[k - 1].diverged && pt.error_position > 0 &&
+          c.points[k - 1].error_position > 0) {
+        local = std::log(c.points[k - 1].error_position / pt.error_position) / std::log(c.points[k - 1].dt / pt.dt);
+      }
+      const std::string status = !pt.failure.empty() ? pt.failure
+                                 : pt.diverged       ? "diverged at t = " + number_text(pt.diverged_at, 6)
+                                                     : "ok";
+      add_row(t, c.case_index,
+              {c.problem, c.integrator, pt.dt, pt.steps, static_cast<std::int64_t>(pt.force_evaluations),
+               pt.diverged ? Cell{} : Cell{pt.error_position}, pt.diverged ? Cell{} : Cell{pt.error_velocity}, local,
+               static_cast<bool>(c.fit_position.used[k]), status, pt.wall_seconds, reference_error,
+               std::isnan(pt.error_position_long_double) ? Cell{} : Cell{pt.error_position_long_double}});
+    }
+  }
+  t.notes.push_back("Errors are the maximum over the output times of max_i |x_i - x_ref,i| / L (and |v - v_ref| / V).");
+  t.notes.push_back("local_order: log(e[k-1] / e[k]) / log(dt[k-1] / dt[k]) between successive dt.");
+  t.notes.push_back(
+      "reference_error: the reference's own position error, measured (convergence_fits says how); an error within "
+      "100 times it is not the integrator's alone.");
+  t.notes.push_back(
+      "error_position_long_double: the same run in long double, where the double error is within 100 times the "
+      "run's rounding level eps sqrt(n) |x| / L; a double error that differs from it by more than a tenth is left "
+      "out of the fit as the integrator's rounding.");
+  return t;
+}
+
+Table ConvergenceResult::fits_table() const {
+  Table t;
+  t.name = "convergence_fits";
+  t.title = "Convergence: fitted orders";
+  t.columns = {"problem",  "integrator", "order",           "expected_order",         "order_velocity", "points_used",
+               "left_out", "reference",  "reference_error", "reference_error_method", "adequacy",       "verdict"};
+  for (const auto& c : cases) {
+    const ReferenceError& re = c.reference_error;
+    const Cell error = re.measured() ? Cell{re.position} : Cell{};
+    if (!c.reference_failure.empty()) {
+      add_row(t, c.case_index,
+              {c.problem,
+               c.integrator,
+               {},
+               static_cast<std::int64_t>(c.expected_order),
+               {},
+               {},
+               {},
+               c.reference,
+               {},
+               re.method,
+               "reference failed: " + c.reference_failure,
+               "not measured"});
+      continue;
+    }
+    const OrderFit& f = c.fit_position;
+    const auto used = static_cast<std::int64_t>(std::count(f.used.begin(), f.used.end(), true));
+    const std::size_t for_reference = f.count(LeftOut::reference);
+    const std::size_t valid = c.points.size() - f.count(LeftOut::diverged);
+    std::string adequacy;
+    if (!re.measured()) {
+      adequacy = "unmeasured: the reference's error is unknown (" + re.method + ")";
+    } else if (for_reference == 0) {
+      adequacy = "adequate: every error is above 100 x the reference's";
+    } else {
+      adequacy = "INADEQUATE: " + std::to_string(for_reference) + " of " + std::to_string(valid) +
+                 " errors are within 100 x the reference's " + number_text(re.position, 6);
+    }
+    std::string verdict;
+    if (f.ok) {
+      verdict = std::abs(f.order - c.expected_order) <= 0.3 ? "as theory" : "DIFFERS from theory";
+    } else if (valid > 0 && f.count(LeftOut::rounding) + for_reference == valid && for_reference < valid) {
+      verdict = "exact to rounding at every dt";
+    } else if (for_reference > 0) {
+      verdict = "below what the reference resolves at " + std::to_string(for_reference) + " of " +
+                std::to_string(c.points.size()) + " dt";
+    } else {
+      verdict = "no asymptotic range";
+    }
+    add_row(t, c.case_index,
+            {c.problem, c.integrator, f.ok ? Cell{f.order} : Cell{}, static_cast<std::int64_t>(c.expected_order),
+             c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used, f.why, c.reference, error, re.method,
+             adequacy, verdict});
+  }
+  t.notes.push_back(
+      "order: least-squares slope of log error_position against log dt over the asymptotic range (docs/studies.md). "
+      "Left out: diverged runs; errors at the integrator's own rounding (within 100 x the rounding level eps sqrt(n) "
+      "|x| / L, and off the same run in long double by more than a tenth, or at that level where the method has "
+      "no long double form); errors within 100 x the reference's measured error; errors above 0.05 of the scale; then "
+      "the coarsest while its local order differs by more than 0.5 from the finest's; "
+      "then at most the 4 finest are fitted (the others are listed as coarser than the 4 finest).");
+  t.notes.push_back(
+      "reference_error: the reference's own global position error at the output times, measured as "
+      "reference_error_method says (docs/references.md).");
+  t.notes.push_back(
+      "expected_order: the theory of the scheme as implemented (docs/integrators.md): with "
+      "velocity-dependent forces the explicit kicks of the splitting methods make them first order.");
+  return t;
+}
+
+}  // namespace odeval
