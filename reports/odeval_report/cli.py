@@ -13,7 +13,7 @@ from . import fig_advice, fig_convergence, fig_drift, fig_stability, fig_traject
 from .figure_common import Scales
 from .html_page import render_html
 from .runs import check_runs
-from .style import StyleBook, setup_matplotlib
+from .style import StyleBook, report_style
 from .summary import build_summary
 from .summary_md import render_summary_md
 from .tables import REPORT_SUBDIR, ReportError, load_results
@@ -75,7 +75,8 @@ def figure_jobs(results):
 def draw_job(job):
     family, problem = job
     results, scales, styles, folder = _context
-    return FIGURE_FAMILIES[family].draw(problem, results, scales, styles, folder)
+    with report_style():
+        return FIGURE_FAMILIES[family].draw(problem, results, scales, styles, folder)
 
 
 def worker_count(jobs):
@@ -114,7 +115,6 @@ def make_report(results_folder):
         print(f"odeval report: warning: {warning}", file=sys.stderr)
     report_folder = os.path.join(results_folder, REPORT_SUBDIR)
     prepare_report_folder(report_folder)
-    setup_matplotlib()
     styles = StyleBook()
     styles.register(*known_methods(results))
     scales = Scales(results.manifest())

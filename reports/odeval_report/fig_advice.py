@@ -2,7 +2,7 @@
 evaluations), one line per integrator, the recommended dt ringed and the
 target as a horizontal line; one figure per problem."""
 
-import matplotlib.pyplot as plt
+from matplotlib.lines import Line2D
 
 from .figure_common import (FigureRecord, figure_legend_below, integrators_of, log_limits, method_handle,
                             new_figure, problems_of, slug)
@@ -46,7 +46,6 @@ def advice_figure(problem, points_table, advice_table, styles, folder):
         targets |= {positive_number(r.get("target")) for r in rows if r.get("integrator") == name}
     targets.discard(None)
     if not xs:
-        plt.close(fig)
         return None
     for target in targets:
         ax.axhline(target, color="black", linestyle=(0, (6, 3)), linewidth=1.2, zorder=4)
@@ -58,9 +57,9 @@ def advice_figure(problem, points_table, advice_table, styles, folder):
     ax.set_xlabel("force evaluations over the span")
     ax.set_ylabel(y_label(target_text))
     ax.set_title(f"{problem}: error against cost, target {target_text}".strip().rstrip(","))
-    ring = plt.Line2D([], [], marker="o", markersize=11, markerfacecolor="none", markeredgecolor="black",
+    ring = Line2D([], [], marker="o", markersize=11, markerfacecolor="none", markeredgecolor="black",
                       linestyle="none", label="recommended dt (verified)")
-    line = plt.Line2D([], [], color="black", linestyle=(0, (6, 3)), label="target")
+    line = Line2D([], [], color="black", linestyle=(0, (6, 3)), label="target")
     figure_legend_below(fig, handles + [ring, line], labels + [ring.get_label(), line.get_label()])
     png, svg = save_figure(fig, folder, f"advice_{slug(problem)}")
     caption = ("Every run of the dt advisor: error against force evaluations, one line per integrator (the ladder, "

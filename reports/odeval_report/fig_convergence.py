@@ -2,7 +2,6 @@
 guide slopes of order 1, 2 and 4 and the fitted order in the legend. Points
 the fit left out (roundoff floor, pre-asymptotic) are drawn hollow."""
 
-import matplotlib.pyplot as plt
 from matplotlib.lines import Line2D
 
 from .figure_common import (FigureRecord, draw_power_guides, figure_legend_below, integrators_of, log_limits,
@@ -80,7 +79,6 @@ def convergence_figure(problem, table, fits_table, scales, styles, folder):
         drawn |= draw_panel(ax, rows, integrators, styles, column, y_label, x_scale, x_label)
         ax.set_title(title)
     if not drawn:  # every run diverged or failed: nothing a log axis can show
-        plt.close(fig)
         return None
     figure_legend_below(fig, handles, labels)
     fig.suptitle(f"{problem}: global error against the step", fontsize=13, fontweight="bold")

@@ -4,8 +4,6 @@ tolerance) on the same axes. Work is in force evaluations, the implicit
 methods' linear algebra included at its measured cost (the table's `work`
 column; a table without it is drawn against its force evaluations)."""
 
-import matplotlib.pyplot as plt
-
 from .figure_common import (FigureRecord, figure_legend_below, log_limits, method_handle, new_figure, problems_of,
                             slug)
 from .style import integrator_sort_key, save_figure
@@ -79,7 +77,6 @@ def workprecision_figure(problem, table, styles, folder):
             ax.set_xlim(*log_limits(xs, pad=1.4))
             ax.set_ylim(*log_limits(ys, pad=2.5))
     if not shown:
-        plt.close(fig)
         return None
     figure_legend_below(fig, [h for h, km in zip(handles, methods) if km in shown],
                         [l for l, km in zip(labels, methods) if km in shown])

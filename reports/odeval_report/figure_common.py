@@ -4,7 +4,7 @@ problem's scales from the manifest, axis labels and small plotting helpers."""
 import re
 from dataclasses import dataclass
 
-import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from .style import integrator_sort_key
@@ -152,7 +152,9 @@ def new_figure(panels, width_per_panel=5.2, height=4.0, columns=None, legend_lab
     legend_inches = legend_rows * LEGEND_ROW_INCHES + (0.15 if legend_rows else 0.0)
     top_inches = 0.45 + (0.4 if suptitle else 0.0)
     total_height = height * rows + legend_inches
-    fig, axes = plt.subplots(rows, columns, figsize=(width, total_height), squeeze=False)
+    # A Figure of its own, outside pyplot: nothing global to close, and savefig picks the canvas by format.
+    fig = Figure(figsize=(width, total_height))
+    axes = fig.subplots(rows, columns, squeeze=False)
     panel_height = (total_height - top_inches - bottom_inches - legend_inches) / rows
     panel_width = (width - left_inches - 0.3) / columns
     fig.subplots_adjust(left=left_inches / width, right=1 - 0.3 / width,

@@ -8,13 +8,11 @@ so a method looks the same in every figure of every report.
 
 import os
 
-import matplotlib
-
-matplotlib.use("Agg")  # no display, and the fastest backend for files
-
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.style
 
 SOFTWARE = "odeval report"
+# Fonts, sizes, grid and reproducible SVG ids: applied around each figure, never to the process.
+STYLE_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "odeval.mplstyle")
 
 # Okabe-Ito colours (safe for colour-blind readers), paired with distinct dashes and markers.
 INTEGRATOR_STYLES = {
@@ -51,30 +49,10 @@ FALLBACK_STYLES = [
 REFERENCE_TRACE = dict(color="#BBBBBB", linestyle="-", linewidth=4.0, solid_capstyle="round")
 
 
-def setup_matplotlib():
-    """Fonts and sizes readable on a slide; fixed SVG ids for reproducible files."""
-    matplotlib.rcParams.update({
-        "svg.hashsalt": "odeval",
-        "svg.fonttype": "path",
-        "font.family": "DejaVu Sans",
-        "font.size": 10.5,
-        "axes.titlesize": 12,
-        "axes.titleweight": "bold",
-        "axes.labelsize": 11,
-        "axes.grid": True,
-        "grid.color": "#DDDDDD",
-        "grid.linewidth": 0.6,
-        "axes.spines.top": False,
-        "axes.spines.right": False,
-        "legend.fontsize": 9,
-        "legend.framealpha": 0.9,
-        "lines.linewidth": 1.6,
-        "lines.markersize": 6,
-        "figure.dpi": 100,
-        "savefig.dpi": 130,
-        "savefig.bbox": None,  # fixed margins: see figure_common.new_figure
-        "path.simplify": True,
-    })
+def report_style():
+    """A context in which figures get the report's look (odeval.mplstyle); it must hold from the
+    figure's creation to its saving (the SVG ids are taken from it when saving)."""
+    return matplotlib.style.context(STYLE_FILE)
 
 
 class StyleBook:
@@ -112,10 +90,9 @@ def integrator_sort_key(name):
 
 
 def save_figure(fig, folder, stem):
-    """Writes STEM.png and STEM.svg with fixed metadata (no date), then frees the figure."""
+    """Writes STEM.png and STEM.svg with fixed metadata (no date)."""
     png = stem + ".png"
     svg = stem + ".svg"
     fig.savefig(os.path.join(folder, png), format="png", metadata={"Software": SOFTWARE})
     fig.savefig(os.path.join(folder, svg), format="svg", metadata={"Date": None, "Creator": SOFTWARE})
-    plt.close(fig)
     return png, svg
