@@ -1,11 +1,15 @@
 # What `cmake --install <build> --prefix <dir>` puts under <dir>:
 #   bin/odeval                                  the command
+#   share/odeval/report/odeval_report/          the report package it runs
 #   include/odeval/plugin.h                     the C plugin ABI
 #   include/odeval/core/...                     odeval::core's public headers
 #   lib/libodeval_core.a                        odeval::core
 #   lib/cmake/odeval/odevalConfig.cmake         find_package(odeval)
 #   lib/cmake/odeval/odevalConfigVersion.cmake
 #   lib/cmake/odeval/odevalTargets*.cmake       the imported target odeval::core
+# The report package is found by the installed odeval beside itself (its
+# path relative to bin/ is compiled in, so a moved prefix keeps working); by
+# hand: PYTHONPATH=<prefix>/share/odeval/report python3 -m odeval_report DIR.
 # Only core is exported: reference, problems and studies link SUNDIALS, GSL
 # and nlohmann-json privately and the odeval command is their only client.
 # Tests, benchmarks and examples install nothing.
@@ -13,9 +17,24 @@ include(CMakePackageConfigHelpers)
 
 set(ODEVAL_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/odeval" CACHE STRING
     "Where the odeval CMake package config is installed, relative to the prefix")
+set(ODEVAL_INSTALL_REPORTDIR "${CMAKE_INSTALL_DATADIR}/odeval/report" CACHE STRING
+    "Where the report package (odeval_report/) is installed, relative to the prefix")
+# odeval finds the package from its own location: the path from bin/ to it is
+# compiled in. With both relative to the prefix, it holds for any --prefix.
+set(_report_dir "${ODEVAL_INSTALL_REPORTDIR}")
+if(NOT IS_ABSOLUTE "${_report_dir}")
+  set(_report_dir "${CMAKE_INSTALL_PREFIX}/${_report_dir}")
+endif()
+file(RELATIVE_PATH _report_from_bin "${CMAKE_INSTALL_FULL_BINDIR}" "${_report_dir}")
+target_compile_definitions(odeval PRIVATE ODEVAL_REPORT_INSTALL_DIR="${_report_from_bin}")
 
 install(TARGETS odeval
   RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/reports/odeval_report"
+  DESTINATION "${ODEVAL_INSTALL_REPORTDIR}"
+  FILES_MATCHING PATTERN "*.py" PATTERN "*.mplstyle"
+  PATTERN "__pycache__" EXCLUDE)
 
 install(TARGETS odeval_core
   EXPORT odevalTargets

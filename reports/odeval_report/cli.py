@@ -1,4 +1,4 @@
-"""The command line: make_report.py DIR writes DIR/report/ (figures, index.html, summary.md).
+"""The command line: python3 -m odeval_report DIR writes DIR/report/ (figures, index.html, summary.md).
 
 Exit status: 0 when the report is written, 2 when an input is missing or
 corrupt, or the folder's tables are not whole runs (one line on stderr naming
@@ -127,7 +127,7 @@ def make_report(results_folder):
 
 
 def parse_arguments(argv):
-    parser = argparse.ArgumentParser(prog="make_report.py",
+    parser = argparse.ArgumentParser(prog="python3 -m odeval_report",
                                      description="Plots and an HTML report from an odeval results folder.")
     parser.add_argument("results", nargs="?", default="results", help="results folder written by a study")
     return parser.parse_args(argv)

@@ -20,6 +20,7 @@ target_link_libraries(odeval PRIVATE odeval::studies CLI11::CLI11)
 target_compile_definitions(odeval PRIVATE
   ODEVAL_PYTHON="${ODEVAL_PYTHON}"
   ODEVAL_PYTHON_STATUS="${ODEVAL_PYTHON_STATUS}"
-  ODEVAL_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/reports/make_report.py")
+  ODEVAL_REPORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}/reports")
+# ODEVAL_REPORT_INSTALL_DIR (the installed package, relative to bin/): cmake/OdevalInstall.cmake.
 odeval_target_options(odeval)
 odeval_precompile_headers(odeval <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core>)

@@ -10,7 +10,7 @@ import os
 import subprocess
 import sys
 
-from test_report import REPO, keep_only, report_bytes, write_synthetic_results
+from test_report import keep_only, report_bytes, report_environment, write_synthetic_results
 
 PROBE = r"""
 import sys
@@ -28,10 +28,8 @@ print("rcParams changed: " + ", ".join(changed) if changed else "rcParams unchan
 
 
 def draw_in_fresh_interpreter(folder, settings):
-    path = [os.path.join(REPO, "reports")] + ([os.environ["PYTHONPATH"]] if os.environ.get("PYTHONPATH") else [])
-    env = dict(os.environ, ODEVAL_REPORT_JOBS="1", PYTHONDONTWRITEBYTECODE="1", PYTHONPATH=os.pathsep.join(path))
     done = subprocess.run([sys.executable, "-c", PROBE, folder, settings], capture_output=True, text=True,
-                          timeout=300, env=env)
+                          timeout=300, env=report_environment(ODEVAL_REPORT_JOBS="1"))
     assert done.returncode == 0, done.stderr
     return done.stdout.splitlines()
 

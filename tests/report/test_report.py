@@ -1,4 +1,4 @@
-"""Tests of reports/make_report.py.
+"""Tests of the report package (reports/odeval_report, run as python3 -m odeval_report).
 
 Two kinds of input, same checks:
 - "synthetic": a small results folder written by write_synthetic_results()
@@ -23,14 +23,11 @@ import sys
 
 import pytest
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SCRIPT = os.path.join(REPO, "reports", "make_report.py")
-sys.path.insert(0, os.path.join(REPO, "reports"))
-sys.path.insert(0, os.path.join(REPO, "tests", "support"))
-sys.dont_write_bytecode = True
+from conftest import REPO
+from odeval_report import cli as report_cli
+from study_results import study_results
 
-import make_report  # noqa: E402
-from study_results import study_results  # noqa: E402
+REPORT_COMMAND = [sys.executable, "-m", "odeval_report"]
 
 INTEGRATORS = [("explicit-euler", 1, False), ("symplectic-euler", 1, True), ("velocity-verlet", 2, True),
                ("rk4", 4, False), ("forest-ruth", 4, True)]
@@ -187,7 +184,7 @@ def results_dir(request, tmp_path_factory):
 @pytest.fixture(scope="module")
 def built(results_dir):
     """(results folder, report folder, index.html text) after one run of the report."""
-    assert make_report.main([results_dir]) == 0
+    assert report_cli.main([results_dir]) == 0
     report = os.path.join(results_dir, "report")
     with open(os.path.join(report, "index.html"), encoding="utf-8") as f:
         return results_dir, report, f.read()
@@ -241,11 +238,16 @@ class LinkCollector(html.parser.HTMLParser):
                 self.links.append(value)
 
 
+def report_environment(**extra):
+    """This environment with the source tree's package first on PYTHONPATH, as odeval runs it."""
+    path = [os.path.join(REPO, "reports")] + ([os.environ["PYTHONPATH"]] if os.environ.get("PYTHONPATH") else [])
+    return dict(os.environ, PYTHONPATH=os.pathsep.join(path), PYTHONDONTWRITEBYTECODE="1", **extra)
+
+
 def run_script(*args, jobs=None):
-    env = dict(os.environ)
-    if jobs is not None:
-        env["ODEVAL_REPORT_JOBS"] = str(jobs)
-    return subprocess.run([sys.executable, SCRIPT, *args], capture_output=True, text=True, timeout=300, env=env)
+    """python3 -m odeval_report ARGS in a fresh interpreter."""
+    env = report_environment(**({"ODEVAL_REPORT_JOBS": str(jobs)} if jobs is not None else {}))
+    return subprocess.run([*REPORT_COMMAND, *args], capture_output=True, text=True, timeout=300, env=env)
 
 
 def report_bytes(report):
@@ -311,7 +313,7 @@ def test_summary_md_lists_the_verdicts(built):
 
 
 def test_two_runs_give_identical_figures(built):
-    """The second run is the script as a program (as `odeval report` runs it), in a fresh process,
+    """The second run is the package as a program (as `odeval report` runs it), in a fresh process,
     drawing every figure itself: the worker processes of the first run must not change a byte."""
     results_dir, report, page = built
     first = report_bytes(report)
@@ -362,7 +364,7 @@ def keep_only(folder, *names):
 def test_missing_tables_are_named_and_the_rest_is_still_plotted(tmp_path):
     folder = write_synthetic_results(str(tmp_path / "results"))
     keep_only(folder, "convergence", "stability")
-    assert make_report.main([folder]) == 0
+    assert report_cli.main([folder]) == 0
     report = os.path.join(folder, "report")
     page = open(os.path.join(report, "index.html"), encoding="utf-8").read()
     assert "No trajectories.json" in page and "<code>drift_series</code>" in page
@@ -376,7 +378,7 @@ def test_stale_figures_of_an_earlier_run_are_removed(tmp_path):
     os.makedirs(os.path.join(folder, "report"))
     stale = os.path.join(folder, "report", "convergence_gone.png")
     open(stale, "wb").write(b"old")
-    assert make_report.main([folder]) == 0
+    assert report_cli.main([folder]) == 0
     assert not os.path.exists(stale)
 
 
@@ -393,9 +395,9 @@ def assert_clear_error(done, *names):
 def run_main(capsys, folder):
     """main() in this process (cheaper than a new interpreter); same code, same status and message."""
     capsys.readouterr()
-    status = make_report.main([folder])
+    status = report_cli.main([folder])
     captured = capsys.readouterr()
-    return subprocess.CompletedProcess([SCRIPT, folder], status, captured.out, captured.err)
+    return subprocess.CompletedProcess([*REPORT_COMMAND, folder], status, captured.out, captured.err)
 
 
 def test_missing_results_folder(tmp_path):
