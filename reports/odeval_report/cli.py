@@ -12,6 +12,7 @@ import sys
 from . import fig_advice, fig_convergence, fig_drift, fig_stability, fig_trajectories, fig_workprecision
 from .figure_common import Scales
 from .html_page import render_html
+from .integrators import Integrators
 from .runs import check_runs
 from .style import StyleBook, report_style
 from .summary import build_summary
@@ -50,9 +51,9 @@ def skipped_notes(results):
             if results.get(name) is None]
 
 
-def known_methods(results):
-    """Every integrator and reference name, so spare styles are handed out in sorted order."""
-    integrators, references = set(), set()
+def known_methods(results, listed):
+    """Every integrator and reference name, so palette slots are handed out in sorted order."""
+    integrators, references = set(listed.names), set()
     for table in results.tables.values():
         for row in table.rows:
             if isinstance(row.get("integrator"), str):
@@ -113,14 +114,15 @@ def make_report(results_folder):
     runs = check_runs(results)
     for warning in runs.warnings:
         print(f"odeval report: warning: {warning}", file=sys.stderr)
+    integrators = Integrators.from_results(results)
     report_folder = os.path.join(results_folder, REPORT_SUBDIR)
     prepare_report_folder(report_folder)
-    styles = StyleBook()
-    styles.register(*known_methods(results))
+    styles = StyleBook(integrators)
+    styles.register(*known_methods(results, integrators))
     scales = Scales(results.manifest())
     records = draw_figures(results, scales, styles, report_folder)
     notes = skipped_notes(results)
-    summary = build_summary(results)
+    summary = build_summary(results, integrators)
     write_text(os.path.join(report_folder, "index.html"), render_html(results, summary, records, notes, runs))
     write_text(os.path.join(report_folder, "summary.md"), render_summary_md(results, summary, records, notes, runs))
     return report_folder, records

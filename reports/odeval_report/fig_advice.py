@@ -21,7 +21,7 @@ def y_label(target_text):
 
 def advice_figure(problem, points_table, advice_table, styles, folder):
     rows = points_table.rows_where(problem=problem)
-    integrators = integrators_of(rows)
+    integrators = integrators_of(rows, styles.integrators)
     target_text = (advice_table.manifest if advice_table is not None else points_table.manifest).get(
         "advice_target") or ""
     handles = [method_handle(styles.integrator(name), label=name) for name in integrators]

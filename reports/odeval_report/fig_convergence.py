@@ -66,7 +66,7 @@ def draw_panel(ax, rows, integrators, styles, column, y_label, x_scale, x_label)
 
 def convergence_figure(problem, table, fits_table, scales, styles, folder):
     rows = table.rows_where(problem=problem)
-    integrators = integrators_of(rows)
+    integrators = integrators_of(rows, styles.integrators)
     fits = fitted_orders(fits_table, problem)
     x_scale, x_label, time_note = scales.time_axis(problem, "dt")
     handles = [method_handle(styles.integrator(n), label=legend_label(n, fits.get(n))) for n in integrators]

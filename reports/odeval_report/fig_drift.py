@@ -84,7 +84,7 @@ def series_rows(series_table, problem):
 
 def energy_figure(problem, series_table, drift_table, scales, styles, folder):
     dt, rows = series_rows(series_table, problem)
-    integrators = integrators_of(rows)
+    integrators = integrators_of(rows, styles.integrators)
     t_scale, t_label, time_note = scales.time_axis(problem)
     drawn = series_points(rows, integrators, "rel_energy_error", t_scale, positive_t=False)
     if not drawn:
@@ -104,7 +104,7 @@ def energy_figure(problem, series_table, drift_table, scales, styles, folder):
 
 def position_figure(problem, series_table, scales, styles, folder):
     dt, rows = series_rows(series_table, problem)
-    integrators = integrators_of(rows)
+    integrators = integrators_of(rows, styles.integrators)
     t_scale, t_label, time_note = scales.time_axis(problem)
     drawn = series_points(rows, integrators, "position_error", t_scale, positive_t=True)
     if not drawn:
@@ -147,7 +147,7 @@ def dissipation_figure(problem, series_table, drift_table, scales, styles, folde
     t_scale, t_label, time_note = scales.time_axis(problem)
     classes = drift_classes(drift_table, problem, dt)
     drawn = []
-    for name in integrators_of(rows):
+    for name in integrators_of(rows, styles.integrators):
         points = sorted((finite_number(r.get("t")), finite_number(r.get("energy_change")))
                         for r in rows if r.get("integrator") == name)
         points = [(t / t_scale, e) for t, e in points if t is not None and e is not None]

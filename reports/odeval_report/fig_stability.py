@@ -17,7 +17,7 @@ def bar_label(ax, x, text, height):
 
 def stability_figure(problem, table, scales, styles, folder):
     rows = table.rows_where(problem=problem)
-    integrators = integrators_of(rows)
+    integrators = integrators_of(rows, styles.integrators)
     if not integrators:
         return None
     t_scale, _, time_note = scales.time_axis(problem)

@@ -102,7 +102,7 @@ def trajectory_figure(problem, table, scales, styles, folder):
     particles = particle_count(table.columns)
     if particles == 0 or not rows:
         return None
-    methods = [m for m in integrators_of(rows) if m != REFERENCE]
+    methods = [m for m in integrators_of(rows, styles.integrators) if m != REFERENCE]
     dt = common_dt([r for r in rows if r.get("integrator") != REFERENCE])
     reference_rows = rows_for(rows, REFERENCE, dt)
     kind = kind_of(problem)

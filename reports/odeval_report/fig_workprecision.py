@@ -6,7 +6,7 @@ column; a table without it is drawn against its force evaluations)."""
 
 from .figure_common import (FigureRecord, figure_legend_below, log_limits, method_handle, new_figure, problems_of,
                             slug)
-from .style import integrator_sort_key, save_figure
+from .style import save_figure
 from .tables import positive_number
 
 PANELS = [("work", "work [force evaluations, linear algebra included]"), ("wall_seconds", "wall time [s]")]
@@ -22,10 +22,10 @@ def x_of(row, column):
     return work_of(row) if column == "work" else positive_number(row.get(column))
 
 
-def methods_of(rows):
-    """(kind, method) pairs: the integrators in course order, then the references by name."""
+def methods_of(rows, integrators):
+    """(kind, method) pairs: the integrators in the runs' order, then the references by name."""
     pairs = {(r.get("kind") or "integrator", r.get("method")) for r in rows if r.get("method") is not None}
-    integrators = sorted((p for p in pairs if p[0] != "reference"), key=lambda p: integrator_sort_key(p[1]))
+    integrators = sorted((p for p in pairs if p[0] != "reference"), key=lambda p: integrators.sort_key(p[1]))
     references = sorted((p for p in pairs if p[0] == "reference"), key=lambda p: str(p[1]))
     return integrators + references
 
@@ -48,7 +48,7 @@ def method_points(rows, kind, method, x_column):
 
 def workprecision_figure(problem, table, styles, folder):
     rows = table.rows_where(problem=problem)
-    methods = methods_of(rows)
+    methods = methods_of(rows, styles.integrators)
     handles = [method_handle(method_style(styles, k, m), label=f"{m} (reference)" if k == "reference" else m)
                for k, m in methods]
     labels = [h.get_label() for h in handles]

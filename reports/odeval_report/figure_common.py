@@ -7,7 +7,6 @@ from dataclasses import dataclass
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from .style import integrator_sort_key
 from .tables import finite_number, positive_number
 
 
@@ -55,8 +54,9 @@ class Scales:
         return period, f"{symbol} / T", f"T = {period:.4g} is the problem's time scale (its period where it has one)."
 
 
-def integrators_of(rows, column="integrator"):
-    return sorted({r.get(column) for r in rows if r.get(column) is not None}, key=integrator_sort_key)
+def integrators_of(rows, integrators, column="integrator"):
+    """The methods of the rows, in the order `integrators` (integrators.Integrators) lists them."""
+    return sorted({r.get(column) for r in rows if r.get(column) is not None}, key=integrators.sort_key)
 
 
 def problems_of(table):

@@ -6,7 +6,6 @@ from dataclasses import dataclass, field
 
 from .fig_drift import common_dt
 from .figure_common import integrators_of, problems_of
-from .style import integrator_sort_key
 
 GATE_VERDICT_COLUMNS = ("verdict", "status", "result", "pass", "passed", "outcome")
 
@@ -25,16 +24,16 @@ class Summary:
     missing: list = field(default_factory=list)
 
 
-def order_summary(summary, fits):
+def order_summary(summary, fits, integrators):
     wanted = ["problem", "integrator", "order", "order_velocity", "expected_order", "verdict", "adequacy"]
     summary.order_columns = [c for c in wanted if c in fits.columns]
-    rows = sorted(fits.rows, key=lambda r: (str(r.get("problem")), integrator_sort_key(r.get("integrator"))))
+    rows = sorted(fits.rows, key=lambda r: (str(r.get("problem")), integrators.sort_key(r.get("integrator"))))
     summary.order_rows = [[r.get(c) for c in summary.order_columns] for r in rows]
     summary.order_counts = sorted(Counter(str(r.get("verdict")) for r in rows).items())
 
 
-def drift_summary(summary, drift):
-    summary.drift_integrators = integrators_of(drift.rows)
+def drift_summary(summary, drift, integrators):
+    summary.drift_integrators = integrators_of(drift.rows, integrators)
     counts = Counter()
     for problem in problems_of(drift):
         rows = drift.rows_where(problem=problem)
@@ -52,12 +51,12 @@ def gate_summary(summary, gates):
         summary.gate_counts = sorted(Counter(str(r.get(summary.gate_column)) for r in gates.rows).items())
 
 
-def build_summary(results):
+def build_summary(results, integrators):
     summary = Summary(missing=results.missing())
     if results.get("convergence_fits"):
-        order_summary(summary, results.get("convergence_fits"))
+        order_summary(summary, results.get("convergence_fits"), integrators)
     if results.get("drift"):
-        drift_summary(summary, results.get("drift"))
+        drift_summary(summary, results.get("drift"), integrators)
     if results.get("gates"):
         gate_summary(summary, results.get("gates"))
     return summary
