@@ -76,12 +76,12 @@ std::vector<char*> c_strings(const std::vector<std::string>& strings) {
   return pointers;
 }
 
-// Runs `argv` with the environment `env` as a child and returns its exit status (128 + N when killed by
-// signal N). The child gets the default signal mask and dispositions (this
-// process blocks SIGINT and SIGTERM: see signals.hpp) and a process group of
-// its own, so that a stop can end it with its worker processes: on a stop
-// request it is sent SIGTERM, then SIGKILL after half a second, is reaped,
-// and Interrupted is thrown.
+// Runs `argv` with the environment `env` as a child and returns its exit
+// status (128 + N when killed by signal N). The child gets the default signal
+// mask and dispositions (this process blocks SIGINT and SIGTERM: see
+// signals.hpp) and a process group of its own, so that a stop can end it with
+// its worker processes: on a stop request it is sent SIGTERM, then SIGKILL
+// after half a second, is reaped, and Interrupted is thrown.
 int run_child(const std::vector<std::string>& argv, const std::vector<std::string>& env, const std::stop_token& stop) {
   std::vector<char*> args = c_strings(argv);
   std::vector<char*> envp = c_strings(env);
@@ -123,6 +123,19 @@ int run_child(const std::vector<std::string>& argv, const std::vector<std::strin
   }
 }
 
+// The report command's --help footer: what runs, from where, and the override.
+std::string report_help() {
+  const auto package_dir = find_report_package();
+  const std::string python = ODEVAL_PYTHON;
+  return "The report is the Python package odeval_report, run as `PYTHON -m odeval_report DIR` with " +
+         (python.empty() ? std::string("no Python (") + ODEVAL_PYTHON_STATUS + ")" : "PYTHON " + python) +
+         " and the package from " +
+         (package_dir ? package_dir->string() : std::string("nowhere (missing: reinstall odeval)")) +
+         ".\nODEVAL_REPORT_SCRIPT=FILE in the environment runs `PYTHON FILE DIR` instead (a report script of "
+         "one's own, given the results folder as its one argument), with the environment unchanged.\n"
+         "Exit status 2 when the report refuses the folder's tables (corrupt, or not whole runs).";
+}
+
 }  // namespace
 
 bool build_report(const std::string& dir, const std::stop_token& stop) {
@@ -154,18 +167,6 @@ bool build_report(const std::string& dir, const std::stop_token& stop) {
     throw std::runtime_error("report: " + command + " failed (status " + std::to_string(status) + ")");
   }
   return true;
-}
-
-std::string report_help() {
-  const auto package_dir = find_report_package();
-  const std::string python = ODEVAL_PYTHON;
-  return "The report is the Python package odeval_report, run as `PYTHON -m odeval_report DIR` with " +
-         (python.empty() ? std::string("no Python (") + ODEVAL_PYTHON_STATUS + ")" : "PYTHON " + python) +
-         " and the package from " +
-         (package_dir ? package_dir->string() : std::string("nowhere (missing: reinstall odeval)")) +
-         ".\nODEVAL_REPORT_SCRIPT=FILE in the environment runs `PYTHON FILE DIR` instead (a report script of "
-         "one's own, given the results folder as its one argument), with the environment unchanged.\n"
-         "Exit status 2 when the report refuses the folder's tables (corrupt, or not whole runs).";
 }
 
 void add_report(CLI::App& app, Invocation& inv) {
