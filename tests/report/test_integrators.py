@@ -3,6 +3,7 @@ results' manifests ("integrators": name, order, order_velocity_dependent, symple
 a new built-in integrator or a plugin is listed in the order the run names it and
 gets a style of its own, the same for its name in every report."""
 
+import json
 import os
 import subprocess
 import sys
@@ -36,7 +37,6 @@ def relist(folder, listed):
 
 
 def _rows(folder, name):
-    import json
     with open(os.path.join(folder, name + ".json")) as f:
         return json.load(f)["rows"]
 
