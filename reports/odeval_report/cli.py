@@ -1,4 +1,4 @@
-"""The command line: make_report.py DIR writes DIR/report/ (figures, index.html, summary.md).
+"""The command line: python3 -m odeval_report DIR writes DIR/report/ (figures, index.html, summary.md).
 
 Exit status: 0 when the report is written, 2 when an input is missing or
 corrupt, or the folder's tables are not whole runs (one line on stderr naming
@@ -12,8 +12,9 @@ import sys
 from . import fig_advice, fig_convergence, fig_drift, fig_stability, fig_trajectories, fig_workprecision
 from .figure_common import Scales
 from .html_page import render_html
+from .integrators import Integrators
 from .runs import check_runs
-from .style import StyleBook, setup_matplotlib
+from .style import StyleBook, report_style
 from .summary import build_summary
 from .summary_md import render_summary_md
 from .tables import REPORT_SUBDIR, ReportError, load_results
@@ -50,9 +51,9 @@ def skipped_notes(results):
             if results.get(name) is None]
 
 
-def known_methods(results):
-    """Every integrator and reference name, so spare styles are handed out in sorted order."""
-    integrators, references = set(), set()
+def known_methods(results, listed):
+    """Every integrator and reference name, so palette slots are handed out in sorted order."""
+    integrators, references = set(listed.names), set()
     for table in results.tables.values():
         for row in table.rows:
             if isinstance(row.get("integrator"), str):
@@ -75,7 +76,8 @@ def figure_jobs(results):
 def draw_job(job):
     family, problem = job
     results, scales, styles, folder = _context
-    return FIGURE_FAMILIES[family].draw(problem, results, scales, styles, folder)
+    with report_style():
+        return FIGURE_FAMILIES[family].draw(problem, results, scales, styles, folder)
 
 
 def worker_count(jobs):
@@ -112,22 +114,22 @@ def make_report(results_folder):
     runs = check_runs(results)
     for warning in runs.warnings:
         print(f"odeval report: warning: {warning}", file=sys.stderr)
+    integrators = Integrators.from_results(results)
     report_folder = os.path.join(results_folder, REPORT_SUBDIR)
     prepare_report_folder(report_folder)
-    setup_matplotlib()
-    styles = StyleBook()
-    styles.register(*known_methods(results))
+    styles = StyleBook(integrators)
+    styles.register(*known_methods(results, integrators))
     scales = Scales(results.manifest())
     records = draw_figures(results, scales, styles, report_folder)
     notes = skipped_notes(results)
-    summary = build_summary(results)
+    summary = build_summary(results, integrators)
     write_text(os.path.join(report_folder, "index.html"), render_html(results, summary, records, notes, runs))
     write_text(os.path.join(report_folder, "summary.md"), render_summary_md(results, summary, records, notes, runs))
     return report_folder, records
 
 
 def parse_arguments(argv):
-    parser = argparse.ArgumentParser(prog="make_report.py",
+    parser = argparse.ArgumentParser(prog="python3 -m odeval_report",
                                      description="Plots and an HTML report from an odeval results folder.")
     parser.add_argument("results", nargs="?", default="results", help="results folder written by a study")
     return parser.parse_args(argv)

@@ -4,11 +4,9 @@ tolerance) on the same axes. Work is in force evaluations, the implicit
 methods' linear algebra included at its measured cost (the table's `work`
 column; a table without it is drawn against its force evaluations)."""
 
-import matplotlib.pyplot as plt
-
 from .figure_common import (FigureRecord, figure_legend_below, log_limits, method_handle, new_figure, problems_of,
                             slug)
-from .style import integrator_sort_key, save_figure
+from .style import save_figure
 from .tables import positive_number
 
 PANELS = [("work", "work [force evaluations, linear algebra included]"), ("wall_seconds", "wall time [s]")]
@@ -24,10 +22,10 @@ def x_of(row, column):
     return work_of(row) if column == "work" else positive_number(row.get(column))
 
 
-def methods_of(rows):
-    """(kind, method) pairs: the integrators in course order, then the references by name."""
+def methods_of(rows, integrators):
+    """(kind, method) pairs: the integrators in the runs' order, then the references by name."""
     pairs = {(r.get("kind") or "integrator", r.get("method")) for r in rows if r.get("method") is not None}
-    integrators = sorted((p for p in pairs if p[0] != "reference"), key=lambda p: integrator_sort_key(p[1]))
+    integrators = sorted((p for p in pairs if p[0] != "reference"), key=lambda p: integrators.sort_key(p[1]))
     references = sorted((p for p in pairs if p[0] == "reference"), key=lambda p: str(p[1]))
     return integrators + references
 
@@ -50,7 +48,7 @@ def method_points(rows, kind, method, x_column):
 
 def workprecision_figure(problem, table, styles, folder):
     rows = table.rows_where(problem=problem)
-    methods = methods_of(rows)
+    methods = methods_of(rows, styles.integrators)
     handles = [method_handle(method_style(styles, k, m), label=f"{m} (reference)" if k == "reference" else m)
                for k, m in methods]
     labels = [h.get_label() for h in handles]
@@ -79,7 +77,6 @@ def workprecision_figure(problem, table, styles, folder):
             ax.set_xlim(*log_limits(xs, pad=1.4))
             ax.set_ylim(*log_limits(ys, pad=2.5))
     if not shown:
-        plt.close(fig)
         return None
     figure_legend_below(fig, [h for h, km in zip(handles, methods) if km in shown],
                         [l for l, km in zip(labels, methods) if km in shown])
