@@ -14,9 +14,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    const odeval::GateFile file = odeval::parse_gates(text, "fuzz.json");
-    odeval::check_gates(file, odeval::builtin_gate_environment());
-  } catch (const odeval::GateFileError&) {
+    const odeval::gates::GateFile file = odeval::gates::parse_gates(text, "fuzz.json");
+    odeval::gates::check_gates(file, odeval::gates::builtin_gate_environment());
+  } catch (const odeval::gates::GateFileError&) {
   }
   return 0;
 }

@@ -87,26 +87,26 @@ int main(int argc, char** argv) {
 
   // The built-in problems and integrators, plus ours under the name the
   // gates file uses. The factory makes one fresh integrator per run.
-  odeval::GateEnvironment env = odeval::builtin_gate_environment();
+  odeval::gates::GateEnvironment env = odeval::gates::builtin_gate_environment();
   env.integrators.push_back({"position-verlet", [] { return std::make_unique<PositionVerlet>(); }});
 
-  odeval::GateFile gates;
+  odeval::gates::GateFile gates;
   try {
-    gates = odeval::read_gates(gates_path);
-    odeval::check_gates(gates, env);  // a bad file fails before anything runs
+    gates = odeval::gates::read_gates(gates_path);
+    odeval::gates::check_gates(gates, env);  // a bad file fails before anything runs
     // Likewise an unwritable JUnit file (its folder is created if need be).
     const std::filesystem::path junit_dir = std::filesystem::path(junit_path).parent_path();
-    if (!junit_dir.empty()) odeval::prepare_output_dir(junit_dir);
+    if (!junit_dir.empty()) odeval::output::prepare_output_dir(junit_dir);
   } catch (const std::runtime_error& e) {  // GateFileError, or the JUnit folder
     std::cerr << "own_integrator: " << e.what() << "\n";
     return 2;
   }
 
-  odeval::RunControl control;
-  control.jobs = odeval::default_jobs();
-  const odeval::GateReport report = odeval::run_gates(gates, env, control);
-  std::cout << odeval::to_markdown(report.table());
-  if (!junit_path.empty()) odeval::write_atomically(junit_path, report.junit_xml());
+  odeval::execution::RunControl control;
+  control.jobs = odeval::execution::default_jobs();
+  const odeval::gates::GateReport report = odeval::gates::run_gates(gates, env, control);
+  std::cout << odeval::output::to_markdown(report.table());
+  if (!junit_path.empty()) odeval::output::write_atomically(junit_path, report.junit_xml());
   std::cerr << "own_integrator: " << report.results.size() - report.failures() << " of " << report.results.size()
             << " gates passed\n";
   return report.all_pass() ? 0 : 1;

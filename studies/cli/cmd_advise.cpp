@@ -7,6 +7,15 @@
 
 namespace odeval::cli {
 
+using output::prepare_output_dir;
+using output::Table;
+using runs::AdviceResult;
+using runs::AdviceSettings;
+using runs::describe_references;
+using runs::make_manifest;
+using runs::parse_advice_target;
+using runs::run_advice;
+
 namespace {
 
 struct Args {

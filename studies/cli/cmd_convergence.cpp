@@ -9,6 +9,16 @@
 
 namespace odeval::cli {
 
+using execution::RunControl;
+using output::prepare_output_dir;
+using output::Table;
+using runs::convergence_memory;
+using runs::ConvergenceResult;
+using runs::ConvergenceSettings;
+using runs::describe_references;
+using runs::make_manifest;
+using runs::run_convergence;
+
 namespace {
 
 struct Args {

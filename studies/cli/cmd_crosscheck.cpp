@@ -8,6 +8,14 @@
 
 namespace odeval::cli {
 
+using output::prepare_output_dir;
+using output::Table;
+using runs::CrosscheckResult;
+using runs::CrosscheckSettings;
+using runs::describe_references;
+using runs::make_manifest;
+using runs::run_crosscheck;
+
 namespace {
 
 struct Args {

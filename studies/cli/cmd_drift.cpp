@@ -6,6 +6,16 @@
 
 namespace odeval::cli {
 
+using execution::RunControl;
+using output::prepare_output_dir;
+using output::Table;
+using runs::describe_references;
+using runs::drift_memory;
+using runs::DriftResult;
+using runs::DriftSettings;
+using runs::make_manifest;
+using runs::run_drift;
+
 namespace {
 
 struct Args {

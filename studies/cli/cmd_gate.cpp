@@ -9,6 +9,26 @@
 
 namespace odeval::cli {
 
+using execution::default_jobs;
+using execution::IntegratorChoice;
+using execution::RunControl;
+using gates::builtin_gate_environment;
+using gates::check_gates;
+using gates::claimed_gates;
+using gates::default_gates;
+using gates::Gate;
+using gates::GateEnvironment;
+using gates::GateFile;
+using gates::GateReport;
+using gates::read_gates;
+using gates::run_gates;
+using output::prepare_output_dir;
+using output::Table;
+using output::to_csv;
+using output::to_json;
+using output::to_markdown;
+using output::write_atomically;
+
 namespace {
 
 struct Args {

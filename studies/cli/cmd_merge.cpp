@@ -9,6 +9,14 @@
 
 namespace odeval::cli {
 
+using output::add_tables;
+using output::merge_results;
+using output::MergedResults;
+using output::prepare_output_dir;
+using output::Publication;
+using output::run_record;
+using output::Table;
+
 namespace {
 
 struct Args {

@@ -11,6 +11,17 @@
 
 namespace odeval::cli {
 
+using execution::builtin_integrator;
+using execution::integrate_interruptibly;
+using execution::IntegratorChoice;
+using output::write_atomically;
+using references::ProblemReference;
+using references::ReferenceRequest;
+using references::solve_problem_reference;
+using runs::integration_memory;
+using runs::MemoryEstimate;
+using runs::reference_memory;
+
 namespace {
 
 struct RunArgs {

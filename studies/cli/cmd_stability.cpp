@@ -7,6 +7,15 @@
 
 namespace odeval::cli {
 
+using execution::RunControl;
+using output::prepare_output_dir;
+using output::Table;
+using runs::make_manifest;
+using runs::run_stability;
+using runs::stability_memory;
+using runs::StabilityResult;
+using runs::StabilitySettings;
+
 namespace {
 
 struct Args {

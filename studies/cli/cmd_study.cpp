@@ -15,6 +15,29 @@
 
 namespace odeval::cli {
 
+using execution::RunControl;
+using output::prepare_output_dir;
+using output::Table;
+using output::to_markdown;
+using runs::convergence_memory;
+using runs::ConvergenceResult;
+using runs::describe_references;
+using runs::drift_memory;
+using runs::DriftResult;
+using runs::make_manifest;
+using runs::MemoryEstimate;
+using runs::run_convergence;
+using runs::run_drift;
+using runs::run_stability;
+using runs::run_workprecision;
+using runs::stability_memory;
+using runs::StabilityResult;
+using runs::StabilitySettings;
+using runs::trajectories_memory;
+using runs::trajectories_table;
+using runs::WorkPrecisionResult;
+using runs::WorkPrecisionSettings;
+
 namespace {
 
 struct Args {

@@ -6,6 +6,16 @@
 
 namespace odeval::cli {
 
+using execution::RunControl;
+using output::prepare_output_dir;
+using runs::convergence_memory;
+using runs::ConvergenceResult;
+using runs::describe_references;
+using runs::make_manifest;
+using runs::run_convergence;
+using runs::run_workprecision;
+using runs::WorkPrecisionResult;
+
 namespace {
 
 struct Args {

@@ -14,6 +14,30 @@
 
 namespace odeval::cli {
 
+using execution::all_builtin_integrators;
+using execution::builtin_integrator;
+using execution::default_jobs;
+using execution::IntegratorChoice;
+using execution::Progress;
+using execution::RunControl;
+using execution::throw_if_interrupted;
+using output::add_tables;
+using output::Publication;
+using output::run_record;
+using output::Table;
+using output::to_csv;
+using output::to_json;
+using output::to_markdown;
+using plugins::load_plugin_integrator;
+using plugins::PluginError;
+using references::current_build_identity;
+using references::default_reference_cache_dir;
+using references::ReferenceCache;
+using references::ReferenceSource;
+using runs::available_memory_bytes;
+using runs::memory_refusal;
+using runs::MemoryEstimate;
+
 void Selection::add_options(CLI::App& app, bool with_integrators) {
   app.add_option("--problem,-p", problems, "Built-in problem (repeatable); see `odeval list`");
   app.add_option("--scene", scenes, "Scene file (JSON) to study (repeatable)");

@@ -20,6 +20,13 @@
 
 namespace odeval::cli {
 
+using execution::IntegratorChoice;
+using execution::RunControl;
+using output::RunIdentity;
+using output::Table;
+using references::ReferenceSource;
+using runs::MemoryEstimate;
+
 // Exit codes (docs/outputs.md): 0 success; 1 a run-time failure; 2 bad
 // usage or input; 3 the study finished but is incomplete (a reference failed
 // somewhere); 4 the outputs could not be written (an --out folder that cannot

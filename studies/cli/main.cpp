@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   }
   const CLI::App& subcommand = *app.get_subcommands().front();
   const std::string command = subcommand.get_name();
-  inv.run = odeval::make_run_identity(command, inv.command_line, given_options(subcommand), started_wall);
+  inv.run = odeval::output::make_run_identity(command, inv.command_line, given_options(subcommand), started_wall);
   int status = kExitFailure;
   try {
     status = inv.action();
@@ -100,10 +100,10 @@ int main(int argc, char** argv) {
   } catch (const odeval::SceneError& e) {
     std::cerr << "odeval: " << e.what() << "\n";
     return kExitUsage;
-  } catch (const odeval::GateFileError& e) {
+  } catch (const odeval::gates::GateFileError& e) {
     std::cerr << "odeval: " << e.what() << "\n";
     return kExitUsage;
-  } catch (const odeval::OutputError& e) {
+  } catch (const odeval::output::OutputError& e) {
     std::cerr << "odeval: error: " << e.what() << "\n";
     return kExitOutput;
   } catch (const std::invalid_argument& e) {

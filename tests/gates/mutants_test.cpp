@@ -28,6 +28,17 @@
 #include <vector>
 
 namespace odeval {
+
+using execution::IntegratorChoice;
+using execution::RunControl;
+using gates::builtin_gate_environment;
+using gates::default_gates;
+using gates::Gate;
+using gates::GateEnvironment;
+using gates::GateFile;
+using gates::GateReport;
+using gates::GateResult;
+using gates::run_gates;
 namespace {
 
 using ForceMap = std::function<std::shared_ptr<const Force>(const std::shared_ptr<const Force>&)>;

@@ -12,6 +12,15 @@
 #include <gtest/gtest.h>
 
 namespace odeval {
+
+using execution::builtin_integrator;
+using execution::RunControl;
+using runs::AdviceCase;
+using runs::AdvicePoint;
+using runs::AdviceResult;
+using runs::AdviceSettings;
+using runs::parse_advice_target;
+using runs::run_advice;
 namespace {
 
 void expect_recommendation_below_gap(const Problem& p, Real w, Real gap_start) {

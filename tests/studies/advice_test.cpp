@@ -15,6 +15,33 @@
 #include <map>
 
 namespace odeval {
+
+using execution::all_builtin_integrators;
+using execution::builtin_integrator;
+using execution::IntegratorChoice;
+using execution::RunControl;
+using output::column;
+using output::Table;
+using references::output_times;
+using references::ProblemReference;
+using references::ReferenceRequest;
+using references::solve_problem_reference;
+using runs::AdviceCase;
+using runs::AdvicePoint;
+using runs::AdviceResult;
+using runs::AdviceSettings;
+using runs::AdviceTarget;
+using runs::ConvergencePoint;
+using runs::DriftCase;
+using runs::DriftSettings;
+using runs::parse_advice_target;
+using runs::run_advice;
+using runs::run_convergence_point;
+using runs::run_drift;
+using runs::run_stability;
+using runs::StabilityCase;
+using runs::StabilityResult;
+using runs::StabilitySettings;
 namespace {
 
 TEST(AdviceTarget, ParsesEachKindAndScalesAbsoluteTargets) {

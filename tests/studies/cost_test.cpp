@@ -17,6 +17,29 @@
 #include <cmath>
 
 namespace odeval {
+
+using execution::builtin_integrator;
+using execution::IntegratorChoice;
+using execution::RunControl;
+using output::Cell;
+using output::column;
+using output::Table;
+using runs::AdviceCase;
+using runs::AdvicePoint;
+using runs::AdviceResult;
+using runs::ConvergenceResult;
+using runs::ConvergenceSettings;
+using runs::DriftCase;
+using runs::DriftResult;
+using runs::DriftSettings;
+using runs::integrator_cost;
+using runs::parse_advice_target;
+using runs::reference_cost;
+using runs::run_convergence;
+using runs::run_drift;
+using runs::run_workprecision;
+using runs::RunCost;
+using runs::WorkPrecisionSettings;
 namespace {
 
 // A force evaluation of 0.1 ms, the unit: a Jacobian evaluation of 0.2 ms

@@ -12,6 +12,19 @@
 #include <vector>
 
 namespace odeval {
+
+using execution::builtin_integrator;
+using execution::RunControl;
+using output::column;
+using output::Table;
+using runs::classify_envelope;
+using runs::DriftCase;
+using runs::DriftClass;
+using runs::DriftResult;
+using runs::DriftSettings;
+using runs::EnvelopeFit;
+using runs::run_drift;
+using runs::theoretical_energy_rate;
 namespace {
 
 // The rate of log(E / E0) of a method whose energy factor per step is g.

@@ -15,6 +15,10 @@
 #include <vector>
 
 namespace odeval {
+
+using references::ProblemReference;
+using references::ReferenceError;
+using references::solve_problem_reference;
 namespace {
 
 // 211 output times over 10 time scales (periods): not commensurate with them.

@@ -10,6 +10,16 @@
 #include <limits>
 
 namespace odeval {
+
+using runs::classify_envelope;
+using runs::DriftClass;
+using runs::EnvelopeFit;
+using runs::fit_order;
+using runs::LadderPoint;
+using runs::LeftOut;
+using runs::OrderFit;
+using runs::OrderFitRule;
+using runs::rounding_level;
 namespace {
 
 // A ladder dt = 0.1 / 2^k with errors e(dt); every point valid and not rounding.

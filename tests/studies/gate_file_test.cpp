@@ -9,6 +9,21 @@
 #include <string>
 
 namespace odeval {
+
+using gates::builtin_gate_environment;
+using gates::check_gates;
+using gates::default_gates;
+using gates::Gate;
+using gates::GateEnvironment;
+using gates::GateFile;
+using gates::GateFileError;
+using gates::GateMetric;
+using gates::GateReport;
+using gates::parse_gates;
+using gates::read_gates;
+using gates::run_gates;
+using output::column;
+using output::Table;
 namespace {
 
 // The message of the GateFileError that `f` throws ("" when none).

@@ -27,6 +27,21 @@
 #include <sstream>
 
 namespace odeval {
+
+using execution::all_builtin_integrators;
+using execution::builtin_integrator;
+using execution::IntegratorChoice;
+using execution::RunControl;
+using references::output_times;
+using references::ReferenceCache;
+using references::ReferenceRequest;
+using references::ReferenceSource;
+using runs::ConvergenceSettings;
+using runs::DriftSettings;
+using runs::run_convergence;
+using runs::run_drift;
+using runs::run_stability;
+using runs::StabilitySettings;
 namespace {
 
 namespace fs = std::filesystem;

@@ -14,6 +14,25 @@
 #include <string>
 
 namespace odeval {
+
+using execution::all_builtin_integrators;
+using execution::builtin_integrator;
+using execution::IntegratorChoice;
+using output::column;
+using output::Table;
+using references::BuildIdentity;
+using references::output_times;
+using references::reference_key_text;
+using references::ReferenceRequest;
+using runs::ConvergenceCase;
+using runs::ConvergencePoint;
+using runs::ConvergenceResult;
+using runs::ConvergenceSettings;
+using runs::DriftResult;
+using runs::DriftSettings;
+using runs::LeftOut;
+using runs::run_convergence;
+using runs::run_drift;
 namespace {
 
 std::vector<IntegratorChoice> choose(std::initializer_list<const char*> names) {

@@ -6,6 +6,18 @@
 #include <gtest/gtest.h>
 
 namespace odeval {
+
+using execution::all_builtin_integrators;
+using runs::available_memory_bytes;
+using runs::convergence_memory;
+using runs::drift_memory;
+using runs::format_bytes;
+using runs::integration_memory;
+using runs::memory_refusal;
+using runs::MemoryEstimate;
+using runs::reference_memory;
+using runs::stability_memory;
+using runs::trajectories_memory;
 namespace {
 
 std::vector<Problem> catalog() {

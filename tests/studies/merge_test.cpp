@@ -12,6 +12,16 @@
 #include <fstream>
 
 namespace odeval {
+
+using output::make_run_identity;
+using output::merge_results;
+using output::MergedResults;
+using output::prepare_output_dir;
+using output::run_record;
+using output::RunIdentity;
+using output::Table;
+using output::write_atomically;
+using output::write_table;
 namespace {
 
 namespace fs = std::filesystem;

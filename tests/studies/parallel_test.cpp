@@ -13,6 +13,8 @@
 #include <vector>
 
 namespace odeval {
+
+using execution::parallel_for_after;
 namespace {
 
 // Work n needs preparation needs[n]; every work must see its preparation's

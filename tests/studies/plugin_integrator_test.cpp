@@ -12,6 +12,10 @@
 #include <string>
 
 namespace odeval {
+
+using execution::IntegratorChoice;
+using plugins::load_plugin_integrator;
+using plugins::PluginError;
 namespace {
 
 // The plugin files, from the build (tests/studies/CMakeLists.txt).

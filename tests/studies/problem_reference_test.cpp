@@ -12,6 +12,12 @@
 #include <vector>
 
 namespace odeval {
+
+using references::default_reference;
+using references::output_times;
+using references::ProblemReference;
+using references::reference_error_plan;
+using references::solve_problem_reference;
 namespace {
 
 std::vector<Real> convergence_times(const Problem& p) {

@@ -18,6 +18,14 @@
 #include <sstream>
 
 namespace odeval {
+
+using output::add_tables;
+using output::FileSystemCalls;
+using output::OutputError;
+using output::posix_file_system;
+using output::Publication;
+using output::sha256_hex;
+using output::Table;
 namespace {
 
 namespace fs = std::filesystem;

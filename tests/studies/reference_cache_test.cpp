@@ -16,6 +16,17 @@
 #include <sstream>
 
 namespace odeval {
+
+using output::sha256_hex;
+using references::BuildIdentity;
+using references::default_reference_cache_dir;
+using references::output_times;
+using references::ProblemReference;
+using references::reference_key_text;
+using references::ReferenceCache;
+using references::ReferenceRequest;
+using references::ReferenceSource;
+using references::solve_problem_reference;
 namespace {
 
 namespace fs = std::filesystem;

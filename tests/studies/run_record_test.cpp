@@ -7,6 +7,12 @@
 #include <regex>
 
 namespace odeval {
+
+using output::make_run_identity;
+using output::run_record;
+using output::RunIdentity;
+using output::torn_runs;
+using output::utc_timestamp;
 namespace {
 
 using Settings = std::map<std::string, std::vector<std::string>>;

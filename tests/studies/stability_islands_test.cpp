@@ -13,6 +13,18 @@
 #include <cmath>
 
 namespace odeval {
+
+using execution::builtin_integrator;
+using execution::RunControl;
+using output::column;
+using output::Table;
+using runs::is_spring_problem;
+using runs::linear_stability_limit;
+using runs::LinearStepMap;
+using runs::oscillator_stability_limit;
+using runs::run_stability;
+using runs::StabilityCase;
+using runs::StabilitySettings;
 namespace {
 
 // Edges of rho <= 1 for forest-ruth on x'' = -w^2 x - 2 zeta w x', in h w:

@@ -10,6 +10,17 @@
 #include <memory>
 
 namespace odeval {
+
+using execution::builtin_integrator;
+using execution::IntegratorChoice;
+using execution::RunControl;
+using output::column;
+using output::Table;
+using runs::kFrameTime;
+using runs::run_stability;
+using runs::StabilityCase;
+using runs::StabilitySettings;
+using runs::stable_at;
 namespace {
 
 // A stand-in for an implicit method (core's are written elsewhere): it

@@ -18,6 +18,33 @@
 #include <sstream>
 
 namespace odeval {
+
+using execution::all_builtin_integrators;
+using execution::builtin_integrator;
+using execution::RunControl;
+using output::Cell;
+using output::column;
+using output::make_run_identity;
+using output::merge_results;
+using output::MergedResults;
+using output::prepare_output_dir;
+using output::run_record;
+using output::RunIdentity;
+using output::Table;
+using output::to_csv;
+using output::write_table;
+using runs::convergence_ladder;
+using runs::ConvergenceResult;
+using runs::ConvergenceSettings;
+using runs::DriftCase;
+using runs::DriftClass;
+using runs::DriftResult;
+using runs::DriftSample;
+using runs::DriftSettings;
+using runs::energy_trend;
+using runs::run_convergence;
+using runs::run_drift;
+using runs::run_stability;
 namespace {
 
 // The theory of each scheme (docs/integrators.md), written here, not read

@@ -8,6 +8,15 @@
 #include <fstream>
 
 namespace odeval {
+
+using output::Cell;
+using output::kSchemaVersion;
+using output::prepare_output_dir;
+using output::Table;
+using output::to_csv;
+using output::to_json;
+using output::to_markdown;
+using output::write_table;
 namespace {
 
 Table sample() {

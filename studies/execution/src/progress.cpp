@@ -3,7 +3,7 @@
 #include <unistd.h>
 #include <cstdio>
 
-namespace odeval {
+namespace odeval::execution {
 
 Progress::Progress(std::string label, std::size_t total, bool enabled)
     : label_(std::move(label)), total_(total), enabled_(enabled), start_(std::chrono::steady_clock::now()) {
@@ -34,4 +34,4 @@ void Progress::draw() {
   std::fflush(stderr);
 }
 
-}  // namespace odeval
+}  // namespace odeval::execution

@@ -1,6 +1,6 @@
 #include <odeval/execution/study_inputs.hpp>
 
-namespace odeval {
+namespace odeval::execution {
 
 IntegratorChoice builtin_integrator(const std::string& name) {
   for (const auto& e : integrator_catalog()) {
@@ -16,4 +16,4 @@ std::vector<IntegratorChoice> all_builtin_integrators() {
   return out;
 }
 
-}  // namespace odeval
+}  // namespace odeval::execution

@@ -1,6 +1,8 @@
 #include <odeval/gates/gates.hpp>
 
-namespace odeval {
+namespace odeval::gates {
+
+using execution::IntegratorChoice;
 
 namespace {
 
@@ -65,4 +67,4 @@ GateFile claimed_gates(const std::vector<IntegratorChoice>& integrators) {
   return file;
 }
 
-}  // namespace odeval
+}  // namespace odeval::gates

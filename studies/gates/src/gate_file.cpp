@@ -17,11 +17,15 @@
 #include <sstream>
 #include <variant>
 
-namespace odeval {
+namespace odeval::gates {
+
+using execution::all_builtin_integrators;
+using json_input::Node;
+using runs::convergence_ladder;
 
 namespace {
 
-using detail::Node;
+using json_input::Node;
 
 [[noreturn]] void raise_gate_error(const std::string& message) { throw GateFileError(message); }
 
@@ -35,8 +39,8 @@ GateMetric read_metric(const Node& node) {
   const std::string name = node.string();
   const auto it = std::find(kMetricNames.begin(), kMetricNames.end(), name);
   if (it == kMetricNames.end()) {
-    node.fail("unknown metric '" + name + "'" + detail::did_you_mean(name, kMetricNames) +
-              " (expected one of: " + detail::join_names(kMetricNames) + ")");
+    node.fail("unknown metric '" + name + "'" + json_input::did_you_mean(name, kMetricNames) +
+              " (expected one of: " + json_input::join_names(kMetricNames) + ")");
   }
   return static_cast<GateMetric>(it - kMetricNames.begin());
 }
@@ -172,12 +176,12 @@ Gate read_gate(const Node& node) {
 
 std::string closest_suggestion(const std::string& word, const std::vector<std::string>& names) {
   std::vector<std::string_view> views(names.begin(), names.end());
-  return detail::did_you_mean(word, views);
+  return json_input::did_you_mean(word, views);
 }
 
 std::string joined(const std::vector<std::string>& names) {
   std::vector<std::string_view> views(names.begin(), names.end());
-  return detail::join_names(views);
+  return json_input::join_names(views);
 }
 
 }  // namespace
@@ -185,7 +189,7 @@ std::string joined(const std::vector<std::string>& names) {
 const char* to_string(GateMetric m) { return kMetricNames[static_cast<std::size_t>(m)].data(); }
 
 GateFile parse_gates(std::string_view text, std::string_view source) {
-  const nlohmann::json doc = detail::parse_json(text, source, raise_gate_error);
+  const nlohmann::json doc = json_input::parse_json(text, source, raise_gate_error);
   const Node root(doc, source, "", raise_gate_error);
   root.expect_object({"schema_version", "description", "gates"});
   const Node version = root.at("schema_version");
@@ -309,4 +313,4 @@ void check_gates(const GateFile& file, const GateEnvironment& env) {
   }
 }
 
-}  // namespace odeval
+}  // namespace odeval::gates

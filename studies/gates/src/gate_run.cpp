@@ -16,7 +16,32 @@
 #include <stdexcept>
 #include <tuple>
 
-namespace odeval {
+namespace odeval::gates {
+
+using execution::IntegratorChoice;
+using execution::parallel_for;
+using execution::RunControl;
+using output::Table;
+using references::output_times;
+using references::ProblemReference;
+using references::reference_difference;
+using references::ReferenceDifference;
+using references::ReferenceRequest;
+using references::solve_reference;
+using runs::ConvergenceCase;
+using runs::ConvergenceResult;
+using runs::ConvergenceSettings;
+using runs::DriftCase;
+using runs::DriftResult;
+using runs::DriftSample;
+using runs::DriftSettings;
+using runs::OrderFit;
+using runs::run_convergence;
+using runs::run_drift;
+using runs::run_stability;
+using runs::StabilityCase;
+using runs::StabilityResult;
+using runs::StabilitySettings;
 
 namespace {
 
@@ -494,4 +519,4 @@ GateReport run_gates(const GateFile& file, const GateEnvironment& env, const Run
   return report;
 }
 
-}  // namespace odeval
+}  // namespace odeval::gates

@@ -4,7 +4,7 @@
 #include <numeric>
 #include <vector>
 
-namespace odeval::detail {
+namespace odeval::json_input {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   // One row of the dynamic-programming table at a time.
@@ -50,4 +50,4 @@ std::string join_names(std::span<const std::string_view> names, std::string_view
   return out;
 }
 
-}  // namespace odeval::detail
+}  // namespace odeval::json_input

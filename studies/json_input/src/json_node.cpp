@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace odeval::detail {
+namespace odeval::json_input {
 
 namespace {
 
@@ -199,4 +199,4 @@ std::string Node::choice(std::initializer_list<std::string_view> choices) const 
   fail_expected("one of " + list);
 }
 
-}  // namespace odeval::detail
+}  // namespace odeval::json_input

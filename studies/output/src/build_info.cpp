@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-namespace odeval {
+namespace odeval::output {
 
 std::string git_revision() { return ODEVAL_GIT_REVISION; }
 
@@ -16,4 +16,4 @@ std::string library_versions() {
          std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION);
 }
 
-}  // namespace odeval
+}  // namespace odeval::output

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace odeval {
+namespace odeval::output {
 
 namespace fs = std::filesystem;
 
@@ -271,4 +271,4 @@ MergedResults merge_results(const std::vector<fs::path>& dirs) {
   return out;
 }
 
-}  // namespace odeval
+}  // namespace odeval::output

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace odeval {
+namespace odeval::output {
 
 namespace fs = std::filesystem;
 
@@ -95,4 +95,4 @@ void prepare_output_dir(const fs::path& dir) {
   fs::remove(probe, ec);
 }
 
-}  // namespace odeval
+}  // namespace odeval::output

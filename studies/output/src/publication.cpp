@@ -12,7 +12,7 @@
 #include <system_error>
 #include <utility>
 
-namespace odeval {
+namespace odeval::output {
 
 namespace fs = std::filesystem;
 
@@ -269,4 +269,4 @@ void Publication::commit() {
   files_.clear();
 }
 
-}  // namespace odeval
+}  // namespace odeval::output

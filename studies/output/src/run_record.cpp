@@ -9,7 +9,7 @@
 #include <random>
 #include <set>
 
-namespace odeval {
+namespace odeval::output {
 
 namespace {
 
@@ -124,4 +124,4 @@ std::vector<std::string> torn_runs(const std::string& folder, const std::map<std
   return problems;
 }
 
-}  // namespace odeval
+}  // namespace odeval::output

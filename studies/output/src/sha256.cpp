@@ -5,7 +5,7 @@
 #include <array>
 #include <stdexcept>
 
-namespace odeval {
+namespace odeval::output {
 
 std::string sha256_bytes(std::string_view bytes) {
   std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
@@ -29,4 +29,4 @@ std::string sha256_hex(std::string_view bytes) {
   return hex;
 }
 
-}  // namespace odeval
+}  // namespace odeval::output

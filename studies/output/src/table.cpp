@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-namespace odeval {
+namespace odeval::output {
 
 namespace {
 
@@ -125,4 +125,4 @@ std::size_t column(const Table& t, const std::string& name) {
   throw std::out_of_range("table " + t.name + " has no column '" + name + "'");
 }
 
-}  // namespace odeval
+}  // namespace odeval::output

@@ -10,7 +10,9 @@
 #include <exception>
 #include <sstream>
 
-namespace odeval {
+namespace odeval::plugins {
+
+using execution::IntegratorChoice;
 
 namespace {
 
@@ -140,4 +142,4 @@ IntegratorChoice load_plugin_integrator(const std::filesystem::path& library) {
   return {std::move(name), [loaded] { return std::make_unique<PluginIntegrator>(loaded); }};
 }
 
-}  // namespace odeval
+}  // namespace odeval::plugins

@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace odeval::detail {
+namespace odeval::plugins::detail {
 
 namespace {
 
@@ -59,4 +59,4 @@ PluginLibrary::PluginLibrary(const std::filesystem::path& file) : file_(file.str
   name_ = plugin_->name;
 }
 
-}  // namespace odeval::detail
+}  // namespace odeval::plugins::detail

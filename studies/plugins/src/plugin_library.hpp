@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-namespace odeval::detail {
+namespace odeval::plugins::detail {
 
 class PluginLibrary {
  public:
@@ -33,4 +33,4 @@ class PluginLibrary {
   std::string name_;
 };
 
-}  // namespace odeval::detail
+}  // namespace odeval::plugins::detail

@@ -66,10 +66,10 @@ Problem make_problem(std::string_view name, const ProblemOptions& options) {
     if (e.name == name) return e.make(options);
   }
   const auto all = names();
-  throw std::invalid_argument("unknown problem '" + std::string(name) + "'" + detail::did_you_mean(name, all) +
-                              " (expected one of: " + detail::join_names(all) + ")");
+  throw std::invalid_argument("unknown problem '" + std::string(name) + "'" + json_input::did_you_mean(name, all) +
+                              " (expected one of: " + json_input::join_names(all) + ")");
 }
 
-std::string problem_names(std::string_view separator) { return detail::join_names(names(), separator); }
+std::string problem_names(std::string_view separator) { return json_input::join_names(names(), separator); }
 
 }  // namespace odeval

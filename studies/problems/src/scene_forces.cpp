@@ -11,6 +11,8 @@
 
 namespace odeval::detail {
 
+using json_input::Node;
+
 namespace {
 
 using nlohmann::ordered_json;

@@ -11,6 +11,8 @@
 
 namespace odeval::detail {
 
+using json_input::Node;
+
 namespace {
 
 // Every particle needs a finite mass > 0, which a share of a valid total can

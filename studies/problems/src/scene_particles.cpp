@@ -3,6 +3,8 @@
 
 namespace odeval::detail {
 
+using json_input::Node;
+
 std::string point_text(const Vec3& p) { return vector_text(p); }
 
 void read_particles(const Node& particles, SceneParticles& out) {

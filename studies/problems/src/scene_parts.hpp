@@ -16,6 +16,10 @@
 
 namespace odeval::detail {
 
+using json_input::Node;
+
+using json_input::Node;
+
 // Particles as they are read, before the ParticleSystem is built.
 struct SceneParticles {
   std::vector<Real> mass;

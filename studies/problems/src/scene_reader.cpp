@@ -13,11 +13,14 @@
 
 namespace odeval {
 
+using json_input::Node;
+using json_input::parse_json;
+
 namespace {
 
-using detail::Node;
-using detail::parse_json;
 using detail::SceneParticles;
+using json_input::Node;
+using json_input::parse_json;
 using nlohmann::json;
 
 [[noreturn]] void raise_scene_error(const std::string& message) { throw SceneError(message); }

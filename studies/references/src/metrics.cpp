@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace odeval {
+namespace odeval::references {
 
 Real position_error(const State& s, const State& ref, const Scales& scales) {
   return (s.x() - ref.x()).colwise().norm().maxCoeff() / scales.length;
@@ -35,4 +35,4 @@ Real coordinate_magnitude(const Problem& p) {
   return std::max({Real{1}, x, v});
 }
 
-}  // namespace odeval
+}  // namespace odeval::references

@@ -8,7 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace odeval {
+namespace odeval::references {
 
 std::string default_reference(const Problem& p) {
   if (p.exact) return "closed-form";
@@ -84,4 +84,4 @@ ReferenceDifference reference_difference(const ProblemReference& a, const Proble
   return d;
 }
 
-}  // namespace odeval
+}  // namespace odeval::references

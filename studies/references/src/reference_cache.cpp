@@ -11,7 +11,11 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace odeval {
+namespace odeval::references {
+
+using output::sha256_bytes;
+using output::sha256_hex;
+using output::write_atomically;
 
 namespace fs = std::filesystem;
 
@@ -219,4 +223,4 @@ std::optional<fs::path> default_reference_cache_dir(const char* xdg_cache_home, 
   return std::nullopt;
 }
 
-}  // namespace odeval
+}  // namespace odeval::references

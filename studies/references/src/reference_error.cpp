@@ -11,7 +11,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace odeval {
+namespace odeval::references {
 
 namespace {
 
@@ -143,4 +143,4 @@ ReferenceError measure_reference_error(const Problem& p, const ProblemReference&
   return e;
 }
 
-}  // namespace odeval
+}  // namespace odeval::references

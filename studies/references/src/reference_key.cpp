@@ -6,7 +6,11 @@
 #include <charconv>
 #include <stdexcept>
 
-namespace odeval {
+namespace odeval::references {
+
+using output::git_revision;
+using output::library_versions;
+using output::source_tree_hash;
 
 namespace {
 
@@ -71,4 +75,4 @@ std::optional<std::string> reference_key_text(const Problem& p, const std::vecto
   return key;
 }
 
-}  // namespace odeval
+}  // namespace odeval::references

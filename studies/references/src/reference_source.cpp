@@ -1,7 +1,10 @@
 #include <odeval/output/sha256.hpp>
 #include <odeval/references/reference_source.hpp>
 
-namespace odeval {
+namespace odeval::references {
+
+using execution::RunControl;
+using output::sha256_hex;
 
 ReferenceSource::ReferenceSource(std::optional<ReferenceCache> cache, BuildIdentity build, std::ostream& warnings,
                                  std::string cvode_vector)
@@ -81,4 +84,4 @@ ProblemReference solve_reference(const RunControl& control, const Problem& p, co
   return solve_problem_reference(p, times, request, control.stop);
 }
 
-}  // namespace odeval
+}  // namespace odeval::references

@@ -18,7 +18,22 @@
 #include <map>
 #include <stdexcept>
 
-namespace odeval {
+namespace odeval::runs {
+
+using execution::in_shard;
+using execution::IntegratorChoice;
+using execution::parallel_for;
+using execution::Progress;
+using execution::RunControl;
+using execution::throw_if_interrupted;
+using output::add_row;
+using output::Cell;
+using output::Table;
+using references::coordinate_magnitude;
+using references::output_times;
+using references::ProblemReference;
+using references::ReferenceRequest;
+using references::solve_reference;
 
 namespace {
 
@@ -536,4 +551,4 @@ Table AdviceResult::points_table() const {
   return t;
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -15,7 +15,27 @@
 #include <stdexcept>
 #include <type_traits>
 
-namespace odeval {
+namespace odeval::runs {
+
+using execution::in_shard;
+using execution::integrate_interruptibly;
+using execution::IntegratorChoice;
+using execution::parallel_for_after;
+using execution::Progress;
+using execution::RunControl;
+using output::add_row;
+using output::Cell;
+using output::Table;
+using references::coordinate_magnitude;
+using references::excursion;
+using references::kBlowUpExcursion;
+using references::output_times;
+using references::position_error;
+using references::ProblemReference;
+using references::ReferenceError;
+using references::ReferenceRequest;
+using references::solve_reference;
+using references::velocity_error;
 
 namespace {
 
@@ -402,4 +422,4 @@ Table ConvergenceResult::fits_table() const {
   return t;
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
-namespace odeval {
+namespace odeval::runs {
+
+using output::Cell;
 
 namespace {
 
@@ -76,4 +78,4 @@ std::vector<Cell> cost_cells(const RunCost& c) {
           real(c.jacobian_cost), real(c.factorisation_cost),    real(c.solve_cost),      c.work};
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -12,7 +12,19 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace odeval {
+namespace odeval::runs {
+
+using execution::parallel_for_after;
+using execution::Progress;
+using execution::RunControl;
+using output::Cell;
+using output::Table;
+using references::default_reference;
+using references::output_times;
+using references::ProblemReference;
+using references::reference_difference;
+using references::ReferenceRequest;
+using references::solve_reference;
 
 namespace {
 
@@ -188,4 +200,4 @@ Table CrosscheckResult::table() const {
   return t;
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -19,7 +19,25 @@
 #include <tuple>
 #include <variant>
 
-namespace odeval {
+namespace odeval::runs {
+
+using execution::in_shard;
+using execution::integrate_interruptibly;
+using execution::IntegratorChoice;
+using execution::parallel_for_after;
+using execution::Progress;
+using execution::RunControl;
+using output::add_row;
+using output::Cell;
+using output::Table;
+using references::angular_momentum_drift;
+using references::excursion;
+using references::kBlowUpExcursion;
+using references::momentum_drift;
+using references::position_error;
+using references::ProblemReference;
+using references::ReferenceRequest;
+using references::solve_reference;
 
 namespace {
 
@@ -585,4 +603,4 @@ Table DriftResult::series_table() const {
   return t;
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

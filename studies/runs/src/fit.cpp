@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-namespace odeval {
+namespace odeval::runs {
 
 Real log_log_slope(const std::vector<Real>& x, const std::vector<Real>& y) {
   const auto n = static_cast<Real>(x.size());
@@ -113,4 +113,4 @@ OrderFit fit_order(const std::vector<LadderPoint>& ladder, const OrderFitRule& r
   return fit;
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

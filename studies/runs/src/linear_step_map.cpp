@@ -10,7 +10,9 @@
 #include <limits>
 #include <vector>
 
-namespace odeval {
+namespace odeval::runs {
+
+using execution::IntegratorChoice;
 
 namespace {
 
@@ -228,4 +230,4 @@ Real LinearStepMap::spectral_radius(Real h) {
   return rho;
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -2,7 +2,12 @@
 
 #include <cmath>
 
-namespace odeval {
+namespace odeval::runs {
+
+using execution::IntegratorChoice;
+using output::git_revision;
+using output::library_versions;
+using references::ProblemReference;
 
 namespace {
 
@@ -73,4 +78,4 @@ nlohmann::json make_manifest(const std::vector<Problem>& problems, const std::ve
           {"references", reference_names()}};
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

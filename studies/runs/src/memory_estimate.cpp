@@ -10,7 +10,10 @@
 #include <fstream>
 #include <sstream>
 
-namespace odeval {
+namespace odeval::runs {
+
+using execution::IntegratorChoice;
+using references::default_reference;
 
 namespace {
 
@@ -276,4 +279,4 @@ std::string memory_refusal(const MemoryEstimate& estimate, const std::string& in
          format_bytes(*available) + " of memory";
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -11,7 +11,19 @@
 #include <algorithm>
 #include <cmath>
 
-namespace odeval {
+namespace odeval::runs {
+
+using execution::in_shard;
+using execution::integrate_interruptibly;
+using execution::IntegratorChoice;
+using execution::parallel_for;
+using execution::Progress;
+using execution::RunControl;
+using execution::throw_if_interrupted;
+using output::add_row;
+using output::Cell;
+using output::Table;
+using references::excursion;
 
 namespace {
 
@@ -396,4 +408,4 @@ Table StabilityResult::table() const {
   return t;
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -6,7 +6,17 @@
 
 #include <cmath>
 
-namespace odeval {
+namespace odeval::runs {
+
+using execution::integrate_interruptibly;
+using execution::IntegratorChoice;
+using execution::parallel_for;
+using execution::RunControl;
+using output::Cell;
+using output::Table;
+using references::ProblemReference;
+using references::ReferenceRequest;
+using references::solve_reference;
 
 namespace {
 
@@ -72,4 +82,4 @@ Table trajectories_table(const std::vector<Problem>& problems, const std::vector
   return t;
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

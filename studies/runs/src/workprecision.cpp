@@ -7,7 +7,20 @@
 
 #include <cmath>
 
-namespace odeval {
+namespace odeval::runs {
+
+using execution::in_shard;
+using execution::parallel_for;
+using execution::Progress;
+using execution::RunControl;
+using output::add_row;
+using output::Cell;
+using output::Table;
+using references::position_error;
+using references::ProblemReference;
+using references::ReferenceError;
+using references::ReferenceRequest;
+using references::solve_reference;
 
 WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, const ConvergenceResult& convergence,
                                       const WorkPrecisionSettings& settings, const RunControl& control) {
@@ -115,4 +128,4 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   return result;
 }
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -10,7 +10,7 @@
 
 #include <stop_token>
 
-namespace odeval {
+namespace odeval::execution {
 
 inline void throw_if_interrupted(const std::stop_token& stop) {
   if (stop.stop_requested()) throw Interrupted();
@@ -37,4 +37,4 @@ IntegrationOutcome integrate_interruptibly(const std::stop_token& stop, const Ba
   return out;
 }
 
-}  // namespace odeval
+}  // namespace odeval::execution

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-namespace odeval {
+namespace odeval::execution {
 
 // Calls work(i) for i in [0, n) on `jobs` threads (jobs <= 1: inline).
 // The first exception thrown by any case is rethrown after all threads stop.
@@ -108,4 +108,4 @@ inline void parallel_for_after(std::size_t prepares, std::size_t works, unsigned
 
 inline unsigned default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-}  // namespace odeval
+}  // namespace odeval::execution

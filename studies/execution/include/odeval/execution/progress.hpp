@@ -7,7 +7,7 @@
 #include <mutex>
 #include <string>
 
-namespace odeval {
+namespace odeval::execution {
 
 class Progress {
  public:
@@ -31,4 +31,4 @@ class Progress {
   std::mutex mutex_;
 };
 
-}  // namespace odeval
+}  // namespace odeval::execution

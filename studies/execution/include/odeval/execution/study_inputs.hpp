@@ -11,9 +11,11 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::references {
+class ReferenceSource;  // odeval/references/reference_source.hpp: the room above, which needs RunControl
+}  // namespace odeval::references
 
-class ReferenceSource;  // reference_source.hpp
+namespace odeval::execution {
 
 struct IntegratorChoice {
   std::string name;
@@ -36,7 +38,7 @@ struct RunControl {
   unsigned shard_count = 1;
   // Where the studies get their references (solved once per key, cached on
   // disk); empty: each study solves its own, uncounted and uncached.
-  std::shared_ptr<ReferenceSource> references = nullptr;
+  std::shared_ptr<references::ReferenceSource> references = nullptr;
   // A triggered stop ends the run within a step, a reference RHS evaluation
   // or a case: the runner throws Interrupted and returns no partial result.
   std::stop_token stop{};
@@ -46,4 +48,4 @@ struct RunControl {
   return case_index % rc.shard_count == rc.shard_index;
 }
 
-}  // namespace odeval
+}  // namespace odeval::execution

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::gates {
 
 struct GateResult {
   Gate gate;
@@ -29,16 +29,17 @@ struct GateReport {
   Real seconds = 0;                 // wall time of the whole run
   [[nodiscard]] bool all_pass() const;
   [[nodiscard]] std::size_t failures() const;
-  [[nodiscard]] Table table() const;            // gate, problem, subject, metric, measured, bound, verdict, detail
+  [[nodiscard]] output::Table table() const;    // gate, problem, subject, metric, measured, bound, verdict, detail
   [[nodiscard]] std::string junit_xml() const;  // one testsuite, one testcase per gate
 };
 
 // The convergence run an order gate reads on `p`.
-[[nodiscard]] ConvergenceSettings convergence_settings(const Gate& g, const Problem& p);
+[[nodiscard]] runs::ConvergenceSettings convergence_settings(const Gate& g, const Problem& p);
 
 // Checks the names (check_gates), then runs what the gates need on
 // `control.jobs` threads. A diverged run or a failed reference is a failing
 // gate with the reason, never an exception.
-[[nodiscard]] GateReport run_gates(const GateFile& file, const GateEnvironment& env, const RunControl& control);
+[[nodiscard]] GateReport run_gates(const GateFile& file, const GateEnvironment& env,
+                                   const execution::RunControl& control);
 
-}  // namespace odeval
+}  // namespace odeval::gates

@@ -20,7 +20,7 @@
 #include <string_view>
 #include <vector>
 
-namespace odeval {
+namespace odeval::gates {
 
 class GateFileError : public std::runtime_error {
  public:
@@ -101,7 +101,7 @@ struct GateFile {
 // symplectic, a bounded energy error on spring and kepler-eccentric and the
 // angular momentum conserved to 1e-10 on kepler-eccentric, at the dt of the
 // built-in methods' default gates.
-[[nodiscard]] GateFile claimed_gates(const std::vector<IntegratorChoice>& integrators);
+[[nodiscard]] GateFile claimed_gates(const std::vector<execution::IntegratorChoice>& integrators);
 
 // What gates run on: problems by name and the integrators that can be gated.
 // The default is the built-in catalog; a user adds their own integrators, a
@@ -109,7 +109,7 @@ struct GateFile {
 struct GateEnvironment {
   std::function<Problem(const std::string& name)> problem;  // throws std::invalid_argument on an unknown name
   std::vector<std::string> problem_names;
-  std::vector<IntegratorChoice> integrators;
+  std::vector<execution::IntegratorChoice> integrators;
 };
 [[nodiscard]] GateEnvironment builtin_gate_environment();
 
@@ -119,4 +119,4 @@ struct GateEnvironment {
 // divide the output interval); throws GateFileError.
 void check_gates(const GateFile& file, const GateEnvironment& env);
 
-}  // namespace odeval
+}  // namespace odeval::gates

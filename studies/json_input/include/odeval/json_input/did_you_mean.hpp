@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace odeval::detail {
+namespace odeval::json_input {
 
 // Levenshtein distance (insertions, deletions, substitutions).
 [[nodiscard]] std::size_t edit_distance(std::string_view a, std::string_view b);
@@ -20,4 +20,4 @@ namespace odeval::detail {
 // "a, b, c".
 [[nodiscard]] std::string join_names(std::span<const std::string_view> names, std::string_view separator = ", ");
 
-}  // namespace odeval::detail
+}  // namespace odeval::json_input

@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-namespace odeval::detail {
+namespace odeval::json_input {
 
 // Throws the reader's own exception type with the full message.
 using RaiseError = void (*)(const std::string& message);
@@ -79,4 +79,4 @@ class Node {
 // Appends a key to a JSON pointer, escaping '~' and '/' (RFC 6901).
 [[nodiscard]] std::string pointer_append(const std::string& pointer, std::string_view key);
 
-}  // namespace odeval::detail
+}  // namespace odeval::json_input

@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace odeval {
+namespace odeval::output {
 
 // The git revision of the sources ("-dirty" when the tree had changes).
 [[nodiscard]] std::string git_revision();
@@ -16,4 +16,4 @@ namespace odeval {
 // SUNDIALS', GSL's, Boost's and Eigen's versions.
 [[nodiscard]] std::string library_versions();
 
-}  // namespace odeval
+}  // namespace odeval::output

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <vector>
 
-namespace odeval {
+namespace odeval::output {
 
 // A table read back from its JSON file; throws std::runtime_error naming
 // `source` when the JSON is not an odeval table of this schema version.
@@ -37,4 +37,4 @@ struct MergedResults {
 // disagree.
 [[nodiscard]] MergedResults merge_results(const std::vector<std::filesystem::path>& dirs);
 
-}  // namespace odeval
+}  // namespace odeval::output

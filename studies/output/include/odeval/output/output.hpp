@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::output {
 
 inline constexpr int kSchemaVersion = 1;
 
@@ -39,4 +39,4 @@ void write_table(const std::filesystem::path& dir, const Table& t, const nlohman
 // starts.
 void prepare_output_dir(const std::filesystem::path& dir);
 
-}  // namespace odeval
+}  // namespace odeval::output

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-namespace odeval {
+namespace odeval::output {
 
 // The outputs could not be written: a folder that cannot be created or
 // written, or a publication that failed (the message names the file and the
@@ -69,4 +69,4 @@ class Publication {
   std::vector<std::pair<std::string, std::string>> files_;
 };
 
-}  // namespace odeval
+}  // namespace odeval::output

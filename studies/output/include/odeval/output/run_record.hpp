@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::output {
 
 struct RunIdentity {
   std::string id;       // 16 hex digits: a hash of the command line, revision, start time and process
@@ -54,4 +54,4 @@ struct RunIdentity {
 [[nodiscard]] std::vector<std::string> torn_runs(const std::string& folder,
                                                  const std::map<std::string, nlohmann::json>& tables);
 
-}  // namespace odeval
+}  // namespace odeval::output

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace odeval {
+namespace odeval::output {
 
 // The 32-byte digest of `bytes`.
 [[nodiscard]] std::string sha256_bytes(std::string_view bytes);
@@ -14,4 +14,4 @@ namespace odeval {
 // The digest of `bytes` as 64 lowercase hex digits.
 [[nodiscard]] std::string sha256_hex(std::string_view bytes);
 
-}  // namespace odeval
+}  // namespace odeval::output

@@ -9,7 +9,7 @@
 #include <variant>
 #include <vector>
 
-namespace odeval {
+namespace odeval::output {
 
 // Empty (monostate) cells are written as "" in CSV, "-" in Markdown and null
 // in JSON, and so are non-finite numbers: a diverged run never shows as a
@@ -38,4 +38,4 @@ void add_row(Table& t, std::int64_t case_index, std::vector<Cell> row);
 // Index of a column by name; throws std::out_of_range naming it.
 [[nodiscard]] std::size_t column(const Table& t, const std::string& name);
 
-}  // namespace odeval
+}  // namespace odeval::output

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-namespace odeval {
+namespace odeval::plugins {
 
 // A plugin that cannot be used: the file cannot be loaded (the loader's
 // message), it exports no odeval_plugin, it was built for another ABI
@@ -22,6 +22,6 @@ class PluginError : public std::runtime_error {
 
 // Loads `library` and checks its description; throws PluginError. The
 // choice's name is the plugin's.
-[[nodiscard]] IntegratorChoice load_plugin_integrator(const std::filesystem::path& library);
+[[nodiscard]] execution::IntegratorChoice load_plugin_integrator(const std::filesystem::path& library);
 
-}  // namespace odeval
+}  // namespace odeval::plugins

@@ -4,7 +4,7 @@
 
 #include <odeval/problems/problem.hpp>
 
-namespace odeval {
+namespace odeval::references {
 
 // max_i |x_i - x_ref,i| / L: an absolute error in scaled units (a
 // component-wise relative error breaks where a coordinate crosses zero).
@@ -34,4 +34,4 @@ namespace odeval {
 // problem never reaches it.
 inline constexpr Real kBlowUpExcursion = 1e3;
 
-}  // namespace odeval
+}  // namespace odeval::references

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::references {
 
 // An estimate of a reference's global error at its output times: the
 // maximum over the times of the scaled position and velocity errors
@@ -101,4 +101,4 @@ struct ReferenceDifference {
 // Output times t0 + k * interval for k = 1 .. floor((t_end - t0) / interval).
 [[nodiscard]] std::vector<Real> output_times(Real t0, Real t_end, Real interval);
 
-}  // namespace odeval
+}  // namespace odeval::references

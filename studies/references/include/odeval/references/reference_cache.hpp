@@ -23,7 +23,7 @@
 #include <ostream>
 #include <string>
 
-namespace odeval {
+namespace odeval::references {
 
 class ReferenceCache {
  public:
@@ -54,4 +54,4 @@ class ReferenceCache {
 [[nodiscard]] std::optional<std::filesystem::path> default_reference_cache_dir(const char* xdg_cache_home,
                                                                                const char* home);
 
-}  // namespace odeval
+}  // namespace odeval::references

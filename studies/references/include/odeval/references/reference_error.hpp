@@ -22,7 +22,7 @@
 #include <stop_token>
 #include <string>
 
-namespace odeval {
+namespace odeval::references {
 
 // The error of `ref` (solved for `request` on `p`). Never throws for a
 // failing measurement: the result then says why in `method`. Throws
@@ -43,4 +43,4 @@ inline constexpr Real kDoubleSelfConvergenceTolerance = 1e-12;
 // the steps multiply without converging).
 inline constexpr Real kExtendedFinestTolerance = 1e-19;
 
-}  // namespace odeval
+}  // namespace odeval::references

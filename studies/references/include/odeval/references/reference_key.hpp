@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::references {
 
 // What identifies the code that computes a reference.
 struct BuildIdentity {
@@ -42,4 +42,4 @@ struct BuildIdentity {
                                                             const ReferenceRequest& request,
                                                             const BuildIdentity& build);
 
-}  // namespace odeval
+}  // namespace odeval::references

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::references {
 
 class ReferenceSource {
  public:
@@ -59,7 +59,7 @@ class ReferenceSource {
 
 // The reference through `control.references` when the run has a source,
 // else solved directly.
-[[nodiscard]] ProblemReference solve_reference(const RunControl& control, const Problem& p,
+[[nodiscard]] ProblemReference solve_reference(const execution::RunControl& control, const Problem& p,
                                                const std::vector<Real>& times, const ReferenceRequest& request);
 
-}  // namespace odeval
+}  // namespace odeval::references

@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::runs {
 
 struct AdviceTarget {
   enum class Kind {
@@ -106,17 +106,17 @@ struct AdviceCase {
 struct AdviceResult {
   AdviceTarget target;
   std::vector<AdviceCase> cases;
-  std::vector<std::string> reference_failures;  // per problem that could not be measured
-  std::vector<ProblemReference> references;     // per problem (none for an energy target)
-  [[nodiscard]] Table table() const;            // one row per case: the advice
-  [[nodiscard]] Table points_table() const;     // every run, for the error-against-cost figure
+  std::vector<std::string> reference_failures;           // per problem that could not be measured
+  std::vector<references::ProblemReference> references;  // per problem (none for an energy target)
+  [[nodiscard]] output::Table table() const;             // one row per case: the advice
+  [[nodiscard]] output::Table points_table() const;      // every run, for the error-against-cost figure
   [[nodiscard]] bool complete() const { return reference_failures.empty(); }
 };
 
 // Throws std::invalid_argument on a bad span or a target the reference
 // cannot resolve.
 [[nodiscard]] AdviceResult run_advice(const std::vector<Problem>& problems,
-                                      const std::vector<IntegratorChoice>& integrators, const AdviceSettings& settings,
-                                      const RunControl& control);
+                                      const std::vector<execution::IntegratorChoice>& integrators,
+                                      const AdviceSettings& settings, const execution::RunControl& control);
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -14,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-namespace odeval {
+namespace odeval::runs {
 
 struct ConvergenceSettings {
   std::string reference;         // empty: per problem (default_reference)
@@ -57,17 +57,17 @@ struct ConvergenceCase {
   std::vector<ConvergencePoint> points;
   OrderFit fit_position;
   OrderFit fit_velocity;
-  std::string reference_failure;   // non-empty: the case could not be measured
-  std::string reference;           // its name and settings
-  ReferenceError reference_error;  // measured (reference_error.hpp)
+  std::string reference_failure;               // non-empty: the case could not be measured
+  std::string reference;                       // its name and settings
+  references::ReferenceError reference_error;  // measured (reference_error.hpp)
 };
 
 struct ConvergenceResult {
   std::vector<ConvergenceCase> cases;
-  std::vector<ProblemReference> references;  // one per problem, in problem order
-  std::int64_t total_cases = 0;              // in the unsharded run
-  [[nodiscard]] Table points_table() const;
-  [[nodiscard]] Table fits_table() const;
+  std::vector<references::ProblemReference> references;  // one per problem, in problem order
+  std::int64_t total_cases = 0;                          // in the unsharded run
+  [[nodiscard]] output::Table points_table() const;
+  [[nodiscard]] output::Table fits_table() const;
   [[nodiscard]] bool complete() const;  // no reference failed
 };
 
@@ -82,12 +82,14 @@ struct ConvergenceResult {
 // `coarser`: the point at the next coarser dt of the same ladder, if any (a
 // point finer than one that rounding limits is taken as limited too, not
 // rerun in long double).
-[[nodiscard]] ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice& choice, Real dt,
-                                                     const ProblemReference& ref, const std::stop_token& stop = {},
+[[nodiscard]] ConvergencePoint run_convergence_point(const Problem& p, const execution::IntegratorChoice& choice,
+                                                     Real dt, const references::ProblemReference& ref,
+                                                     const std::stop_token& stop = {},
                                                      const ConvergencePoint* coarser = nullptr);
 
 [[nodiscard]] ConvergenceResult run_convergence(const std::vector<Problem>& problems,
-                                                const std::vector<IntegratorChoice>& integrators,
-                                                const ConvergenceSettings& settings, const RunControl& control);
+                                                const std::vector<execution::IntegratorChoice>& integrators,
+                                                const ConvergenceSettings& settings,
+                                                const execution::RunControl& control);
 
-}  // namespace odeval
+}  // namespace odeval::runs

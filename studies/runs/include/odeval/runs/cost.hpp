@@ -14,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-namespace odeval {
+namespace odeval::runs {
 
 struct RunCost {
   std::int64_t force_evaluations = 0;
@@ -44,6 +44,6 @@ struct RunCost {
 
 // The cost columns, in the order of cost_cells.
 [[nodiscard]] std::vector<std::string> cost_columns();
-[[nodiscard]] std::vector<Cell> cost_cells(const RunCost& cost);
+[[nodiscard]] std::vector<output::Cell> cost_cells(const RunCost& cost);
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::runs {
 
 struct CrosscheckSettings {
   // The references to check; empty: every catalog reference whose pairing
@@ -42,8 +42,8 @@ struct CrosscheckCase {
   std::string reference;
   std::string against;  // the truth's name
   std::string skipped;  // why not checked; empty when checked
-  ReferenceDifference error;
-  ReferenceError truth_error;  // the truth's own error, measured
+  references::ReferenceDifference error;
+  references::ReferenceError truth_error;  // the truth's own error, measured
   Real bound = 0;
   SolverStatistics statistics;
   Real seconds = 0;
@@ -53,13 +53,13 @@ struct CrosscheckCase {
 
 struct CrosscheckResult {
   std::vector<CrosscheckCase> cases;
-  std::vector<ProblemReference> truths;  // one per problem
-  [[nodiscard]] Table table() const;
+  std::vector<references::ProblemReference> truths;  // one per problem
+  [[nodiscard]] output::Table table() const;
   [[nodiscard]] bool all_pass() const;
 };
 
 // Throws std::invalid_argument on an unknown reference name or a bad span.
 [[nodiscard]] CrosscheckResult run_crosscheck(const std::vector<Problem>& problems, const CrosscheckSettings& settings,
-                                              const RunControl& control);
+                                              const execution::RunControl& control);
 
-}  // namespace odeval
+}  // namespace odeval::runs

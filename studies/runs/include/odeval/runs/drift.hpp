@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-namespace odeval {
+namespace odeval::runs {
 
 struct DriftSettings {
   std::vector<Real> dts;        // empty: the problem's drift_dt
@@ -137,15 +137,15 @@ struct DriftResult {
   std::vector<DriftCase> cases;
   // The position errors' references, one per (problem, dt) measured, in
   // problem then dt order.
-  std::vector<ProblemReference> references;
-  [[nodiscard]] Table summary_table() const;
-  [[nodiscard]] Table series_table() const;  // every sample, for the plots
+  std::vector<references::ProblemReference> references;
+  [[nodiscard]] output::Table summary_table() const;
+  [[nodiscard]] output::Table series_table() const;  // every sample, for the plots
   [[nodiscard]] bool complete() const;
 };
 
 // Throws std::invalid_argument on a bad dt or span.
 [[nodiscard]] DriftResult run_drift(const std::vector<Problem>& problems,
-                                    const std::vector<IntegratorChoice>& integrators, const DriftSettings& settings,
-                                    const RunControl& control);
+                                    const std::vector<execution::IntegratorChoice>& integrators,
+                                    const DriftSettings& settings, const execution::RunControl& control);
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::runs {
 
 // Slope of the least-squares line through (log x, log y).
 [[nodiscard]] Real log_log_slope(const std::vector<Real>& x, const std::vector<Real>& y);
@@ -64,4 +64,4 @@ struct OrderFit {
 
 [[nodiscard]] OrderFit fit_order(const std::vector<LadderPoint>& ladder, const OrderFitRule& rule = {});
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -35,7 +35,7 @@
 #include <memory>
 #include <optional>
 
-namespace odeval {
+namespace odeval::runs {
 
 // Free particles up to which the map is formed and solved densely: a
 // 600 x 600 non-symmetric eigen-solve costs about 0.3 s, and the stability
@@ -59,7 +59,8 @@ class LinearStepMap {
  public:
   // Empty when `p` is not a spring problem or the integrator's step at dt
   // `probe` is not linear in the state (or throws).
-  [[nodiscard]] static std::optional<LinearStepMap> make(const Problem& p, const IntegratorChoice& choice, Real probe);
+  [[nodiscard]] static std::optional<LinearStepMap> make(const Problem& p, const execution::IntegratorChoice& choice,
+                                                         Real probe);
 
   // The 2F x 2F matrix of one step of size h (F coordinates reached):
   // coordinates first, then velocities.
@@ -92,4 +93,4 @@ class LinearStepMap {
   bool dense_ = true;
 };
 
-}  // namespace odeval
+}  // namespace odeval::runs

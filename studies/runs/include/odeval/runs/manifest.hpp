@@ -11,17 +11,17 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::runs {
 
 // The problems' parameters, the integrators, the library versions (SUNDIALS,
 // GSL, Eigen), the compiler, the git revision and the command line.
 [[nodiscard]] nlohmann::json make_manifest(const std::vector<Problem>& problems,
-                                           const std::vector<IntegratorChoice>& integrators,
+                                           const std::vector<execution::IntegratorChoice>& integrators,
                                            const std::string& command_line);
 
 // The references a study used, per problem, with their settings (method,
 // tolerances), their measured errors, how they were measured, and the
 // seconds each solve and measurement took.
-[[nodiscard]] nlohmann::json describe_references(const std::vector<ProblemReference>& references);
+[[nodiscard]] nlohmann::json describe_references(const std::vector<references::ProblemReference>& references);
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-namespace odeval {
+namespace odeval::runs {
 
 struct MemoryTerm {
   std::string what;  // "cloth: gsl-rk8pd reference, 240 states of 1000000 particles"
@@ -53,17 +53,19 @@ struct MemoryEstimate {
 // The bytes of the studies' runs on `jobs` threads: every reference the
 // study keeps, plus its `jobs` largest cases at once.
 [[nodiscard]] MemoryEstimate convergence_memory(const std::vector<Problem>& problems,
-                                                const std::vector<IntegratorChoice>& integrators,
+                                                const std::vector<execution::IntegratorChoice>& integrators,
                                                 const ConvergenceSettings& settings, unsigned jobs);
 [[nodiscard]] MemoryEstimate drift_memory(const std::vector<Problem>& problems,
-                                          const std::vector<IntegratorChoice>& integrators,
+                                          const std::vector<execution::IntegratorChoice>& integrators,
                                           const DriftSettings& settings, unsigned jobs);
 [[nodiscard]] MemoryEstimate stability_memory(const std::vector<Problem>& problems,
-                                              const std::vector<IntegratorChoice>& integrators, unsigned jobs);
+                                              const std::vector<execution::IntegratorChoice>& integrators,
+                                              unsigned jobs);
 // A trajectories table of `samples` rows per run (trajectories.hpp): a cell
 // per coordinate of the widest problem, as table cells and as text.
 [[nodiscard]] MemoryEstimate trajectories_memory(const std::vector<Problem>& problems,
-                                                 const std::vector<IntegratorChoice>& integrators, int samples);
+                                                 const std::vector<execution::IntegratorChoice>& integrators,
+                                                 int samples);
 
 // The memory this process may use: the physical memory, or the cgroup's
 // limit when one is set and smaller; ODEVAL_MEMORY_BYTES, when set, stands in
@@ -79,4 +81,4 @@ struct MemoryEstimate {
 [[nodiscard]] std::string memory_refusal(const MemoryEstimate& estimate, const std::string& input,
                                          std::optional<double> available);
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -52,7 +52,7 @@
 #include <stop_token>
 #include <vector>
 
-namespace odeval {
+namespace odeval::runs {
 
 struct StabilitySettings {
   std::optional<Real> periods;  // span in the problem's time scale; default: the problem's drift span
@@ -110,7 +110,7 @@ struct StabilityCase {
 
 struct StabilityResult {
   std::vector<StabilityCase> cases;
-  [[nodiscard]] Table table() const;
+  [[nodiscard]] output::Table table() const;
 };
 
 // The linear limit of `integrator` on `p`: the smallest h in [floor,
@@ -124,15 +124,16 @@ struct LinearLimit {
   bool unstable_everywhere = false;
 };
 inline constexpr Real kSpectralTolerance = 1e-9;
-[[nodiscard]] std::optional<LinearLimit> linear_stability_limit(const Problem& p, const IntegratorChoice& integrator,
+[[nodiscard]] std::optional<LinearLimit> linear_stability_limit(const Problem& p,
+                                                                const execution::IntegratorChoice& integrator,
                                                                 Real floor, Real ceiling);
 
 // A triggered `stop` ends the run with Interrupted.
-[[nodiscard]] bool stable_at(const Problem& p, const IntegratorChoice& integrator, Real dt, Real span, Real factor,
-                             const std::stop_token& stop = {});
+[[nodiscard]] bool stable_at(const Problem& p, const execution::IntegratorChoice& integrator, Real dt, Real span,
+                             Real factor, const std::stop_token& stop = {});
 
 [[nodiscard]] StabilityResult run_stability(const std::vector<Problem>& problems,
-                                            const std::vector<IntegratorChoice>& integrators,
-                                            const StabilitySettings& settings, const RunControl& control);
+                                            const std::vector<execution::IntegratorChoice>& integrators,
+                                            const StabilitySettings& settings, const execution::RunControl& control);
 
-}  // namespace odeval
+}  // namespace odeval::runs

@@ -7,14 +7,15 @@
 
 #include <vector>
 
-namespace odeval {
+namespace odeval::runs {
 
 // One table, rows (problem, integrator, dt, t, x0, y0, z0, vx0, ...); the
 // reference's rows have integrator "reference". `samples` rows per run over
 // the problem's convergence span at its coarsest ladder dt (where the
 // integrators differ visibly).
-[[nodiscard]] Table trajectories_table(const std::vector<Problem>& problems,
-                                       const std::vector<IntegratorChoice>& integrators, int samples,
-                                       const RunControl& control, const std::string& name = "trajectories");
+[[nodiscard]] output::Table trajectories_table(const std::vector<Problem>& problems,
+                                               const std::vector<execution::IntegratorChoice>& integrators, int samples,
+                                               const execution::RunControl& control,
+                                               const std::string& name = "trajectories");
 
-}  // namespace odeval
+}  // namespace odeval::runs

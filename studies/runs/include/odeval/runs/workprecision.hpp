@@ -5,7 +5,7 @@
 
 #include <odeval/runs/convergence.hpp>
 
-namespace odeval {
+namespace odeval::runs {
 
 struct WorkPrecisionSettings {
   std::vector<std::string> references = {"cvode-adams", "cvode-bdf", "gsl-rk8pd"};
@@ -21,7 +21,7 @@ struct WorkPrecisionSettings {
 };
 
 struct WorkPrecisionResult {
-  Table table;
+  output::Table table;
   bool complete = true;
 };
 
@@ -29,6 +29,7 @@ struct WorkPrecisionResult {
 // the references are measured against each problem's convergence reference.
 [[nodiscard]] WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems,
                                                     const ConvergenceResult& convergence,
-                                                    const WorkPrecisionSettings& settings, const RunControl& control);
+                                                    const WorkPrecisionSettings& settings,
+                                                    const execution::RunControl& control);
 
-}  // namespace odeval
+}  // namespace odeval::runs
