@@ -401,6 +401,12 @@ std::vector<BasicSpring<S>> BasicGridSprings<S>::edges() const {
 }
 
 template <class S>
+bool BasicGridSprings<S>::append_springs(std::vector<Spring>& out) const {
+  for_each_spring([&out](const Spring& s) { out.push_back(s); });
+  return true;
+}
+
+template <class S>
 std::string BasicGridSprings<S>::describe() const {
   return "damped grid springs (" + std::to_string(nx_) + " x " + std::to_string(ny_) + ", " +
          std::to_string(families_.size()) + " families, " + std::to_string(rest_.size()) + " edges)";

@@ -8,8 +8,12 @@
 #include <odeval/core/real.hpp>
 
 #include <string>
+#include <vector>
 
 namespace odeval {
+
+template <class S>
+struct BasicSpring;  // forces/springs.hpp
 
 // Receives the 3 x 3 blocks of the force Jacobian: d f_row / d x_col and
 // d f_row / d v_col. Blocks for the same (row, col) pair may arrive several
@@ -107,6 +111,13 @@ class BasicForce {
   // True when f depends on t explicitly (a driving force): the energy is then
   // not conserved, and the one-step map is affine in the state, not linear.
   [[nodiscard]] virtual bool time_dependent() const { return false; }
+
+  // Where this force is a sum of springs.hpp's damped springs (a spring
+  // network, grid springs): appends them to `out` in the force's own storage
+  // order and returns true. Any other force appends nothing and returns
+  // false. Position-based methods (xpbd.hpp) take these springs as distance
+  // constraints and every other force as an external one.
+  virtual bool append_springs(std::vector<BasicSpring<S>>& /*out*/) const { return false; }
 
   // Adds the analytic Jacobian blocks of this force.
   virtual void add_jacobian(const ForceInput& in, JacobianSink& sink) const = 0;

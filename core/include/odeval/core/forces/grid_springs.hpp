@@ -103,6 +103,8 @@ class BasicGridSprings final : public BasicForce<S> {
   [[nodiscard]] S potential_energy(const ForceInput& in) const override;
   [[nodiscard]] S dissipated_power(const ForceInput& in) const override;
   [[nodiscard]] bool velocity_dependent() const override { return damped_; }
+  // The springs of edges(), in its order, without building a new list.
+  bool append_springs(std::vector<Spring>& out) const override;
   void add_jacobian(const ForceInput& in, JacobianSink& sink) const override;
   [[nodiscard]] Index jacobian_blocks(Index /*particles*/) const override { return 4 * spring_count(); }
 

@@ -42,6 +42,11 @@ class BasicSpringNetwork final : public BasicForce<S> {
   [[nodiscard]] S potential_energy(const ForceInput& in) const override;
   [[nodiscard]] S dissipated_power(const ForceInput& in) const override;
   [[nodiscard]] bool velocity_dependent() const override { return damped_; }
+  // springs(), in their order.
+  bool append_springs(std::vector<Spring>& out) const override {
+    out.insert(out.end(), springs_.begin(), springs_.end());
+    return true;
+  }
   void add_jacobian(const ForceInput& in, JacobianSink& sink) const override;
   [[nodiscard]] Index jacobian_blocks(Index /*particles*/) const override {
     return 4 * static_cast<Index>(springs_.size());
