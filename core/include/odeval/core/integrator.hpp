@@ -47,12 +47,22 @@ struct LinearAlgebraWork {
 };
 
 struct IntegratorTraits {
+  // The catalog's name; a method with parameters writes them after it
+  // (integrator_catalog.hpp), and that text lives as long as the integrator.
   std::string_view name;
   // Order of the global error for position-only forces, and with
   // velocity-dependent forces (damping, drag) as the scheme is implemented.
   int order;
   int order_velocity_dependent;
   bool symplectic;  // for position-only forces
+};
+
+// One parameter of a method that takes some, written "name:key=value,..."
+// (integrator_catalog.hpp): an integer >= 1.
+struct IntegratorParameter {
+  std::string_view key;
+  int default_value;
+  std::string_view meaning;
 };
 
 // An integrator in scalar S: it steps a BasicState<S> of a
@@ -102,6 +112,9 @@ class BasicIntegrator {
     system.accelerations(t, x, v, a);
   }
   void count_jacobian() { ++jacobian_evaluations_; }
+  // For a method that evaluates the forces without accelerations(): counts
+  // `n` evaluations (what it costs, in force evaluations).
+  void count_force_evaluations(std::uint64_t n) { evaluations_ += n; }
 
  private:
   std::uint64_t evaluations_ = 0;
