@@ -32,6 +32,7 @@ odeval_test(core_tests
     core/pairwise_test.cpp
     core/block_sparse_matrix_test.cpp
     core/jacobian_product_test.cpp
+    core/xpbd_test.cpp
   LIBS odeval::core
   LABELS unit)
 

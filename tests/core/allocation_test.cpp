@@ -123,7 +123,8 @@ TEST_P(StepLoop, AllocatesNothingOnAnNBodySystem) {
 INSTANTIATE_TEST_SUITE_P(Builtin, StepLoop,
                          ::testing::Values("explicit-euler", "symplectic-euler", "symplectic-euler-x",
                                            "velocity-verlet", "rk4", "forest-ruth", "implicit-euler",
-                                           "implicit-midpoint", "implicit-euler-linear", "implicit-euler-linear-full"),
+                                           "implicit-midpoint", "implicit-euler-linear", "implicit-euler-linear-full",
+                                           "xpbd"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name) {

@@ -74,7 +74,7 @@ TEST(Integrate, ObserverCanStopTheRun) {
 TEST(Catalog, ListsEveryBuiltInIntegratorAndRejectsUnknownNames) {
   EXPECT_EQ(integrator_names(),
             "explicit-euler, symplectic-euler, symplectic-euler-x, velocity-verlet, rk4, forest-ruth, implicit-euler, "
-            "implicit-midpoint, implicit-euler-linear, implicit-euler-linear-full");
+            "implicit-midpoint, implicit-euler-linear, implicit-euler-linear-full, xpbd");
   try {
     (void)make_integrator("leapfrog");
     FAIL();
@@ -82,7 +82,7 @@ TEST(Catalog, ListsEveryBuiltInIntegratorAndRejectsUnknownNames) {
     EXPECT_EQ(std::string(e.what()),
               "unknown integrator 'leapfrog'; expected one of: explicit-euler, symplectic-euler, "
               "symplectic-euler-x, velocity-verlet, rk4, forest-ruth, implicit-euler, implicit-midpoint, "
-              "implicit-euler-linear, implicit-euler-linear-full");
+              "implicit-euler-linear, implicit-euler-linear-full, xpbd");
   }
 }
 

@@ -37,6 +37,9 @@ const std::map<std::string_view, Theory>& theory_table() {
       {"implicit-midpoint", {2, 2, true}},
       {"implicit-euler-linear", {1, 1, false}},
       {"implicit-euler-linear-full", {1, 1, false}},
+      // Backward Euler for the springs, forward for the other forces: order 1
+      // and dissipative either way (docs/xpbd.md).
+      {"xpbd", {1, 1, false}},
   };
   return table;
 }
