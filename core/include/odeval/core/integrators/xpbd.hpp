@@ -102,7 +102,7 @@ class BasicXpbd final : public BasicIntegrator<S> {
     }
   }
   // The values in kParameters' order (the catalog's parser).
-  explicit BasicXpbd(std::span<const int, 2> values) : BasicXpbd(values[0], values[1]) {}
+  explicit BasicXpbd(std::span<const int, kParameters.size()> values) : BasicXpbd(values[0], values[1]) {}
 
   // The name is "xpbd" for the defaults and "xpbd:substeps=S,iterations=N"
   // (both keys, in that order) otherwise.
