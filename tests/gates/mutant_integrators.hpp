@@ -4,8 +4,13 @@
 // built-in's traits: the tests swap it in under the built-in's name, so the
 // gates judge it against what the real scheme promises.
 
+#include <odeval/core/forces/springs.hpp>
 #include <odeval/core/integrator.hpp>
 #include <odeval/core/integrators/verlet_kernel.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
 namespace odeval::mutants {
 
@@ -227,6 +232,66 @@ class BackwardEulerStartForce final : public Integrator {
 
  private:
   Matrix3X a_;
+};
+
+// XPBD (one substep, 10 sweeps, springs only as constraints, every other
+// force in the prediction) with one slip each, chosen by the constructor:
+//   no_compliance: alpha~ = 0, plain PBD: every spring a rigid rod;
+//   multiplier_not_accumulated: each sweep solves for its own dlambda as if
+//     lambda were 0, so 10 sweeps apply about 10 times the spring's impulse
+//     (invisible with 1 sweep: the gates run xpbd with 10);
+//   velocity_from_prediction: v' = (x* - x) / h, the constraint corrections
+//     left out of the velocity.
+// Edge-list springs in the forces' order, as the real method sweeps them.
+class XpbdSlip final : public Integrator {
+ public:
+  enum class Slip { no_compliance, multiplier_not_accumulated, velocity_from_prediction };
+  explicit XpbdSlip(Slip slip) : slip_(slip) {}
+
+  [[nodiscard]] IntegratorTraits traits() const override { return {"xpbd", 1, 1, false}; }
+
+  void step(const ParticleSystem& system, State& s, Real t, Real h) override {
+    springs_.clear();
+    f_.setZero(3, s.size());
+    const ForceInput in{t, s.x(), s.v(), system.masses()};
+    for (const auto& force : system.forces()) {
+      if (!force->append_springs(springs_)) force->accumulate(in, f_);
+    }
+    const auto& w = system.inverse_masses();
+    x0_ = s.x();
+    for (Index i = 0; i < s.size(); ++i) {
+      if (w[i] != 0) s.x().col(i) += h * s.v().col(i) + h * h * w[i] * f_.col(i);
+    }
+    predicted_ = s.x();
+    lambda_.assign(springs_.size(), 0);
+    for (int sweep = 0; sweep < 10; ++sweep) {
+      for (std::size_t c = 0; c < springs_.size(); ++c) {
+        const Spring& sp = springs_[c];
+        const Real wsum = w[sp.i] + w[sp.j];
+        if (wsum == 0) continue;
+        const Vec3 d = s.x().col(sp.j) - s.x().col(sp.i);
+        const Real r = d.norm();
+        const Vec3 u = d / r;
+        const Real rate = u.dot((s.x().col(sp.j) - x0_.col(sp.j)) - (s.x().col(sp.i) - x0_.col(sp.i)));
+        const Real a = sp.stiffness * h * h, b = sp.damping * h;
+        const Real lambda = slip_ == Slip::multiplier_not_accumulated ? 0 : lambda_[c];
+        const Real dl = slip_ == Slip::no_compliance
+                            ? -(r - sp.rest_length) / wsum
+                            : (-a * (r - sp.rest_length) - lambda - b * rate) / ((a + b) * wsum + 1);
+        lambda_[c] += dl;
+        s.x().col(sp.i) -= w[sp.i] * dl * u;
+        s.x().col(sp.j) += w[sp.j] * dl * u;
+      }
+    }
+    const Matrix3X& end = slip_ == Slip::velocity_from_prediction ? predicted_ : s.x();
+    for (Index i = 0; i < s.size(); ++i) s.v().col(i) = w[i] != 0 ? Vec3((end.col(i) - x0_.col(i)) / h) : Vec3::Zero();
+  }
+
+ private:
+  Slip slip_;
+  std::vector<Spring> springs_;
+  std::vector<Real> lambda_;
+  Matrix3X f_, x0_, predicted_;
 };
 
 }  // namespace odeval::mutants

@@ -161,6 +161,19 @@ std::vector<Mutant> mutants() {
           "rk4_stage_time_at_start", "rk4",
           [] { return std::make_unique<RungeKutta4Slip>(RungeKutta4Slip::Slip::stage_time_at_start); },
           "spring-driven/rk4/order"),
+      // XPBD's slips: judged by xpbd's gates (1 substep, 10 sweeps).
+      integrator_mutant(
+          "xpbd_without_compliance", "xpbd",
+          [] { return std::make_unique<mutants::XpbdSlip>(mutants::XpbdSlip::Slip::no_compliance); },
+          "spring/xpbd/energy_error"),
+      integrator_mutant(
+          "xpbd_multiplier_not_accumulated", "xpbd",
+          [] { return std::make_unique<mutants::XpbdSlip>(mutants::XpbdSlip::Slip::multiplier_not_accumulated); },
+          "spring/xpbd/order"),
+      integrator_mutant(
+          "xpbd_velocity_from_prediction", "xpbd",
+          [] { return std::make_unique<mutants::XpbdSlip>(mutants::XpbdSlip::Slip::velocity_from_prediction); },
+          "spring/xpbd/order"),
       integrator_mutant(
           "forest_ruth_verlet_coefficients", "forest-ruth",
           [] { return std::make_unique<mutants::ForestRuthVerletCoefficients>(); }, "spring/forest-ruth/order"),

@@ -26,8 +26,12 @@ struct IntegratorChoice {
   BasicIntegratorFactory<long double> make_long_double{};
 };
 
-// Throws std::invalid_argument listing the valid names for an unknown name.
+// A built-in method by name, with parameters where it takes them
+// ("xpbd:substeps=8,iterations=1"); the choice carries the canonical name.
+// Throws std::invalid_argument naming the input and listing what is valid.
 [[nodiscard]] IntegratorChoice builtin_integrator(const std::string& name);
+// Every built-in method at its defaults, and the settings studied beside
+// them (xpbd: 10 substeps of 1 iteration).
 [[nodiscard]] std::vector<IntegratorChoice> all_builtin_integrators();
 
 struct RunControl {
