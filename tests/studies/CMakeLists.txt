@@ -30,6 +30,8 @@ function(odeval_cli_failure name code regex)
 endfunction()
 odeval_cli_failure(unknown_problem 2 "unknown problem 'sprng'.*spring" convergence --problem sprng --out ${_out}/unknown_problem)
 odeval_cli_failure(unknown_integrator 2 "unknown integrator 'leapfrog'.*expected one of: explicit-euler" convergence -p spring -i leapfrog --out ${_out}/unknown_integrator)
+odeval_cli_failure(bad_integrator_parameter 2 "integrator 'xpbd:substep=8': unknown parameter 'substep'.*xpbd takes substeps [(]default 1[)], iterations [(]default 10[)]" convergence -p spring -i xpbd:substep=8 --out ${_out}/bad_integrator_parameter)
+odeval_cli_failure(integrator_takes_no_parameters 2 "integrator 'rk4:substeps=2': rk4 takes no parameters" convergence -p spring -i rk4:substeps=2 --out ${_out}/integrator_takes_no_parameters)
 odeval_cli_failure(negative_dt 2 "--dt: expected a finite value > 0, got -0.1" convergence -p spring --dt -0.1 --out ${_out}/negative_dt)
 odeval_cli_failure(nan_dt 2 "--dt: expected a finite value > 0" convergence -p spring --dt nan --out ${_out}/nan_dt)
 odeval_cli_failure(dt_above_span 2 "longer than the time span" convergence -p spring --dt 1000 --out ${_out}/dt_above_span)
@@ -284,3 +286,10 @@ set_tests_properties(cli.readme_example PROPERTIES LABELS cli TIMEOUT 60)
 # the sources exists, and nothing points outside the repository.
 add_test(NAME docs.links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.links PROPERTIES LABELS cli TIMEOUT 60)
+
+# A method's parameters, in any order, come back in the tables spelt canonically.
+add_test(NAME cli.integrator_parameters
+         COMMAND odeval convergence -p spring -i xpbd:iterations=1,substeps=8 --no-cache --format csv
+                 --out ${_out}/integrator_parameters)
+set_tests_properties(cli.integrator_parameters PROPERTIES LABELS cli
+                     PASS_REGULAR_EXPRESSION "spring,\"xpbd:substeps=8,iterations=1\",")

@@ -59,7 +59,8 @@ const std::map<std::string, int> kTheoryPositionOnly = {{"explicit-euler", 1},
                                                         {"implicit-midpoint", 2},
                                                         {"implicit-euler-linear", 1},
                                                         {"implicit-euler-linear-full", 1},
-                                                        {"xpbd", 1}};
+                                                        {"xpbd", 1},
+                                                        {"xpbd:substeps=10,iterations=1", 1}};
 
 // A tabular copy with the wall-time column blanked: everything else must be
 // bit-identical between runs.
