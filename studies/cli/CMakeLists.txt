@@ -13,6 +13,7 @@ add_executable(odeval
   cmd_workprecision.cpp
   cmd_advise.cpp
   cmd_study.cpp
+  study_command.cpp
   cmd_report.cpp
   cmd_merge.cpp
   cmd_gate.cpp)

@@ -1,16 +1,11 @@
 // odeval stability: the largest dt below which every dt is stable, its
 // islands, beside the theoretical and linear limits.
-#include "common.hpp"
+#include "study_command.hpp"
 
-#include <odeval/runs/manifest.hpp>
 #include <odeval/runs/stability.hpp>
 
 namespace odeval::cli {
 
-using execution::RunControl;
-using output::prepare_output_dir;
-using output::Table;
-using runs::make_manifest;
 using runs::run_stability;
 using runs::stability_memory;
 using runs::StabilityResult;
@@ -18,50 +13,48 @@ using runs::StabilitySettings;
 
 namespace {
 
-struct Args {
-  Selection selection;
-  Control control;
-  double periods = 0;
+struct Options {
+  std::optional<double> periods;
   bool implicit_frame_time_only = false;
 };
 
-int run(const Args& a, const std::string& command_line) {
-  StabilitySettings s;
-  if (a.periods != 0) {
-    require_positive("--periods", a.periods);
-    s.periods = a.periods;
-  }
-  s.bisect_implicit_on_stiff = !a.implicit_frame_time_only;
-  const StudyInputs in =
-      load_study_inputs(a.selection, a.control, {"spring", "kepler-circular", "kepler-eccentric", "cloth"});
-  const auto& problems = in.problems;
-  const auto& integrators = in.integrators;
-  const RunControl& rc = in.control;
-  refuse_if_too_large("stability", stability_memory(problems, integrators, rc.jobs),
-                      size_inputs(a.selection, problems));
-  prepare_output_dir(a.control.out);
-  const StabilityResult r = run_stability(problems, integrators, s, rc);
+void add_options(CLI::App& cmd, Options& o) {
+  cmd.add_option("--periods", o.periods, "Span in periods (default: the problem's drift span)");
+  cmd.add_flag("--implicit-frame-time-only", o.implicit_frame_time_only,
+               "On stiff problems, run implicit methods at the frame time 1/60 s only (no bisection)");
+}
+
+StabilitySettings settings(const Options& o) {
+  if (o.periods) require_positive("--periods", *o.periods);
+  return {.periods = o.periods, .bisect_implicit_on_stiff = !o.implicit_frame_time_only};
+}
+
+StudySize size(const StabilitySettings&, const StudyInputs& in) {
+  return {stability_memory(in.problems, in.integrators, in.control.jobs), {}};
+}
+
+int run(const StabilitySettings& s, StudyRun& study) {
+  const StabilityResult r = run_stability(study.problems(), study.integrators(), s, study.control());
   const Table t = r.table();
-  publish(a.control, {&t}, t, make_manifest(problems, integrators, command_line));
+  study.publish({&t}, t);
   return 0;
 }
 
 }  // namespace
 
 void add_stability(CLI::App& app, Invocation& inv) {
-  auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand(
-      "stability",
-      "Largest dt below which every dt is stable (bisection, then a 1% grid below), islands of stability above it, "
-      "beside the theoretical and linear limits");
-  args->selection.add_options(*cmd);
-  args->control.add_options(*cmd);
-  args->control.stop = inv.stop;
-  args->control.run = &inv.run;
-  cmd->add_option("--periods", args->periods, "Span in periods (default: the problem's drift span)");
-  cmd->add_flag("--implicit-frame-time-only", args->implicit_frame_time_only,
-                "On stiff problems, run implicit methods at the frame time 1/60 s only (no bisection)");
-  cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
+  add_study_command(app, inv,
+                    StudyCommand<Options, StabilitySettings>{
+                        .about = {.name = "stability",
+                                  .description = "Largest dt below which every dt is stable (bisection, then a 1% grid "
+                                                 "below), islands of stability above it, beside the theoretical and "
+                                                 "linear limits",
+                                  .default_problems = {"spring", "kepler-circular", "kepler-eccentric", "cloth"},
+                                  .references = false},
+                        .add_options = add_options,
+                        .settings = settings,
+                        .size = size,
+                        .run = run});
 }
 
 }  // namespace odeval::cli

@@ -1,6 +1,6 @@
 // odeval study: the default main job. Convergence, drift, stability and
 // work-precision on the built-in catalog, then the report.
-#include "common.hpp"
+#include "study_command.hpp"
 
 #include <odeval/runs/convergence.hpp>
 #include <odeval/runs/drift.hpp>
@@ -15,17 +15,14 @@
 
 namespace odeval::cli {
 
-using execution::RunControl;
-using output::prepare_output_dir;
-using output::Table;
 using output::to_markdown;
 using runs::convergence_memory;
 using runs::ConvergenceResult;
+using runs::ConvergenceSettings;
 using runs::describe_references;
 using runs::drift_memory;
 using runs::DriftResult;
-using runs::make_manifest;
-using runs::MemoryEstimate;
+using runs::DriftSettings;
 using runs::run_convergence;
 using runs::run_drift;
 using runs::run_stability;
@@ -40,12 +37,11 @@ using runs::WorkPrecisionSettings;
 
 namespace {
 
-struct Args {
-  Selection selection;
-  Control control;
-  CacheOptions cache;
+struct Options {
   bool no_report = false;
 };
+
+void add_options(CLI::App& cmd, Options& o) { cmd.add_flag("--no-report", o.no_report, "Write the tables only"); }
 
 std::vector<Problem> subset(const std::vector<Problem>& all, const std::vector<std::string>& names) {
   std::vector<Problem> out;
@@ -57,22 +53,21 @@ std::vector<Problem> subset(const std::vector<Problem>& all, const std::vector<s
   return out;
 }
 
-int run(const Args& a, const std::string& command_line) {
-  const auto start = std::chrono::steady_clock::now();
-  StudyInputs in = load_study_inputs(a.selection, a.control);
-  const auto& problems = in.problems;
-  const auto& integrators = in.integrators;
-  const RunControl& rc = in.control;
-  // The phases' peaks added up (the convergence references are kept to the
-  // end, the others freed between phases: an upper estimate).
-  MemoryEstimate memory = convergence_memory(problems, integrators, {}, rc.jobs);
-  memory.add(drift_memory(problems, integrators, {}, rc.jobs));
-  memory.add(stability_memory(problems, integrators, rc.jobs));
-  memory.add(trajectories_memory(subset(problems, {"cloth"}), integrators, 3));
-  refuse_if_too_large("study", memory, size_inputs(a.selection, problems));
-  in.control.references = a.cache.open();
-  prepare_output_dir(a.control.out);
-  nlohmann::json manifest = make_manifest(problems, integrators, command_line);
+// The phases' peaks added up (the convergence references are kept to the
+// end, the others freed between phases: an upper estimate).
+StudySize size(const Options&, const StudyInputs& in) {
+  MemoryEstimate memory = convergence_memory(in.problems, in.integrators, ConvergenceSettings{}, in.control.jobs);
+  memory.add(drift_memory(in.problems, in.integrators, DriftSettings{}, in.control.jobs));
+  memory.add(stability_memory(in.problems, in.integrators, in.control.jobs));
+  memory.add(trajectories_memory(subset(in.problems, {"cloth"}), in.integrators, 3));
+  return {memory, {}};
+}
+
+int run(const Options& o, StudyRun& study) {
+  const auto& problems = study.problems();
+  const auto& integrators = study.integrators();
+  const RunControl& rc = study.control();
+  const Control& options = study.options();
 
   // Each phase's wall time, for the manifest and the closing line: where a
   // study's time goes.
@@ -83,9 +78,9 @@ int run(const Args& a, const std::string& command_line) {
     phases[name] = std::chrono::duration<double>(now - mark).count();
     mark = now;
   };
-  const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);
+  const ConvergenceResult conv = run_convergence(problems, integrators, ConvergenceSettings{}, rc);
   phase_done("convergence");
-  const DriftResult drift = run_drift(problems, integrators, {}, rc);
+  const DriftResult drift = run_drift(problems, integrators, DriftSettings{}, rc);
   phase_done("drift");
   // Stability and work-precision on the problems where they say most. On
   // the stiff problems the implicit methods run at the frame time only (their
@@ -98,11 +93,9 @@ int run(const Args& a, const std::string& command_line) {
   phase_done("stability");
   // Work-precision reuses the convergence runs; the references are swept
   // over their tolerances on three problems (cloth-stiff: BDF only).
-  WorkPrecisionSettings wps;
-  wps.reference_problems = {"spring", "kepler-eccentric", "cloth-stiff"};
-  const WorkPrecisionResult wp = run_workprecision(problems, conv, wps, rc);
+  const WorkPrecisionResult wp = run_workprecision(
+      problems, conv, WorkPrecisionSettings{.reference_problems = {"spring", "kepler-eccentric", "cloth-stiff"}}, rc);
   phase_done("workprecision");
-
   const Table traj = trajectories_table(
       subset(problems, {"spring", "kepler-eccentric", "kepler-circular", "figure-eight"}), integrators, 150, rc);
   // Three frames of the cloth, in a table of its own: its hundreds of
@@ -112,18 +105,17 @@ int run(const Args& a, const std::string& command_line) {
   const Table frames = has_cloth ? trajectories_table(cloth, integrators, 3, rc, "cloth_frames") : Table{};
   phase_done("trajectories");
 
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  manifest["wall_seconds"] = wall;
-  manifest["phase_seconds"] = phases;
-  manifest["references_used"] = describe_references(conv.references);
-  manifest["drift_references_used"] = describe_references(drift.references);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - options.started).count();
+  study.manifest["wall_seconds"] = wall;
+  study.manifest["phase_seconds"] = phases;
+  study.manifest["references_used"] = describe_references(conv.references);
+  study.manifest["drift_references_used"] = describe_references(drift.references);
   const Table points = conv.points_table(), fits = conv.fits_table(), dsum = drift.summary_table(),
               dser = drift.series_table(), st = stab.table();
   std::vector<const Table*> tables = {&points, &fits, &dsum, &dser, &st, &wp.table, &traj};
   if (has_cloth) tables.push_back(&frames);
-  report_reference_work("study", *rc.references, &manifest);
-  publish(a.control, tables, fits, manifest);
-  if (a.control.format.empty()) std::cout << to_markdown(dsum) << "\n" << to_markdown(st) << "\n";
+  study.publish(tables, fits);
+  if (options.format.empty()) std::cout << to_markdown(dsum) << "\n" << to_markdown(st) << "\n";
   std::cerr << "odeval study: " << conv.cases.size() << " convergence, " << drift.cases.size() << " drift, "
             << stab.cases.size() << " stability cases in " << wall << " s (";
   const char* separator = "";
@@ -132,29 +124,28 @@ int run(const Args& a, const std::string& command_line) {
     separator = ", ";
   }
   std::cerr.unsetf(std::ios::floatfield);
-  std::cerr << std::setprecision(6) << "); tables in " << a.control.out << "/\n";
+  std::cerr << std::setprecision(6) << "); tables in " << options.out << "/\n";
   bool report_built = false;
   try {
-    report_built = !a.no_report && build_report(a.control.out, a.control.stop);
+    report_built = !o.no_report && build_report(options.out, options.stop);
   } catch (const Interrupted&) {
-    throw Interrupted("the tables in " + a.control.out + "/ are complete; the report was not finished");
+    throw Interrupted("the tables in " + options.out + "/ are complete; the report was not finished");
   }
-  if (report_built) std::cerr << "odeval study: report in " << a.control.out << "/report/index.html\n";
+  if (report_built) std::cerr << "odeval study: report in " << options.out << "/report/index.html\n";
   return conv.complete() && drift.complete() && wp.complete ? 0 : kExitIncomplete;
 }
 
 }  // namespace
 
 void add_study(CLI::App& app, Invocation& inv) {
-  auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("study", "The default study: convergence, drift, stability, work-precision, report");
-  args->selection.add_options(*cmd);
-  args->control.add_options(*cmd);
-  args->control.stop = inv.stop;
-  args->control.run = &inv.run;
-  args->cache.add_options(*cmd);
-  cmd->add_flag("--no-report", args->no_report, "Write the tables only");
-  cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
+  add_study_command(
+      app, inv,
+      StudyCommand<Options>{
+          .about = {.name = "study",
+                    .description = "The default study: convergence, drift, stability, work-precision, report"},
+          .add_options = add_options,
+          .size = size,
+          .run = run});
 }
 
 }  // namespace odeval::cli

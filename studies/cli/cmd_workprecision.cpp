@@ -1,59 +1,48 @@
 // odeval workprecision: error against force evaluations and wall time.
-#include "common.hpp"
+#include "study_command.hpp"
 
 #include <odeval/runs/manifest.hpp>
 #include <odeval/runs/workprecision.hpp>
 
 namespace odeval::cli {
 
-using execution::RunControl;
-using output::prepare_output_dir;
 using runs::convergence_memory;
 using runs::ConvergenceResult;
+using runs::ConvergenceSettings;
 using runs::describe_references;
-using runs::make_manifest;
 using runs::run_convergence;
 using runs::run_workprecision;
 using runs::WorkPrecisionResult;
+using runs::WorkPrecisionSettings;
 
 namespace {
 
-struct Args {
-  Selection selection;
-  Control control;
-  CacheOptions cache;
-};
+struct Options {};  // the study's defaults: no options of its own
 
-int run(const Args& a, const std::string& command_line) {
-  StudyInputs in = load_study_inputs(a.selection, a.control, {"spring", "kepler-eccentric"});
-  const auto& problems = in.problems;
-  const auto& integrators = in.integrators;
-  const RunControl& rc = in.control;
-  refuse_if_too_large("workprecision", convergence_memory(problems, integrators, {}, rc.jobs),
-                      size_inputs(a.selection, problems));
-  in.control.references = a.cache.open();
-  prepare_output_dir(a.control.out);
-  const ConvergenceResult conv = run_convergence(problems, integrators, {}, rc);
-  const WorkPrecisionResult r = run_workprecision(problems, conv, {}, rc);
-  nlohmann::json manifest = make_manifest(problems, integrators, command_line);
-  manifest["references_used"] = describe_references(conv.references);
-  report_reference_work("workprecision", *rc.references, &manifest);
-  publish(a.control, {&r.table}, r.table, manifest);
+StudySize size(const Options&, const StudyInputs& in) {
+  return {convergence_memory(in.problems, in.integrators, ConvergenceSettings{}, in.control.jobs), {}};
+}
+
+int run(const Options&, StudyRun& study) {
+  const ConvergenceResult conv =
+      run_convergence(study.problems(), study.integrators(), ConvergenceSettings{}, study.control());
+  const WorkPrecisionResult r = run_workprecision(study.problems(), conv, WorkPrecisionSettings{}, study.control());
+  study.manifest["references_used"] = describe_references(conv.references);
+  study.publish({&r.table}, r.table);
   return r.complete && conv.complete() ? 0 : kExitIncomplete;
 }
 
 }  // namespace
 
 void add_workprecision(CLI::App& app, Invocation& inv) {
-  auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("workprecision",
-                                 "Error against force evaluations and wall time, integrators and references together");
-  args->selection.add_options(*cmd);
-  args->control.add_options(*cmd);
-  args->control.stop = inv.stop;
-  args->control.run = &inv.run;
-  args->cache.add_options(*cmd);
-  cmd->callback([&inv, args] { inv.action = [&inv, args] { return run(*args, inv.command_line); }; });
+  add_study_command(
+      app, inv,
+      StudyCommand<Options>{
+          .about = {.name = "workprecision",
+                    .description = "Error against force evaluations and wall time, integrators and references together",
+                    .default_problems = {"spring", "kepler-eccentric"}},
+          .size = size,
+          .run = run});
 }
 
 }  // namespace odeval::cli

@@ -197,11 +197,6 @@ void report_reference_work(const std::string& command, const ReferenceSource& so
   }
 }
 
-StudyInputs load_study_inputs(const Selection& selection, const Control& control,
-                              const std::vector<std::string>& default_problems) {
-  return {selection.load_problems(default_problems), selection.load_integrators(), control.run_control()};
-}
-
 void publish(const Control& control, const std::vector<const Table*>& tables, const Table& shown,
              const nlohmann::json& manifest_in) {
   throw_if_interrupted(control.stop);

@@ -98,18 +98,6 @@ struct CacheOptions {
 void report_reference_work(const std::string& command, const ReferenceSource& source,
                            nlohmann::json* manifest = nullptr);
 
-// What a study command runs on, loaded and validated from its options.
-struct StudyInputs {
-  std::vector<Problem> problems;
-  std::vector<IntegratorChoice> integrators;
-  RunControl control;
-};
-
-// Throws UsageError on unknown names or a bad --shard. `default_problems`
-// applies when neither --problem nor --scene is given (empty: the catalog).
-[[nodiscard]] StudyInputs load_study_inputs(const Selection& selection, const Control& control,
-                                            const std::vector<std::string>& default_problems = {});
-
 // What main hands every subcommand: the command line as typed (for
 // manifests), and the slot where the chosen subcommand leaves its action.
 struct Invocation {
