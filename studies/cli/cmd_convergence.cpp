@@ -55,7 +55,7 @@ ConvergenceSettings settings(const Options& o) {
 StudySize size(const ConvergenceSettings& s, const StudyInputs& in) {
   std::ostringstream t_end;
   if (s.t_end) t_end << "--t-end " << *s.t_end;
-  return {convergence_memory(in.problems, in.integrators, s, in.control.jobs), t_end.str()};
+  return {.estimate = convergence_memory(in.problems, in.integrators, s, in.control.jobs), .inputs = t_end.str()};
 }
 
 int run(const ConvergenceSettings& s, StudyRun& study) {

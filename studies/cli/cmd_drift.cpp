@@ -43,7 +43,7 @@ DriftSettings settings(const Options& o) {
 }
 
 StudySize size(const DriftSettings& s, const StudyInputs& in) {
-  return {drift_memory(in.problems, in.integrators, s, in.control.jobs), {}};
+  return {.estimate = drift_memory(in.problems, in.integrators, s, in.control.jobs)};
 }
 
 int run(const DriftSettings& s, StudyRun& study) {

@@ -9,7 +9,6 @@
 
 namespace odeval::cli {
 
-using execution::default_jobs;
 using execution::IntegratorChoice;
 using execution::RunControl;
 using gates::builtin_gate_environment;
@@ -37,7 +36,7 @@ struct Args {
   std::vector<std::string> plugins;
   std::vector<std::string> only;
   bool list = false;
-  unsigned jobs = 0;
+  std::optional<unsigned> jobs;  // none: all cores
   std::string format;
   CacheOptions cache;
 };
@@ -91,10 +90,8 @@ int run(const Args& a, const std::stop_token& stop) {
     print(t, a.format);
     return 0;
   }
-  RunControl rc;
-  rc.jobs = a.jobs == 0 ? default_jobs() : a.jobs;
-  rc.stop = stop;
-  rc.references = a.cache.open();  // a bad --cache-dir fails before any output
+  // A bad --jobs or --cache-dir fails before any output.
+  const RunControl rc{.jobs = jobs_or_all_cores(a.jobs), .references = a.cache.open(), .stop = stop};
   if (!a.junit.empty()) {
     const std::filesystem::path parent = std::filesystem::path(a.junit).parent_path();
     if (!parent.empty()) prepare_output_dir(parent);

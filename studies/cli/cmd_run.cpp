@@ -29,7 +29,7 @@ struct RunArgs {
   std::string integrator;
   std::vector<std::string> plugin;  // at most one
   double dt = 0;
-  double t_end = 0;
+  std::optional<double> t_end;  // none: the problem's span
   std::string out;
   long every = 1;
 };
@@ -52,7 +52,7 @@ int run(const RunArgs& a, const std::stop_token& stop) {
   require_positive("--dt", a.dt);
   if (a.every < 1) throw UsageError("--every: expected an integer >= 1, got " + std::to_string(a.every));
   const Problem p = a.selection.load_problems().front();
-  const double t_end = a.t_end > 0 ? a.t_end : p.run.t_end;
+  const double t_end = a.t_end.value_or(p.run.t_end);
   require_positive("--t-end", t_end - p.t0);
   const StepPlan plan = plan_steps(p.t0, t_end, a.dt);
   const std::int64_t steps = plan.steps;
@@ -85,7 +85,7 @@ int run(const RunArgs& a, const std::stop_token& stop) {
   if (reference) {
     std::vector<Real> times;
     for (std::int64_t k = a.every; k <= steps; k += a.every) times.push_back(p.t0 + static_cast<Real>(k) * a.dt);
-    const ProblemReference ref = solve_problem_reference(p, times, ReferenceRequest{a.integrator}, stop);
+    const ProblemReference ref = solve_problem_reference(p, times, ReferenceRequest{.name = a.integrator}, stop);
     if (!ref.ok()) throw std::runtime_error(ref.failure);
     append_trajectory_csv_row(csv, p.t0, p.initial, p.system.energy(p.initial, p.t0));
     for (std::size_t k = 0; k < times.size(); ++k) {

@@ -30,7 +30,7 @@ StabilitySettings settings(const Options& o) {
 }
 
 StudySize size(const StabilitySettings&, const StudyInputs& in) {
-  return {stability_memory(in.problems, in.integrators, in.control.jobs), {}};
+  return {.estimate = stability_memory(in.problems, in.integrators, in.control.jobs)};
 }
 
 int run(const StabilitySettings& s, StudyRun& study) {

@@ -60,7 +60,7 @@ StudySize size(const Options&, const StudyInputs& in) {
   memory.add(drift_memory(in.problems, in.integrators, DriftSettings{}, in.control.jobs));
   memory.add(stability_memory(in.problems, in.integrators, in.control.jobs));
   memory.add(trajectories_memory(subset(in.problems, {"cloth"}), in.integrators, 3));
-  return {memory, {}};
+  return {.estimate = memory};
 }
 
 int run(const Options& o, StudyRun& study) {

@@ -20,7 +20,7 @@ namespace {
 struct Options {};  // the study's defaults: no options of its own
 
 StudySize size(const Options&, const StudyInputs& in) {
-  return {convergence_memory(in.problems, in.integrators, ConvergenceSettings{}, in.control.jobs), {}};
+  return {.estimate = convergence_memory(in.problems, in.integrators, ConvergenceSettings{}, in.control.jobs)};
 }
 
 int run(const Options&, StudyRun& study) {

@@ -118,10 +118,7 @@ void Control::add_options(CLI::App& app) {
 }
 
 RunControl Control::run_control() const {
-  RunControl rc;
-  rc.jobs = jobs == 0 ? default_jobs() : jobs;
-  rc.stop = stop;
-  rc.progress = !quiet && Progress::stderr_is_terminal();
+  RunControl rc{.jobs = jobs_or_all_cores(jobs), .progress = !quiet && Progress::stderr_is_terminal(), .stop = stop};
   if (!shard.empty()) {
     unsigned k = 0, n = 0;
     char slash = 0;
@@ -240,6 +237,11 @@ std::string size_inputs(const Selection& selection, const std::vector<Problem>& 
   }
   if (!more.empty()) append(more);
   return out.empty() ? "the selected problems" : out;
+}
+
+unsigned jobs_or_all_cores(const std::optional<unsigned>& jobs) {
+  if (jobs == 0u) throw UsageError("--jobs: expected at least 1, got 0");
+  return jobs.value_or(default_jobs());
 }
 
 void require_positive(const std::string& option, double value) {

@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <stop_token>
 #include <string>
@@ -64,7 +65,7 @@ void add_plugin_option(CLI::App& app, std::vector<std::string>& files);
 [[nodiscard]] std::vector<IntegratorChoice> load_plugins(const std::vector<std::string>& files);
 
 struct Control {
-  unsigned jobs = 0;  // 0: all cores
+  std::optional<unsigned> jobs;  // none: all cores
   bool quiet = false;
   std::string shard;  // "K/N"
   std::string out = "results";
@@ -160,6 +161,9 @@ void refuse_if_too_large(const std::string& command, const MemoryEstimate& estim
 // 1000000 particles)", "--t-end 1e+09", or "the selected problems".
 [[nodiscard]] std::string size_inputs(const Selection& selection, const std::vector<Problem>& problems,
                                       const std::string& more = {});
+
+// --jobs: the number given, or all cores when none is. Throws UsageError on 0.
+[[nodiscard]] unsigned jobs_or_all_cores(const std::optional<unsigned>& jobs);
 
 // Throws UsageError naming the option when a value is not finite and > 0.
 void require_positive(const std::string& option, double value);

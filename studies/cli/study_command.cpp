@@ -31,8 +31,9 @@ CLI::App* add_study_subcommand(CLI::App& app, Invocation& inv, const StudyDescri
 
 int run_study(const StudyDescription& about, const StudyOptions& options, const std::string& command_line,
               const std::function<StudySize(const StudyInputs&)>& size, const std::function<int(StudyRun&)>& run) {
-  StudyInputs in{options.selection.load_problems(about.default_problems), options.selection.load_integrators(),
-                 options.control.run_control()};
+  StudyInputs in{.problems = options.selection.load_problems(about.default_problems),
+                 .integrators = options.selection.load_integrators(),
+                 .control = options.control.run_control()};
   if (size) {
     const StudySize s = size(in);
     refuse_if_too_large(about.name, s.estimate, size_inputs(options.selection, in.problems, s.inputs));

@@ -73,8 +73,8 @@ CLI::App* add_study_subcommand(CLI::App& app, Invocation& inv, const StudyDescri
 // What sets a study's size: its memory estimate, and what of its own options
 // to name in a refusal besides the selection ("--t-end 1e+09"; empty: none).
 struct StudySize {
-  MemoryEstimate estimate;
-  std::string inputs;
+  MemoryEstimate estimate{};
+  std::string inputs{};
 };
 
 // Loads the inputs, refuses a run whose `size` (when given) is more than the
