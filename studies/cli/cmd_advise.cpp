@@ -3,13 +3,11 @@
 #include "study_command.hpp"
 
 #include <odeval/runs/advice.hpp>
-#include <odeval/runs/manifest.hpp>
 
 namespace odeval::cli {
 
 using runs::AdviceResult;
 using runs::AdviceSettings;
-using runs::describe_references;
 using runs::parse_advice_target;
 using runs::run_advice;
 
@@ -43,8 +41,7 @@ int run(const AdviceSettings& s, StudyRun& study) {
   const AdviceResult r = run_advice(study.problems(), study.integrators(), s, study.control());
   const Table advice = r.table(), points = r.points_table();
   study.manifest["advice_target"] = s.target.text();
-  study.manifest["references_used"] = describe_references(r.references);
-  study.publish({&advice, &points}, advice);
+  study.publish({&advice, &points}, advice, r.references);
   return r.complete() ? 0 : kExitIncomplete;
 }
 

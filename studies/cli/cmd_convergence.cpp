@@ -2,7 +2,6 @@
 #include "study_command.hpp"
 
 #include <odeval/runs/convergence.hpp>
-#include <odeval/runs/manifest.hpp>
 
 #include <sstream>
 
@@ -11,7 +10,6 @@ namespace odeval::cli {
 using runs::convergence_memory;
 using runs::ConvergenceResult;
 using runs::ConvergenceSettings;
-using runs::describe_references;
 using runs::run_convergence;
 
 namespace {
@@ -61,8 +59,7 @@ StudySize size(const ConvergenceSettings& s, const StudyInputs& in) {
 int run(const ConvergenceSettings& s, StudyRun& study) {
   const ConvergenceResult r = run_convergence(study.problems(), study.integrators(), s, study.control());
   const Table points = r.points_table(), fits = r.fits_table();
-  study.manifest["references_used"] = describe_references(r.references);
-  study.publish({&points, &fits}, fits);
+  study.publish({&points, &fits}, fits, r.references);
   return r.complete() ? 0 : kExitIncomplete;
 }
 

@@ -4,13 +4,11 @@
 #include "study_command.hpp"
 
 #include <odeval/runs/crosscheck.hpp>
-#include <odeval/runs/manifest.hpp>
 
 namespace odeval::cli {
 
 using runs::CrosscheckResult;
 using runs::CrosscheckSettings;
-using runs::describe_references;
 using runs::run_crosscheck;
 
 namespace {
@@ -32,8 +30,7 @@ CrosscheckSettings settings(const CrosscheckSettings& s) {
 int run(const CrosscheckSettings& s, StudyRun& study) {
   const CrosscheckResult result = run_crosscheck(study.problems(), s, study.control());
   const Table t = result.table();
-  study.manifest["references_used"] = describe_references(result.truths);
-  study.publish({&t}, t);
+  study.publish({&t}, t, result.truths);
   return result.all_pass() ? 0 : kExitFailure;
 }
 

@@ -2,11 +2,9 @@
 #include "study_command.hpp"
 
 #include <odeval/runs/drift.hpp>
-#include <odeval/runs/manifest.hpp>
 
 namespace odeval::cli {
 
-using runs::describe_references;
 using runs::drift_memory;
 using runs::DriftResult;
 using runs::DriftSettings;
@@ -49,8 +47,7 @@ StudySize size(const DriftSettings& s, const StudyInputs& in) {
 int run(const DriftSettings& s, StudyRun& study) {
   const DriftResult r = run_drift(study.problems(), study.integrators(), s, study.control());
   const Table summary = r.summary_table(), series = r.series_table();
-  study.manifest["references_used"] = describe_references(r.references);
-  study.publish({&summary, &series}, summary);
+  study.publish({&summary, &series}, summary, r.references);
   return r.complete() ? 0 : kExitIncomplete;
 }
 

@@ -108,13 +108,12 @@ int run(const Options& o, StudyRun& study) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - options.started).count();
   study.manifest["wall_seconds"] = wall;
   study.manifest["phase_seconds"] = phases;
-  study.manifest["references_used"] = describe_references(conv.references);
   study.manifest["drift_references_used"] = describe_references(drift.references);
   const Table points = conv.points_table(), fits = conv.fits_table(), dsum = drift.summary_table(),
               dser = drift.series_table(), st = stab.table();
   std::vector<const Table*> tables = {&points, &fits, &dsum, &dser, &st, &wp.table, &traj};
   if (has_cloth) tables.push_back(&frames);
-  study.publish(tables, fits);
+  study.publish(tables, fits, conv.references);
   if (options.format.empty()) std::cout << to_markdown(dsum) << "\n" << to_markdown(st) << "\n";
   std::cerr << "odeval study: " << conv.cases.size() << " convergence, " << drift.cases.size() << " drift, "
             << stab.cases.size() << " stability cases in " << wall << " s (";

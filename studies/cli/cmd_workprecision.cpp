@@ -1,7 +1,6 @@
 // odeval workprecision: error against force evaluations and wall time.
 #include "study_command.hpp"
 
-#include <odeval/runs/manifest.hpp>
 #include <odeval/runs/workprecision.hpp>
 
 namespace odeval::cli {
@@ -9,7 +8,6 @@ namespace odeval::cli {
 using runs::convergence_memory;
 using runs::ConvergenceResult;
 using runs::ConvergenceSettings;
-using runs::describe_references;
 using runs::run_convergence;
 using runs::run_workprecision;
 using runs::WorkPrecisionResult;
@@ -27,8 +25,7 @@ int run(const Options&, StudyRun& study) {
   const ConvergenceResult conv =
       run_convergence(study.problems(), study.integrators(), ConvergenceSettings{}, study.control());
   const WorkPrecisionResult r = run_workprecision(study.problems(), conv, WorkPrecisionSettings{}, study.control());
-  study.manifest["references_used"] = describe_references(conv.references);
-  study.publish({&r.table}, r.table);
+  study.publish({&r.table}, r.table, conv.references);
   return r.complete && conv.complete() ? 0 : kExitIncomplete;
 }
 

@@ -5,6 +5,7 @@
 namespace odeval::cli {
 
 using output::prepare_output_dir;
+using runs::describe_references;
 using runs::make_manifest;
 
 StudyRun::StudyRun(const StudyDescription& about, const StudyOptions& options, StudyInputs inputs,
@@ -17,6 +18,12 @@ void StudyRun::publish(const std::vector<const Table*>& tables, const Table& sho
   full.update(manifest);
   if (about_.references) report_reference_work(about_.name, *inputs_.control.references, &full);
   cli::publish(options_.control, tables, shown, full);
+}
+
+void StudyRun::publish(const std::vector<const Table*>& tables, const Table& shown,
+                       const std::vector<references::ProblemReference>& references_used) {
+  manifest["references_used"] = describe_references(references_used);
+  publish(tables, shown);
 }
 
 CLI::App* add_study_subcommand(CLI::App& app, Invocation& inv, const StudyDescription& about, StudyOptions& options) {

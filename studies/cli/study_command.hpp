@@ -7,6 +7,8 @@
 
 #include "common.hpp"
 
+#include <odeval/references/problem_reference.hpp>
+
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -56,6 +58,10 @@ class StudyRun {
   // them, the command line) with `manifest` added; on a command that solves
   // references, says first how many it solved and records that in it.
   void publish(const std::vector<const Table*>& tables, const Table& shown) const;
+  // The same, the manifest naming the references the tables were measured
+  // against (references_used).
+  void publish(const std::vector<const Table*>& tables, const Table& shown,
+               const std::vector<references::ProblemReference>& references_used);
 
   // What the run adds to its tables' manifest.
   nlohmann::json manifest = nlohmann::json::object();
