@@ -2,6 +2,8 @@
 
 #include <odeval/runs/manifest.hpp>
 
+#include <utility>
+
 namespace odeval::cli {
 
 using output::prepare_output_dir;

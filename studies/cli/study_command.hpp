@@ -9,7 +9,9 @@
 
 #include <odeval/references/problem_reference.hpp>
 
+#include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -99,7 +101,7 @@ struct StudyCommand {
   // (only where Settings is Options): the options are the settings.
   Settings (*settings)(const Options&) = nullptr;
   StudySize (*size)(const Settings&, const StudyInputs&) = nullptr;  // nullptr: not estimated
-  int (*run)(const Settings&, StudyRun&) = nullptr;                  // its exit status
+  int (*run)(const Settings&, StudyRun&) = nullptr;                  // required; its exit status
 };
 
 template <class Options, class Settings>
@@ -108,6 +110,9 @@ void add_study_command(CLI::App& app, Invocation& inv, const StudyCommand<Option
     StudyOptions study;
     Options own;
   };
+  if (!command.run || (!std::is_same_v<Options, Settings> && !command.settings)) {
+    throw std::logic_error("study command " + command.about.name + ": no run, or no settings from its options");
+  }
   auto args = std::make_shared<Args>();
   auto about = std::make_shared<const StudyDescription>(command.about);
   CLI::App* cmd = add_study_subcommand(app, inv, *about, args->study);
