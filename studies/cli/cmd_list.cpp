@@ -26,6 +26,13 @@ void add_list(CLI::App& app, Invocation& inv) {
         std::cout << "Integrators:\n";
         for (const auto& e : integrator_catalog()) {
           std::cout << "  " << std::left << std::setw(28) << e.name << e.summary << "\n";
+          if (e.parameters.empty()) continue;
+          std::cout << "  " << std::setw(28) << ""
+                    << "parameters, as " << e.name << ":key=value,...:";
+          for (const IntegratorParameter& p : e.parameters) {
+            std::cout << " " << p.key << " (default " << p.default_value << ": " << p.meaning << ")";
+          }
+          std::cout << "\n";
         }
       }
       if (show("references")) {
