@@ -153,6 +153,40 @@ def stability_section(stability):
             matrix(stability, stability_cell), ""]
 
 
+FRAME_TIME = 1 / 60
+# The methods a game developer weighs at the frame time on a stiff cloth.
+FRAME_TIME_METHODS = ("xpbd", "xpbd:substeps=10,iterations=1", "implicit-euler", "implicit-euler-linear",
+                      "implicit-euler-linear-full")
+
+
+def frame_time_section(workprecision, stability, problem="cloth-stiff"):
+    """The stiff cloth at dt = 1/60 s: each method's error, whether it stays stable there, and its
+    work, beside CVODE BDF at its tolerances (from the work-precision and stability tables)."""
+    rows = [r for r in workprecision.rows_where(problem=problem)]
+    if not rows:
+        return []
+    stable = {}
+    if stability:
+        stable = {r.get("integrator"): r.get("stable_at_frame_time") for r in stability.rows_where(problem=problem)}
+    at_frame = [r for r in rows if r.get("kind") == "integrator" and finite_number(r.get("dt")) is not None
+                and abs(r["dt"] - FRAME_TIME) <= 1e-12 and r.get("method") in FRAME_TIME_METHODS]
+    at_frame.sort(key=lambda r: FRAME_TIME_METHODS.index(r["method"]))
+    table = [[r["method"], "dt = 1/60 s", number(r.get("error_position")), r.get("force_evaluations"),
+              r.get("linear_solves"), number(r.get("work")),
+              {True: "yes", False: "no"}.get(stable.get(r["method"]), "—"), r.get("status")] for r in at_frame]
+    table += [[r["method"], f"tolerance {number(r.get('tolerance'))}", number(r.get("error_position")),
+               r.get("force_evaluations"), r.get("linear_solves"), number(r.get("work")), "—", r.get("status")]
+              for r in rows if r.get("kind") == "reference" and str(r.get("method", "")).startswith("cvode-bdf")]
+    return ["## The stiff cloth at the frame time", "",
+            f"`{problem}` stepped at the frame time of a 60 Hz game: each method's largest position error "
+            "over the span (of the length scale), its force evaluations and linear solves, its work (force "
+            "evaluations plus the measured cost of its linear algebra, [metrics.md](metrics.md#cost)), and "
+            "whether a run at dt = 1/60 s stays stable; CVODE BDF at each tolerance of the work-precision "
+            "sweep beside them ([xpbd.md](xpbd.md)).", "",
+            md_table(["method", "step", "error", "force evaluations", "linear solves", "work",
+                      "stable at 1/60 s", "status"], table), ""]
+
+
 def header(results, generated_at):
     m = results.manifest()
     fits = results.get("convergence_fits")
@@ -181,4 +215,7 @@ def render_study_page(results, generated_at=None):
     stability = results.get("stability")
     if stability:
         out += stability_section(stability)
+    workprecision = results.get("workprecision")
+    if workprecision:
+        out += frame_time_section(workprecision, stability)
     return "\n".join(out).rstrip() + "\n"
