@@ -3,6 +3,7 @@
 // against its long double one), else rkf78-long-double on a non-stiff
 // problem (self-convergence) and gsl-rk8pd on a stiff one (against
 // rkf78-long-double).
+#include <odeval/core/integrate.hpp>
 #include <odeval/problems/catalog.hpp>
 #include <odeval/references/problem_reference.hpp>
 #include <odeval/references/reference_error.hpp>
@@ -22,6 +23,22 @@ namespace {
 
 std::vector<Real> convergence_times(const Problem& p) {
   return output_times(p.t0, p.t0 + p.run.t_end, p.run.output_interval);
+}
+
+TEST(ProblemReference, OutputTimesCountTheIntervalsByTheDriversRule) {
+  // 1 - 2e-10 is 4 - 8e-10 intervals of 0.25: a multiple by plan_steps' rule
+  // (to 1e-9 of a step), which the convergence study's span check and step
+  // counts use, so the last output time is the span's end, 4 x 0.25.
+  const Real t_end = 1 - 2e-10;
+  ASSERT_EQ(plan_steps(0, t_end, 0.25).miss, 0);
+  ASSERT_EQ(dividing_steps(t_end, 0.25), 4);
+  const std::vector<Real> times = output_times(0, t_end, 0.25);
+  ASSERT_EQ(times.size(), 4U);
+  EXPECT_EQ(times.back(), 1.0);
+  // Not a multiple: the whole intervals before the end.
+  EXPECT_EQ(output_times(0, 1.1, 0.25).size(), 4U);
+  EXPECT_EQ(dividing_steps(1.1, 0.25), 0);
+  EXPECT_TRUE(output_times(0, 0.2, 0.25).empty());
 }
 
 TEST(ProblemReference, TheDefaultIsTheClosedFormElseTheExtendedReferenceElseRk8pdOnStiffProblems) {

@@ -1,3 +1,4 @@
+#include <odeval/core/integrate.hpp>
 #include <odeval/references/metrics.hpp>
 #include <odeval/references/problem_reference.hpp>
 #include <odeval/references/reference_error.hpp>
@@ -42,7 +43,9 @@ std::unique_ptr<Reference> make_problem_reference(const Problem& p, const std::s
 
 std::vector<Real> output_times(Real t0, Real t_end, Real interval) {
   std::vector<Real> times;
-  const auto n = static_cast<std::int64_t>(std::floor((t_end - t0) / interval * (1 + 1e-12)));
+  // The driver's rule (plan_steps): a span that the convergence study takes
+  // as a multiple of the interval gets its last output time at its end.
+  const std::int64_t n = whole_steps(t0, t_end, interval);
   for (std::int64_t k = 1; k <= n; ++k) times.push_back(t0 + static_cast<Real>(k) * interval);
   return times;
 }

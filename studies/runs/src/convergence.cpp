@@ -43,13 +43,6 @@ constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
 
 Real span_end(const Problem& p, const ConvergenceSettings& s) { return s.t_end ? *s.t_end : p.run.t_end; }
 
-// The number of steps of size dt in `interval`, or 0 when dt does not
-// divide it (the driver's own rule: plan_steps).
-std::int64_t steps_in(Real interval, Real dt) {
-  const StepPlan plan = plan_steps(0, interval, dt);
-  return plan.steps >= 1 && plan.miss == 0 ? plan.steps : 0;
-}
-
 // The case's ladder as the fit sees it: a point is left out for the
 // reference below 100 times the reference's measured error (position or
 // velocity, as fitted).
@@ -86,7 +79,7 @@ template <class S>
 RunErrors run_against(const Problem& p, const BasicParticleSystem<S>& system, BasicIntegrator<S>& integrator, Real dt,
                       const ProblemReference& ref, const std::stop_token& stop) {
   RunErrors r;
-  const std::int64_t every = steps_in(p.run.output_interval, dt);
+  const std::int64_t every = dividing_steps(p.run.output_interval, dt);
   const std::int64_t steps = every * static_cast<std::int64_t>(ref.times.size());
   BasicState<S> s = scalar_cast<S>(p.initial);
   bool blown = false;
@@ -214,7 +207,7 @@ std::vector<Real> convergence_ladder(const Problem& p, const ConvergenceSettings
       throw std::invalid_argument("--dt: " + number_text(dt, 6) + " is longer than the time span " +
                                   number_text(span, 6));
     }
-    if (steps_in(p.run.output_interval, dt) == 0) {
+    if (dividing_steps(p.run.output_interval, dt) == 0) {
       throw std::invalid_argument("--dt: " + number_text(dt, 6) + " does not divide " + p.name + "'s output interval " +
                                   number_text(p.run.output_interval, 6) +
                                   " (errors are compared at output times common to the whole ladder)");

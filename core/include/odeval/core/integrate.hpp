@@ -11,6 +11,7 @@
 
 #include <odeval/core/integrator.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -35,6 +36,22 @@ struct StepPlan {
   plan.end = t0 + static_cast<Real>(plan.steps) * h;
   if (std::abs(ratio - static_cast<Real>(plan.steps)) > 1e-9) plan.miss = plan.end - t_end;
   return plan;
+}
+
+// The number of steps of size h in `span` when h divides it (plan_steps'
+// rule), else 0: the one test of "h divides the span" every study uses.
+[[nodiscard]] inline std::int64_t dividing_steps(Real span, Real h) {
+  const StepPlan plan = plan_steps(0, span, h);
+  return plan.steps >= 1 && plan.miss == 0 ? plan.steps : 0;
+}
+
+// The whole steps of size h from t0 that end at or before t_end, by the same
+// rule: plan_steps' count where h divides the span, else the floor of
+// (t_end - t0) / h (0 for a span shorter than h).
+[[nodiscard]] inline std::int64_t whole_steps(Real t0, Real t_end, Real h) {
+  const StepPlan plan = plan_steps(t0, t_end, h);
+  if (plan.miss == 0) return std::max<std::int64_t>(plan.steps, 0);
+  return std::max<std::int64_t>(static_cast<std::int64_t>(std::floor((t_end - t0) / h)), 0);
 }
 
 struct IntegrationOutcome {

@@ -98,7 +98,9 @@ struct ReferenceDifference {
 [[nodiscard]] ReferenceDifference reference_difference(const ProblemReference& a, const ProblemReference& b,
                                                        const Scales& scales);
 
-// Output times t0 + k * interval for k = 1 .. floor((t_end - t0) / interval).
+// Output times t0 + k * interval for k = 1 .. whole_steps(t0, t_end, interval)
+// (odeval/core/integrate.hpp): where the interval divides the span by the
+// driver's rule, the last of them is the span's end.
 [[nodiscard]] std::vector<Real> output_times(Real t0, Real t_end, Real interval);
 
 }  // namespace odeval::references
