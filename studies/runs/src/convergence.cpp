@@ -345,15 +345,59 @@ Table ConvergenceResult::points_table() const {
   return t;
 }
 
+namespace {
+
+// A verdict as a code (for machines: the report reads it) and as a sentence
+// (for people), one branch each.
+struct Verdict {
+  const char* code;
+  std::string sentence;
+};
+
+Verdict adequacy_of(const ConvergenceCase& c) {
+  const ReferenceError& re = c.reference_error;
+  if (!c.reference_failure.empty()) return {"reference_failed", "reference failed: " + c.reference_failure};
+  if (!re.measured()) return {"unmeasured", "unmeasured: the reference's error is unknown (" + re.method + ")"};
+  const std::size_t for_reference = c.fit_position.count(LeftOut::reference);
+  if (for_reference == 0) return {"adequate", "adequate: every error is above 100 x the reference's"};
+  const std::size_t valid = c.points.size() - c.fit_position.count(LeftOut::diverged);
+  return {"inadequate", "INADEQUATE: " + std::to_string(for_reference) + " of " + std::to_string(valid) +
+                            " errors are within 100 x the reference's " + number_text(re.position, 6)};
+}
+
+Verdict verdict_of(const ConvergenceCase& c) {
+  if (!c.reference_failure.empty()) return {"not_measured", "not measured"};
+  const OrderFit& f = c.fit_position;
+  const std::size_t for_reference = f.count(LeftOut::reference);
+  const std::size_t valid = c.points.size() - f.count(LeftOut::diverged);
+  if (f.ok) {
+    if (std::abs(f.order - c.expected_order) <= 0.3) return {"as_theory", "as theory"};
+    return {"differs", "DIFFERS from theory"};
+  }
+  if (valid > 0 && f.count(LeftOut::rounding) + for_reference == valid && for_reference < valid) {
+    return {"exact_to_rounding", "exact to rounding at every dt"};
+  }
+  if (for_reference > 0) {
+    return {"below_reference", "below what the reference resolves at " + std::to_string(for_reference) + " of " +
+                                   std::to_string(c.points.size()) + " dt"};
+  }
+  return {"no_asymptotic_range", "no asymptotic range"};
+}
+
+}  // namespace
+
 Table ConvergenceResult::fits_table() const {
   Table t;
   t.name = "convergence_fits";
   t.title = "Convergence: fitted orders";
-  t.columns = {"problem",  "integrator", "order",           "expected_order",         "order_velocity", "points_used",
-               "left_out", "reference",  "reference_error", "reference_error_method", "adequacy",       "verdict"};
+  t.columns = {"problem",     "integrator", "order",        "expected_order",  "order_velocity",
+               "points_used", "left_out",   "reference",    "reference_error", "reference_error_method",
+               "adequacy",    "verdict",    "verdict_code", "adequacy_code"};
   for (const auto& c : cases) {
     const ReferenceError& re = c.reference_error;
     const Cell error = re.measured() ? Cell{re.position} : Cell{};
+    const Verdict adequacy = adequacy_of(c);
+    const Verdict verdict = verdict_of(c);
     if (!c.reference_failure.empty()) {
       add_row(t, c.case_index,
               {c.problem,
@@ -366,38 +410,18 @@ Table ConvergenceResult::fits_table() const {
                c.reference,
                {},
                re.method,
-               "reference failed: " + c.reference_failure,
-               "not measured"});
+               adequacy.sentence,
+               verdict.sentence,
+               verdict.code,
+               adequacy.code});
       continue;
     }
     const OrderFit& f = c.fit_position;
     const auto used = static_cast<std::int64_t>(std::count(f.used.begin(), f.used.end(), true));
-    const std::size_t for_reference = f.count(LeftOut::reference);
-    const std::size_t valid = c.points.size() - f.count(LeftOut::diverged);
-    std::string adequacy;
-    if (!re.measured()) {
-      adequacy = "unmeasured: the reference's error is unknown (" + re.method + ")";
-    } else if (for_reference == 0) {
-      adequacy = "adequate: every error is above 100 x the reference's";
-    } else {
-      adequacy = "INADEQUATE: " + std::to_string(for_reference) + " of " + std::to_string(valid) +
-                 " errors are within 100 x the reference's " + number_text(re.position, 6);
-    }
-    std::string verdict;
-    if (f.ok) {
-      verdict = std::abs(f.order - c.expected_order) <= 0.3 ? "as theory" : "DIFFERS from theory";
-    } else if (valid > 0 && f.count(LeftOut::rounding) + for_reference == valid && for_reference < valid) {
-      verdict = "exact to rounding at every dt";
-    } else if (for_reference > 0) {
-      verdict = "below what the reference resolves at " + std::to_string(for_reference) + " of " +
-                std::to_string(c.points.size()) + " dt";
-    } else {
-      verdict = "no asymptotic range";
-    }
     add_row(t, c.case_index,
             {c.problem, c.integrator, f.ok ? Cell{f.order} : Cell{}, static_cast<std::int64_t>(c.expected_order),
              c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used, f.why, c.reference, error, re.method,
-             adequacy, verdict});
+             adequacy.sentence, verdict.sentence, verdict.code, adequacy.code});
   }
   t.notes.push_back(
       "order: least-squares slope of log error_position against log dt over the asymptotic range (docs/studies.md). "
@@ -412,6 +436,12 @@ Table ConvergenceResult::fits_table() const {
   t.notes.push_back(
       "expected_order: the theory of the scheme as implemented (docs/integrators.md): with "
       "velocity-dependent forces the explicit kicks of the splitting methods make them first order.");
+  t.notes.push_back(
+      "verdict_code: as_theory (the order within 0.3 of expected_order), differs, exact_to_rounding (every valid "
+      "error at the integrator's rounding or the reference's), below_reference (no fit, errors within 100 x the "
+      "reference's), no_asymptotic_range, not_measured (the reference failed). adequacy_code: adequate, inadequate "
+      "(errors within 100 x the reference's), unmeasured (the reference's error unknown), reference_failed. Each is "
+      "one-to-one with the sentence beside it.");
   return t;
 }
 
