@@ -249,7 +249,15 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
   Real lo = 0, hi = 0, dt = start;
   if (stable(dt)) {
     lo = dt;
-    for (hi = up * dt; stable(hi) && hi < c.span; hi *= 2) lo = hi;
+    // Up to the span: a dt stable there ends the search without an
+    // instability (an A-stable method on a spring).
+    for (hi = up * dt; stable(hi); hi *= 2) {
+      if (hi >= c.span) {
+        c.search_end_stable = true;
+        break;
+      }
+      lo = hi;
+    }
   } else {
     hi = dt;
     for (dt = hi / 2; dt >= floor; dt /= 2) {
@@ -311,6 +319,20 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
 
 }  // namespace
 
+Real theory_tolerance(const StabilitySettings& s) { return (s.grid_ratio - 1) + s.relative_tolerance; }
+
+const char* stability_verdict(const StabilityCase& c, Real tolerance) {
+  if (!c.bisected) return "not_bisected";
+  if (!c.largest_stable_dt) return "unstable";
+  // Stable at the search's end, and every dt below it: the figure is where
+  // the search stopped, not a limit.
+  if (c.search_end_stable && c.bisected_dt && *c.largest_stable_dt == *c.bisected_dt) return "no_limit_found";
+  if (!c.theoretical_dt) return "no_theory";
+  const Real ratio = *c.largest_stable_dt / *c.theoretical_dt;
+  if (std::abs(ratio - 1) <= tolerance) return "as_theory";
+  return ratio < 1 ? "below_theory" : "above_theory";
+}
+
 std::optional<LinearLimit> linear_stability_limit(const Problem& p, const IntegratorChoice& integrator, Real floor,
                                                   Real ceiling) {
   std::optional<LinearStepMap> map = LinearStepMap::make(p, integrator, floor);
@@ -333,6 +355,7 @@ StabilityResult run_stability(const std::vector<Problem>& problems, const std::v
     if (needed) frequencies[i] = computed_frequency(problems[i]);
   }
   StabilityResult result;
+  result.tolerance = theory_tolerance(settings);
   result.cases.resize(jobs.size());
   Progress progress("stability", jobs.size(), control.progress);
   parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
@@ -362,9 +385,9 @@ Table StabilityResult::table() const {
   t.title = "Stability: largest dt below which every dt is stable";
   // New columns go at the end: reports/odeval_report reads these by name,
   // and older tables must stay readable.
-  t.columns = {"problem",   "integrator",  "span", "largest_stable_dt",    "theoretical_dt",
-               "ratio",     "theory_note", "runs", "stable_at_frame_time", "islands",
-               "linear_dt", "resolution"};
+  t.columns = {"problem",   "integrator",  "span",        "largest_stable_dt",    "theoretical_dt",
+               "ratio",     "theory_note", "runs",        "stable_at_frame_time", "islands",
+               "linear_dt", "resolution",  "verdict_code"};
   for (const auto& c : cases) {
     std::vector<Cell> row = {c.problem, c.integrator, c.span};
     if (c.largest_stable_dt) {
@@ -385,6 +408,7 @@ Table StabilityResult::table() const {
       row.emplace_back(c.linear_unstable ? Cell{std::string("none")} : Cell{});
     }
     row.emplace_back(c.resolution);
+    row.emplace_back(std::string(stability_verdict(c, tolerance)));
     add_row(t, c.case_index, std::move(row));
   }
   t.notes.push_back(
@@ -405,6 +429,14 @@ Table StabilityResult::table() const {
       "A-stable, no linear limit (a measured limit is nonlinear: where Newton stops converging, or the midpoint "
       "rule's energy instability). stable_at_frame_time: one run at dt = 1/60 s, stiff problems only (\"not "
       "bisected\": an implicit method on a stiff problem, run at the frame time only).");
+  t.notes.push_back(
+      "verdict_code: as_theory where largest_stable_dt / theoretical_dt is within " + number_text(100 * tolerance, 3) +
+      "% of 1 (what the study resolves: the bisection's tolerance, 0.1% by default, plus the step of the grid "
+      "below it, 1%, between whose points an instability is unseen), below_theory or above_theory beyond it; "
+      "no_theory: a measured limit, no "
+      "formula; unstable: \"none\"; not_bisected; no_limit_found: every dt up to the span stable, so "
+      "largest_stable_dt is where the search stopped (the first doubling at or past the span, bisected against "
+      "the one below), not a limit (the implicit methods on the springs).");
   return t;
 }
 

@@ -106,10 +106,24 @@ struct StabilityCase {
   bool linear_unstable = false;
   int runs = 0;
   std::optional<bool> stable_at_frame_time;  // stiff problems only (span >= 1/60 s)
+  // The bracket's doubling reached the span with every dt stable: no
+  // instability was found, and the bisected figure is the search's end.
+  bool search_end_stable = false;
 };
+
+// The case's verdict as a code (the stability table's verdict_code): as_theory
+// when largest_stable_dt / theoretical_dt is within `tolerance` of 1,
+// below_theory, above_theory, no_theory (a limit, no formula), unstable
+// ("none"), not_bisected, no_limit_found (stable up to the search's end).
+[[nodiscard]] const char* stability_verdict(const StabilityCase& c, Real tolerance);
+
+// What the study resolves of a limit, relative: the bisection's tolerance
+// plus the grid's step (an instability between two grid points is unseen).
+[[nodiscard]] Real theory_tolerance(const StabilitySettings& s);
 
 struct StabilityResult {
   std::vector<StabilityCase> cases;
+  Real tolerance = theory_tolerance(StabilitySettings{});  // theory_tolerance of the settings run
   [[nodiscard]] output::Table table() const;
 };
 
