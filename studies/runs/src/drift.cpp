@@ -248,6 +248,20 @@ std::optional<Real> theoretical_energy_rate(const Problem& p, std::string_view i
   return std::nullopt;
 }
 
+std::optional<DriftClass> expected_drift_class(const Problem& p, const IntegratorTraits& integrator,
+                                               std::optional<Real> rate, Real span) {
+  if (!p.conserves_energy || p.system.velocity_dependent()) return std::nullopt;
+  if (rate) {
+    if (*rate == 0) return DriftClass::bounded;
+    return std::abs(*rate) * span >= kExponentialSpan ? DriftClass::exponential : DriftClass::secular;
+  }
+  // A symplectic method conserves a modified energy, within O(h^p) of E;
+  // a non-symplectic one of order p lets the error grow as h^p t.
+  if (integrator.symplectic) return DriftClass::bounded;
+  if (integrator.name == "rk4") return DriftClass::secular;
+  return std::nullopt;
+}
+
 const char* energy_trend(const std::vector<DriftSample>& samples) {
   bool below = true, above = true, beyond_rounding = false;
   for (const auto& smp : samples) {
@@ -391,6 +405,7 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
   c.t_end_miss = plan.miss;
   c.budget = !p.conserves_energy;
   c.theoretical_rate = theoretical_energy_rate(p, choice.name, dt);
+  c.expected_class = expected_drift_class(p, choice.make()->traits(), c.theoretical_rate, plan.end - p.t0);
   SampledRun run = sample_run(p, choice, dt, plan.steps, sample_steps(plan.steps, s.samples), ref, stop);
   c.samples = std::move(run.samples);
   c.max_momentum_drift = run.max_momentum_drift;
@@ -536,7 +551,9 @@ Table DriftResult::summary_table() const {
                "wall_seconds",
                "energy_trend",
                "reference_error",
-               "theoretical_rate"};
+               "theoretical_rate",
+               "status_code",
+               "expected_class"};
   for (const auto& c : cases) {
     const bool d = c.diverged;
     std::string status = !c.failure.empty() ? c.failure : d ? "diverged at t = " + number_text(c.diverged_at, 6) : "ok";
@@ -555,13 +572,28 @@ Table DriftResult::summary_table() const {
                     : "; position error unresolved: the reference's error is unknown";
     }
     add_row(t, c.case_index,
-            {c.problem, c.integrator, c.dt, c.t_end, c.budget ? "budget |E+W-E0|/Es" : "|E-E0|/Es",
-             d ? Cell{} : Cell{c.max_energy_error}, d ? Cell{} : Cell{c.final_energy_error}, to_string(c.fit.kind),
-             d ? Cell{} : Cell{c.fit.exponent}, d ? Cell{} : Cell{c.fit.rate}, d ? Cell{} : Cell{c.max_position_error},
-             d ? Cell{} : Cell{c.max_momentum_drift}, d ? Cell{} : Cell{c.max_angular_momentum_drift}, status,
-             c.wall_seconds, d ? Cell{} : Cell{std::string(energy_trend(c.samples))},
+            {c.problem,
+             c.integrator,
+             c.dt,
+             c.t_end,
+             c.budget ? "budget |E+W-E0|/Es" : "|E-E0|/Es",
+             d ? Cell{} : Cell{c.max_energy_error},
+             d ? Cell{} : Cell{c.final_energy_error},
+             to_string(c.fit.kind),
+             d ? Cell{} : Cell{c.fit.exponent},
+             d ? Cell{} : Cell{c.fit.rate},
+             d ? Cell{} : Cell{c.max_position_error},
+             d ? Cell{} : Cell{c.max_momentum_drift},
+             d ? Cell{} : Cell{c.max_angular_momentum_drift},
+             status,
+             c.wall_seconds,
+             d ? Cell{} : Cell{std::string(energy_trend(c.samples))},
              std::isfinite(c.reference_error) ? Cell{c.reference_error} : Cell{},
-             c.theoretical_rate ? Cell{*c.theoretical_rate} : Cell{}});
+             c.theoretical_rate ? Cell{*c.theoretical_rate} : Cell{},
+             std::string(!c.failure.empty() ? "failed"
+                         : d                ? "diverged"
+                                            : "ok"),
+             c.expected_class ? Cell{std::string(to_string(*c.expected_class))} : Cell{}});
   }
   t.notes.push_back(
       "class: bounded (envelope exponent < 0.3, or the error at the rounding level 1e-11 E_s), secular (power law "
@@ -588,6 +620,13 @@ Table DriftResult::summary_table() const {
   t.notes.push_back(
       "energy_trend: loss (every sample below E(0): the method damps), gain, mixed, or rounding (never beyond "
       "1e-11 E_s).");
+  t.notes.push_back(
+      "status_code: the status's first part: ok, diverged (a non-finite state, a blow-up or an energy gain past "
+      "half the scale), failed (a step failed: an implicit method's Newton iteration). expected_class: the class "
+      "theory expects (docs/studies.md): where theoretical_rate is known, bounded for 0, else exponential when |rate| "
+      "span >= 0.25 (explicit Euler's growth, backward Euler's decay), secular below it (rk4); elsewhere on "
+      "conservative problems bounded for the symplectic methods and secular for rk4; empty where theory says "
+      "nothing (with damping, drag or a drive the budget E + W is measured, of which it does not speak).");
   return t;
 }
 

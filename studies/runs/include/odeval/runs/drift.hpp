@@ -99,6 +99,20 @@ struct EnvelopeFit {
 // move one particle; empty elsewhere.
 [[nodiscard]] std::optional<Real> theoretical_energy_rate(const Problem& p, std::string_view integrator, Real h);
 
+// The class theory expects of `integrator` on `p` over `span`, where it says
+// one (docs/studies.md), from the integrator's traits and the problem's forces,
+// never from a run:
+//   - where the energy factor per step is known (`rate`, the theoretical
+//     rate of theoretical_energy_rate): bounded for a rate of 0, else
+//     exponential when |rate| span >= 0.25 (the classification's threshold),
+//     secular below it (rk4 on the spring);
+//   - otherwise on a conservative problem (position-only forces, no drive):
+//     bounded for a symplectic method, secular for rk4;
+//   - nothing elsewhere: with damping, drag or a drive the measure is the
+//     budget E + W, of which none of these theories speaks.
+[[nodiscard]] std::optional<DriftClass> expected_drift_class(const Problem& p, const IntegratorTraits& integrator,
+                                                             std::optional<Real> rate, Real span);
+
 struct DriftCase {
   std::int64_t case_index = 0;  // in the unsharded run
   std::string problem;
@@ -114,7 +128,8 @@ struct DriftCase {
   Real max_momentum_drift = 0;          // NaN where the problem does not conserve it
   Real max_angular_momentum_drift = 0;  // likewise
   EnvelopeFit fit;
-  std::optional<Real> theoretical_rate;  // theoretical_energy_rate, where known
+  std::optional<Real> theoretical_rate;      // theoretical_energy_rate, where known
+  std::optional<DriftClass> expected_class;  // expected_drift_class, where theory says one
   // For a diverged run: how the error grew until then, classified on a
   // second run over the steps before the divergence, sampled as densely as a
   // whole run (explicit Euler on the spring: exponential at its rate).
