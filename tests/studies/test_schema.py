@@ -79,3 +79,21 @@ def test_a_study_is_one_run_that_names_its_tables_and_their_files(results):
         doc["manifest"]["run"] = dict(doc["manifest"]["run"], **bad) if bad else {"id": runs[0]["id"]}
         with pytest.raises(jsonschema.ValidationError):
             jsonschema.validate(doc, SCHEMA, cls=jsonschema.Draft202012Validator)
+
+
+def test_the_verdict_codes_are_in_every_row_and_the_schema_rejects_an_unknown_one(results):
+    """The codes beside the sentences (docs/outputs.md): present in every row of the study's
+    tables, each one of its column's values, and a value outside them is refused."""
+    documents = {p.stem: json.loads(p.read_text()) for p in tables(results)}
+    codes = {"convergence_fits": ["verdict_code", "adequacy_code"], "stability": ["verdict_code"],
+             "drift": ["status_code", "expected_class"]}
+    assert set(codes) <= set(documents)
+    for table, columns in codes.items():
+        doc = documents[table]
+        assert doc["columns"][-len(columns) - 1:-1] == columns or doc["columns"][-len(columns):] == columns, table
+        for column in columns:
+            assert all(column in row for row in doc["rows"]), (table, column)
+            bad = copy.deepcopy(doc)
+            bad["rows"][0][column] = "as theory"
+            with pytest.raises(jsonschema.ValidationError):
+                jsonschema.validate(bad, SCHEMA, cls=jsonschema.Draft202012Validator)
