@@ -88,9 +88,10 @@ TEST(ConvergenceAdequacy, AWeakReferenceIsInadequate) {
   const ConvergenceResult r = run_convergence({make_problem("spring")}, choose({"rk4"}), s, {});
   ASSERT_EQ(r.cases.size(), 1u);
   const ConvergenceCase& c = r.cases.front();
-  ASSERT_TRUE(c.reference_error.measured()) << c.reference_error.method;
-  EXPECT_GT(c.reference_error.position, 1e-8);
-  EXPECT_EQ(c.reference_error.method, "against rkf78-long-double at 1e-16");
+  EXPECT_EQ(c.reference, r.references.front());  // one reference, held once
+  ASSERT_TRUE(c.reference->error.measured()) << c.reference->error.method;
+  EXPECT_GT(c.reference->error.position, 1e-8);
+  EXPECT_EQ(c.reference->error.method, "against rkf78-long-double at 1e-16");
   EXPECT_GT(c.fit_position.count(LeftOut::reference), 0u);
   const Table fits = r.fits_table();
   const auto column = [&](const std::string& name) {

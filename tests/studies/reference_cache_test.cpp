@@ -71,7 +71,8 @@ void expect_identical(const ProblemReference& a, const ProblemReference& b) {
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.settings, b.settings);
   EXPECT_EQ(a.failure, b.failure);
-  EXPECT_TRUE(same_bits(a.tolerance, b.tolerance));
+  EXPECT_TRUE(same_bits(a.relative_tolerance, b.relative_tolerance));
+  EXPECT_TRUE(same_bits(a.absolute_tolerance, b.absolute_tolerance));
   EXPECT_TRUE(same_bits(a.error.position, b.error.position)) << a.error.position << " vs " << b.error.position;
   EXPECT_TRUE(same_bits(a.error.velocity, b.error.velocity));
   EXPECT_EQ(a.error.method, b.error.method);

@@ -55,7 +55,7 @@ ProblemReference solve_problem_reference(const Problem& p, const std::vector<Rea
   ProblemReference out;
   out.problem = p.name;
   out.name = request.name.empty() ? default_reference(p) : request.name;
-  out.times = times;
+  out.times = times;  // kept where the solver fails
   ReferenceOptions options = reference_options(p, request);
   options.stop = stop;
   // Unknown names throw: a usage error.
@@ -64,10 +64,7 @@ ProblemReference solve_problem_reference(const Problem& p, const std::vector<Rea
   try {
     ReferenceSolution sol = reference->solve(p.system, p.initial, p.t0, times);
     out.solve_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
-    out.settings = sol.settings;
-    out.tolerance = sol.relative_tolerance;
-    out.states = std::move(sol.states);
-    out.statistics = sol.statistics;
+    static_cast<ReferenceSolution&>(out) = std::move(sol);
   } catch (const ReferenceFailure& e) {
     out.solve_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
     out.failure = e.what();

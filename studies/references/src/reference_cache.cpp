@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the layout below changes: an old file is then a miss.
-constexpr std::string_view kMagic = "odeval reference cache entry, format 3\n";
+constexpr std::string_view kMagic = "odeval reference cache entry, format 4\n";
 
 // Little-endian fields, whatever the host's byte order.
 class Writer {
@@ -112,7 +112,8 @@ std::string payload_of(const std::string& key_text, const ProblemReference& ref)
   w.text(ref.name);
   w.text(ref.settings);
   w.text(ref.failure);
-  w.f64(ref.tolerance);
+  w.f64(ref.relative_tolerance);
+  w.f64(ref.absolute_tolerance);
   w.f64(ref.error.position);
   w.f64(ref.error.velocity);
   w.text(ref.error.method);
@@ -137,7 +138,8 @@ ProblemReference parse_payload(std::string_view payload, const std::string& key_
   ref.name = r.text();
   ref.settings = r.text();
   ref.failure = r.text();
-  ref.tolerance = r.f64();
+  ref.relative_tolerance = r.f64();
+  ref.absolute_tolerance = r.f64();
   ref.error.position = r.f64();
   ref.error.velocity = r.f64();
   ref.error.method = r.text();
@@ -174,7 +176,7 @@ std::optional<ProblemReference> ReferenceCache::load(const std::string& key_text
   const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   try {
     if (in.bad()) throw std::runtime_error("cannot read it");
-    if (file.compare(0, kMagic.size(), kMagic) != 0) throw std::runtime_error("not an odeval cache entry of format 3");
+    if (file.compare(0, kMagic.size(), kMagic) != 0) throw std::runtime_error("not an odeval cache entry of format 4");
     std::string_view rest = std::string_view(file).substr(kMagic.size());
     Reader header(rest.substr(0, std::min<std::size_t>(8, rest.size())));
     const std::uint64_t size = header.u64();

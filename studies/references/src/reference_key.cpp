@@ -55,7 +55,7 @@ std::optional<std::string> reference_key_text(const Problem& p, const std::vecto
     return std::nullopt;
   }
   const std::string name = request.name.empty() ? default_reference(p) : request.name;
-  std::string key = "odeval reference cache key, format 3\n";
+  std::string key = "odeval reference cache key, format 4\n";
   key += "revision: " + build.revision + "\n";
   key += "uncommitted change: " + (build.tree_hash.empty() ? std::string("none") : build.tree_hash) + "\n";
   key += "libraries: " + build.libraries + "\n";

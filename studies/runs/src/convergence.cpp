@@ -52,7 +52,7 @@ OrderFit fit_of(const ConvergenceCase& c, bool velocity, OrderFitRule rule) {
     ladder.push_back({pt.dt, velocity ? pt.error_velocity : pt.error_position, !pt.diverged,
                       velocity ? pt.rounding_velocity : pt.rounding_position});
   }
-  const Real e = velocity ? c.reference_error.velocity : c.reference_error.position;
+  const Real e = velocity ? c.reference->error.velocity : c.reference->error.position;
   if (std::isfinite(e)) rule.reference_floor = std::max(rule.reference_floor, 100 * e);
   return fit_order(ladder, rule);
 }
@@ -240,24 +240,24 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   result.references.resize(problems.size());
   const auto solve = [&](std::size_t i) {
     const Problem& p = problems[i];
-    result.references[i] = solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
-                                           ReferenceRequest{.name = settings.reference,
-                                                            .measure_error = true,
-                                                            .max_steps = settings.reference_max_steps,
-                                                            .tolerance = settings.reference_tolerance});
+    result.references[i] = std::make_shared<const ProblemReference>(
+        solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
+                        ReferenceRequest{.name = settings.reference,
+                                         .measure_error = true,
+                                         .max_steps = settings.reference_max_steps,
+                                         .tolerance = settings.reference_tolerance}));
   };
   const auto problem_of = [&](std::size_t n) { return jobs[n].problem; };
   parallel_for_after(problems.size(), jobs.size(), control.jobs, control.stop, solve, problem_of, [&](std::size_t n) {
     const Problem& p = problems[jobs[n].problem];
     const IntegratorChoice& choice = integrators[jobs[n].integrator];
-    const ProblemReference& ref = result.references[jobs[n].problem];
+    const ProblemReference& ref = *result.references[jobs[n].problem];
     ConvergenceCase& c = result.cases[n];
     c.case_index = static_cast<std::int64_t>(jobs[n].problem * integrators.size() + jobs[n].integrator);
     c.problem = p.name;
     c.integrator = choice.name;
     c.expected_order = choice.make()->order_on(p.system);
-    c.reference = ref.name + (ref.settings.empty() ? "" : " (" + ref.settings + ")");
-    c.reference_error = ref.error;
+    c.reference = result.references[jobs[n].problem];
     if (!ref.ok()) {
       c.reference_failure = ref.failure;
     } else {
@@ -275,7 +275,7 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
 
 bool ConvergenceResult::complete() const {
   for (const auto& r : references) {
-    if (!r.ok()) return false;
+    if (!r->ok()) return false;
   }
   return true;
 }
@@ -298,7 +298,7 @@ Table ConvergenceResult::points_table() const {
                "reference_error",
                "error_position_long_double"};
   for (const auto& c : cases) {
-    if (!c.reference_failure.empty()) {
+    if (!c.reference->ok()) {
       add_row(t, c.case_index,
               {c.problem,
                c.integrator,
@@ -309,13 +309,13 @@ Table ConvergenceResult::points_table() const {
                {},
                {},
                false,
-               "reference failed: " + c.reference_failure,
+               "reference failed: " + c.reference->failure,
                {},
                {},
                {}});
       continue;
     }
-    const Cell reference_error = c.reference_error.measured() ? Cell{c.reference_error.position} : Cell{};
+    const Cell reference_error = c.reference->error.measured() ? Cell{c.reference->error.position} : Cell{};
     for (std::size_t k = 0; k < c.points.size(); ++k) {
       const auto& pt = c.points[k];
       Cell local;
@@ -355,8 +355,8 @@ struct Verdict {
 };
 
 Verdict adequacy_of(const ConvergenceCase& c) {
-  const ReferenceError& re = c.reference_error;
-  if (!c.reference_failure.empty()) return {"reference_failed", "reference failed: " + c.reference_failure};
+  const ReferenceError& re = c.reference->error;
+  if (!c.reference->ok()) return {"reference_failed", "reference failed: " + c.reference->failure};
   if (!re.measured()) return {"unmeasured", "unmeasured: the reference's error is unknown (" + re.method + ")"};
   const std::size_t for_reference = c.fit_position.count(LeftOut::reference);
   if (for_reference == 0) return {"adequate", "adequate: every error is above 100 x the reference's"};
@@ -366,7 +366,7 @@ Verdict adequacy_of(const ConvergenceCase& c) {
 }
 
 Verdict verdict_of(const ConvergenceCase& c) {
-  if (!c.reference_failure.empty()) return {"not_measured", "not measured"};
+  if (!c.reference->ok()) return {"not_measured", "not measured"};
   const OrderFit& f = c.fit_position;
   const std::size_t for_reference = f.count(LeftOut::reference);
   const std::size_t valid = c.points.size() - f.count(LeftOut::diverged);
@@ -394,11 +394,11 @@ Table ConvergenceResult::fits_table() const {
                "points_used", "left_out",   "reference",    "reference_error", "reference_error_method",
                "adequacy",    "verdict",    "verdict_code", "adequacy_code"};
   for (const auto& c : cases) {
-    const ReferenceError& re = c.reference_error;
+    const ReferenceError& re = c.reference->error;
     const Cell error = re.measured() ? Cell{re.position} : Cell{};
     const Verdict adequacy = adequacy_of(c);
     const Verdict verdict = verdict_of(c);
-    if (!c.reference_failure.empty()) {
+    if (!c.reference->ok()) {
       add_row(t, c.case_index,
               {c.problem,
                c.integrator,
@@ -407,7 +407,7 @@ Table ConvergenceResult::fits_table() const {
                {},
                {},
                {},
-               c.reference,
+               c.reference->label(),
                {},
                re.method,
                adequacy.sentence,
@@ -420,8 +420,8 @@ Table ConvergenceResult::fits_table() const {
     const auto used = static_cast<std::int64_t>(std::count(f.used.begin(), f.used.end(), true));
     add_row(t, c.case_index,
             {c.problem, c.integrator, f.ok ? Cell{f.order} : Cell{}, static_cast<std::int64_t>(c.expected_order),
-             c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used, f.why, c.reference, error, re.method,
-             adequacy.sentence, verdict.sentence, verdict.code, adequacy.code});
+             c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used, f.why, c.reference->label(), error,
+             re.method, adequacy.sentence, verdict.sentence, verdict.code, adequacy.code});
   }
   t.notes.push_back(
       "order: least-squares slope of log error_position against log dt over the asymptotic range (docs/studies.md). "

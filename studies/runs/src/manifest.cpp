@@ -39,20 +39,32 @@ nlohmann::json describe(const Problem& p) {
 
 }  // namespace
 
+namespace {
+
+nlohmann::json describe_reference(const ProblemReference& r) {
+  return {{"problem", r.problem},
+          {"outputs", r.times.size()},
+          {"reference", r.name},
+          {"settings", r.settings},
+          {"error_position", r.error.measured() ? nlohmann::json(r.error.position) : nlohmann::json()},
+          {"error_velocity", r.error.measured() ? nlohmann::json(r.error.velocity) : nlohmann::json()},
+          {"error_method", r.error.method},
+          {"solve_seconds", r.solve_seconds},
+          {"error_seconds", r.error.seconds},
+          {"failure", r.failure}};
+}
+
+}  // namespace
+
 nlohmann::json describe_references(const std::vector<ProblemReference>& references) {
   nlohmann::json out = nlohmann::json::array();
-  for (const ProblemReference& r : references) {
-    out.push_back({{"problem", r.problem},
-                   {"outputs", r.times.size()},
-                   {"reference", r.name},
-                   {"settings", r.settings},
-                   {"error_position", r.error.measured() ? nlohmann::json(r.error.position) : nlohmann::json()},
-                   {"error_velocity", r.error.measured() ? nlohmann::json(r.error.velocity) : nlohmann::json()},
-                   {"error_method", r.error.method},
-                   {"solve_seconds", r.solve_seconds},
-                   {"error_seconds", r.error.seconds},
-                   {"failure", r.failure}});
-  }
+  for (const ProblemReference& r : references) out.push_back(describe_reference(r));
+  return out;
+}
+
+nlohmann::json describe_references(const std::vector<std::shared_ptr<const ProblemReference>>& references) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& r : references) out.push_back(describe_reference(*r));
   return out;
 }
 

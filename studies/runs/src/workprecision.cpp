@@ -40,7 +40,7 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
       const std::vector<Cell> cost = cost_cells(integrator_cost(pt.force_evaluations, pt.linear_algebra));
       row.insert(row.end(), cost.begin(), cost.end());
       row.insert(row.end(), {pt.diverged ? Cell{} : Cell{pt.error_position}, pt.wall_seconds,
-                             pt.diverged ? "diverged" : "ok", judged_by(c.reference_error)});
+                             pt.diverged ? "diverged" : "ok", judged_by(c.reference->error)});
       add_row(t, c.case_index, std::move(row));
     }
   }
@@ -77,7 +77,7 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
     const Job& job = jobs[n];
     const Problem& p = problems[job.problem];
-    const ProblemReference& truth = convergence.references[job.problem];
+    const ProblemReference& truth = *convergence.references[job.problem];
     std::vector<Cell> row = {p.name, job.reference, "reference", {}, job.tolerance};
     if (!truth.ok()) {
       failed[n] = true;

@@ -28,24 +28,23 @@ struct ReferenceError {
   [[nodiscard]] bool measured() const { return std::isfinite(position); }
 };
 
-struct ProblemReference {
+// The solution itself (times, states, statistics, tolerances and the
+// solver's own description, `settings`) is the reference library's
+// ReferenceSolution, held once; a problem's reference adds whose it is,
+// which solver, whether it failed and its measured error.
+struct ProblemReference : ReferenceSolution {
   std::string problem;   // the problem's name
   std::string name;      // "closed-form", "gsl-rk8pd", ...
-  std::string settings;  // the solver's own description
-  std::vector<Real> times;
-  std::vector<State> states;
-  SolverStatistics statistics;
   std::string failure;   // non-empty when the reference failed (names the solver's flag)
-  Real tolerance = 0;    // the solver's rtol = atol (scaled by L, V); 0 for a closed form
   ReferenceError error;  // measured when the request asked for it
   // Wall time of the solve (a reference served from the cache keeps the time
   // measured when it was computed).
   Real solve_seconds = 0;
   [[nodiscard]] bool ok() const { return failure.empty(); }
+  // "name (settings)", or the name alone where the solver gave no settings.
+  [[nodiscard]] std::string label() const { return name + (settings.empty() ? "" : " (" + settings + ")"); }
 };
 
-// Everything besides the problem and the output times that decides a
-// reference solution: which solver, its settings, and the cross-check.
 // Everything besides the problem and the output times that decides a
 // reference solution: which solver, its settings, and whether its error is
 // measured.

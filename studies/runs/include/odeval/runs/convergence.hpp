@@ -11,6 +11,7 @@
 #include <odeval/runs/fit.hpp>
 
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -57,15 +58,20 @@ struct ConvergenceCase {
   std::vector<ConvergencePoint> points;
   OrderFit fit_position;
   OrderFit fit_velocity;
-  std::string reference_failure;               // non-empty: the case could not be measured
-  std::string reference;                       // its name and settings
-  references::ReferenceError reference_error;  // measured (reference_error.hpp)
+  // The problem's reference, shared with every case of the problem and with
+  // ConvergenceResult::references: its name, settings, failure and measured
+  // error are read there.
+  std::shared_ptr<const references::ProblemReference> reference;
+  // The reference's failure (non-empty: the case could not be measured), as
+  // the gates read it.
+  std::string reference_failure;
 };
 
 struct ConvergenceResult {
   std::vector<ConvergenceCase> cases;
-  std::vector<references::ProblemReference> references;  // one per problem, in problem order
-  std::int64_t total_cases = 0;                          // in the unsharded run
+  // One per problem, in problem order, shared with the cases.
+  std::vector<std::shared_ptr<const references::ProblemReference>> references;
+  std::int64_t total_cases = 0;  // in the unsharded run
   [[nodiscard]] output::Table points_table() const;
   [[nodiscard]] output::Table fits_table() const;
   [[nodiscard]] bool complete() const;  // no reference failed

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,8 @@ namespace odeval::runs {
 // tolerances), their measured errors, how they were measured, and the
 // seconds each solve and measurement took.
 [[nodiscard]] nlohmann::json describe_references(const std::vector<references::ProblemReference>& references);
+// The same, of references a study shares with its cases (the convergence study's).
+[[nodiscard]] nlohmann::json describe_references(
+    const std::vector<std::shared_ptr<const references::ProblemReference>>& references);
 
 }  // namespace odeval::runs
