@@ -104,8 +104,8 @@ TEST(StiffStability, TheFrameTimeColumnComesLastAndOnlyForStiffProblems) {
   const Table t = r.table();
   // The report reads the first columns by name; new ones are appended.
   const std::vector<std::string> expected = {
-      "problem", "integrator",           "span",    "largest_stable_dt", "theoretical_dt", "ratio", "theory_note",
-      "runs",    "stable_at_frame_time", "islands", "linear_dt",         "resolution"};
+      "problem", "integrator",           "span",    "largest_stable_dt", "theoretical_dt", "ratio",       "theory_note",
+      "runs",    "stable_at_frame_time", "islands", "linear_dt",         "resolution",     "verdict_code"};
   EXPECT_EQ(t.columns, expected);
   ASSERT_EQ(t.rows.size(), 2u);
   const std::size_t frame = column(t, "stable_at_frame_time");
