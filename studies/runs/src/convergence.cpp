@@ -43,13 +43,6 @@ constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
 
 Real span_end(const Problem& p, const ConvergenceSettings& s) { return s.t_end ? *s.t_end : p.run.t_end; }
 
-// The number of steps of size dt in `interval`, or 0 when dt does not
-// divide it (the driver's own rule: plan_steps).
-std::int64_t steps_in(Real interval, Real dt) {
-  const StepPlan plan = plan_steps(0, interval, dt);
-  return plan.steps >= 1 && plan.miss == 0 ? plan.steps : 0;
-}
-
 // The case's ladder as the fit sees it: a point is left out for the
 // reference below 100 times the reference's measured error (position or
 // velocity, as fitted).
@@ -59,7 +52,7 @@ OrderFit fit_of(const ConvergenceCase& c, bool velocity, OrderFitRule rule) {
     ladder.push_back({pt.dt, velocity ? pt.error_velocity : pt.error_position, !pt.diverged,
                       velocity ? pt.rounding_velocity : pt.rounding_position});
   }
-  const Real e = velocity ? c.reference_error.velocity : c.reference_error.position;
+  const Real e = velocity ? c.reference->error.velocity : c.reference->error.position;
   if (std::isfinite(e)) rule.reference_floor = std::max(rule.reference_floor, 100 * e);
   return fit_order(ladder, rule);
 }
@@ -86,7 +79,7 @@ template <class S>
 RunErrors run_against(const Problem& p, const BasicParticleSystem<S>& system, BasicIntegrator<S>& integrator, Real dt,
                       const ProblemReference& ref, const std::stop_token& stop) {
   RunErrors r;
-  const std::int64_t every = steps_in(p.run.output_interval, dt);
+  const std::int64_t every = dividing_steps(p.run.output_interval, dt);
   const std::int64_t steps = every * static_cast<std::int64_t>(ref.times.size());
   BasicState<S> s = scalar_cast<S>(p.initial);
   bool blown = false;
@@ -214,7 +207,7 @@ std::vector<Real> convergence_ladder(const Problem& p, const ConvergenceSettings
       throw std::invalid_argument("--dt: " + number_text(dt, 6) + " is longer than the time span " +
                                   number_text(span, 6));
     }
-    if (steps_in(p.run.output_interval, dt) == 0) {
+    if (dividing_steps(p.run.output_interval, dt) == 0) {
       throw std::invalid_argument("--dt: " + number_text(dt, 6) + " does not divide " + p.name + "'s output interval " +
                                   number_text(p.run.output_interval, 6) +
                                   " (errors are compared at output times common to the whole ladder)");
@@ -247,24 +240,24 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   result.references.resize(problems.size());
   const auto solve = [&](std::size_t i) {
     const Problem& p = problems[i];
-    result.references[i] = solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
-                                           ReferenceRequest{.name = settings.reference,
-                                                            .measure_error = true,
-                                                            .max_steps = settings.reference_max_steps,
-                                                            .tolerance = settings.reference_tolerance});
+    result.references[i] = std::make_shared<const ProblemReference>(
+        solve_reference(control, p, output_times(p.t0, span_end(p, settings), p.run.output_interval),
+                        ReferenceRequest{.name = settings.reference,
+                                         .measure_error = true,
+                                         .max_steps = settings.reference_max_steps,
+                                         .tolerance = settings.reference_tolerance}));
   };
   const auto problem_of = [&](std::size_t n) { return jobs[n].problem; };
   parallel_for_after(problems.size(), jobs.size(), control.jobs, control.stop, solve, problem_of, [&](std::size_t n) {
     const Problem& p = problems[jobs[n].problem];
     const IntegratorChoice& choice = integrators[jobs[n].integrator];
-    const ProblemReference& ref = result.references[jobs[n].problem];
+    const ProblemReference& ref = *result.references[jobs[n].problem];
     ConvergenceCase& c = result.cases[n];
     c.case_index = static_cast<std::int64_t>(jobs[n].problem * integrators.size() + jobs[n].integrator);
     c.problem = p.name;
     c.integrator = choice.name;
     c.expected_order = choice.make()->order_on(p.system);
-    c.reference = ref.name + (ref.settings.empty() ? "" : " (" + ref.settings + ")");
-    c.reference_error = ref.error;
+    c.reference = result.references[jobs[n].problem];
     if (!ref.ok()) {
       c.reference_failure = ref.failure;
     } else {
@@ -282,7 +275,7 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
 
 bool ConvergenceResult::complete() const {
   for (const auto& r : references) {
-    if (!r.ok()) return false;
+    if (!r->ok()) return false;
   }
   return true;
 }
@@ -305,7 +298,7 @@ Table ConvergenceResult::points_table() const {
                "reference_error",
                "error_position_long_double"};
   for (const auto& c : cases) {
-    if (!c.reference_failure.empty()) {
+    if (!c.reference->ok()) {
       add_row(t, c.case_index,
               {c.problem,
                c.integrator,
@@ -316,13 +309,13 @@ Table ConvergenceResult::points_table() const {
                {},
                {},
                false,
-               "reference failed: " + c.reference_failure,
+               "reference failed: " + c.reference->failure,
                {},
                {},
                {}});
       continue;
     }
-    const Cell reference_error = c.reference_error.measured() ? Cell{c.reference_error.position} : Cell{};
+    const Cell reference_error = c.reference->error.measured() ? Cell{c.reference->error.position} : Cell{};
     for (std::size_t k = 0; k < c.points.size(); ++k) {
       const auto& pt = c.points[k];
       Cell local;
@@ -352,16 +345,60 @@ Table ConvergenceResult::points_table() const {
   return t;
 }
 
+namespace {
+
+// A verdict as a code (for machines: the report reads it) and as a sentence
+// (for people), one branch each.
+struct Verdict {
+  const char* code;
+  std::string sentence;
+};
+
+Verdict adequacy_of(const ConvergenceCase& c) {
+  const ReferenceError& re = c.reference->error;
+  if (!c.reference->ok()) return {"reference_failed", "reference failed: " + c.reference->failure};
+  if (!re.measured()) return {"unmeasured", "unmeasured: the reference's error is unknown (" + re.method + ")"};
+  const std::size_t for_reference = c.fit_position.count(LeftOut::reference);
+  if (for_reference == 0) return {"adequate", "adequate: every error is above 100 x the reference's"};
+  const std::size_t valid = c.points.size() - c.fit_position.count(LeftOut::diverged);
+  return {"inadequate", "INADEQUATE: " + std::to_string(for_reference) + " of " + std::to_string(valid) +
+                            " errors are within 100 x the reference's " + number_text(re.position, 6)};
+}
+
+Verdict verdict_of(const ConvergenceCase& c) {
+  if (!c.reference->ok()) return {"not_measured", "not measured"};
+  const OrderFit& f = c.fit_position;
+  const std::size_t for_reference = f.count(LeftOut::reference);
+  const std::size_t valid = c.points.size() - f.count(LeftOut::diverged);
+  if (f.ok) {
+    if (std::abs(f.order - c.expected_order) <= 0.3) return {"as_theory", "as theory"};
+    return {"differs", "DIFFERS from theory"};
+  }
+  if (valid > 0 && f.count(LeftOut::rounding) + for_reference == valid && for_reference < valid) {
+    return {"exact_to_rounding", "exact to rounding at every dt"};
+  }
+  if (for_reference > 0) {
+    return {"below_reference", "below what the reference resolves at " + std::to_string(for_reference) + " of " +
+                                   std::to_string(c.points.size()) + " dt"};
+  }
+  return {"no_asymptotic_range", "no asymptotic range"};
+}
+
+}  // namespace
+
 Table ConvergenceResult::fits_table() const {
   Table t;
   t.name = "convergence_fits";
   t.title = "Convergence: fitted orders";
-  t.columns = {"problem",  "integrator", "order",           "expected_order",         "order_velocity", "points_used",
-               "left_out", "reference",  "reference_error", "reference_error_method", "adequacy",       "verdict"};
+  t.columns = {"problem",     "integrator", "order",        "expected_order",  "order_velocity",
+               "points_used", "left_out",   "reference",    "reference_error", "reference_error_method",
+               "adequacy",    "verdict",    "verdict_code", "adequacy_code"};
   for (const auto& c : cases) {
-    const ReferenceError& re = c.reference_error;
+    const ReferenceError& re = c.reference->error;
     const Cell error = re.measured() ? Cell{re.position} : Cell{};
-    if (!c.reference_failure.empty()) {
+    const Verdict adequacy = adequacy_of(c);
+    const Verdict verdict = verdict_of(c);
+    if (!c.reference->ok()) {
       add_row(t, c.case_index,
               {c.problem,
                c.integrator,
@@ -370,41 +407,21 @@ Table ConvergenceResult::fits_table() const {
                {},
                {},
                {},
-               c.reference,
+               c.reference->label(),
                {},
                re.method,
-               "reference failed: " + c.reference_failure,
-               "not measured"});
+               adequacy.sentence,
+               verdict.sentence,
+               verdict.code,
+               adequacy.code});
       continue;
     }
     const OrderFit& f = c.fit_position;
     const auto used = static_cast<std::int64_t>(std::count(f.used.begin(), f.used.end(), true));
-    const std::size_t for_reference = f.count(LeftOut::reference);
-    const std::size_t valid = c.points.size() - f.count(LeftOut::diverged);
-    std::string adequacy;
-    if (!re.measured()) {
-      adequacy = "unmeasured: the reference's error is unknown (" + re.method + ")";
-    } else if (for_reference == 0) {
-      adequacy = "adequate: every error is above 100 x the reference's";
-    } else {
-      adequacy = "INADEQUATE: " + std::to_string(for_reference) + " of " + std::to_string(valid) +
-                 " errors are within 100 x the reference's " + number_text(re.position, 6);
-    }
-    std::string verdict;
-    if (f.ok) {
-      verdict = std::abs(f.order - c.expected_order) <= 0.3 ? "as theory" : "DIFFERS from theory";
-    } else if (valid > 0 && f.count(LeftOut::rounding) + for_reference == valid && for_reference < valid) {
-      verdict = "exact to rounding at every dt";
-    } else if (for_reference > 0) {
-      verdict = "below what the reference resolves at " + std::to_string(for_reference) + " of " +
-                std::to_string(c.points.size()) + " dt";
-    } else {
-      verdict = "no asymptotic range";
-    }
     add_row(t, c.case_index,
             {c.problem, c.integrator, f.ok ? Cell{f.order} : Cell{}, static_cast<std::int64_t>(c.expected_order),
-             c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used, f.why, c.reference, error, re.method,
-             adequacy, verdict});
+             c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used, f.why, c.reference->label(), error,
+             re.method, adequacy.sentence, verdict.sentence, verdict.code, adequacy.code});
   }
   t.notes.push_back(
       "order: least-squares slope of log error_position against log dt over the asymptotic range (docs/studies.md). "
@@ -419,6 +436,12 @@ Table ConvergenceResult::fits_table() const {
   t.notes.push_back(
       "expected_order: the theory of the scheme as implemented (docs/integrators.md): with "
       "velocity-dependent forces the explicit kicks of the splitting methods make them first order.");
+  t.notes.push_back(
+      "verdict_code: as_theory (the order within 0.3 of expected_order), differs, exact_to_rounding (every valid "
+      "error at the integrator's rounding or the reference's), below_reference (no fit, errors within 100 x the "
+      "reference's), no_asymptotic_range, not_measured (the reference failed). adequacy_code: adequate, inadequate "
+      "(errors within 100 x the reference's), unmeasured (the reference's error unknown), reference_failed. Each is "
+      "one-to-one with the sentence beside it.");
   return t;
 }
 
