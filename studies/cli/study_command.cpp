@@ -22,12 +22,6 @@ void StudyRun::publish(const std::vector<const Table*>& tables, const Table& sho
   cli::publish(options_.control, tables, shown, full);
 }
 
-void StudyRun::publish(const std::vector<const Table*>& tables, const Table& shown,
-                       const std::vector<references::ProblemReference>& references_used) {
-  manifest["references_used"] = describe_references(references_used);
-  publish(tables, shown);
-}
-
 CLI::App* add_study_subcommand(CLI::App& app, Invocation& inv, const StudyDescription& about, StudyOptions& options) {
   CLI::App* cmd = app.add_subcommand(about.name, about.description);
   options.selection.add_options(*cmd, about.integrators);

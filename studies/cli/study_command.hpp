@@ -8,6 +8,7 @@
 #include "common.hpp"
 
 #include <odeval/references/problem_reference.hpp>
+#include <odeval/runs/manifest.hpp>
 
 #include <functional>
 #include <memory>
@@ -61,9 +62,12 @@ class StudyRun {
   // references, says first how many it solved and records that in it.
   void publish(const std::vector<const Table*>& tables, const Table& shown) const;
   // The same, the manifest naming the references the tables were measured
-  // against (references_used).
-  void publish(const std::vector<const Table*>& tables, const Table& shown,
-               const std::vector<references::ProblemReference>& references_used);
+  // against (references_used): ProblemReferences, or shared pointers to them.
+  template <class References>
+  void publish(const std::vector<const Table*>& tables, const Table& shown, const References& references_used) {
+    manifest["references_used"] = runs::describe_references(references_used);
+    publish(tables, shown);
+  }
 
   // What the run adds to its tables' manifest.
   nlohmann::json manifest = nlohmann::json::object();

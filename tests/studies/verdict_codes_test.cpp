@@ -230,6 +230,15 @@ TEST(VerdictCodes, ExpectedDriftClassesComeFromTheTraitsAndTheForces) {
   EXPECT_EQ(expected_drift_class(kepler, traits("implicit-midpoint"), std::nullopt, span), DriftClass::bounded);
   EXPECT_EQ(expected_drift_class(kepler, traits("rk4"), std::nullopt, span), DriftClass::secular);
   EXPECT_EQ(expected_drift_class(kepler, traits("explicit-euler"), std::nullopt, span), std::nullopt);
+  // A constant force alone: unbounded motion, no modified-energy bound. The
+  // energy error is m g times the position error: g h t / 2 for the
+  // first-order methods, symplectic or not; zero to rounding for those of
+  // order 2 and more, exact on the parabola.
+  const Problem fall = make_problem("free-fall");
+  EXPECT_EQ(expected_drift_class(fall, traits("symplectic-euler"), std::nullopt, span), DriftClass::secular);
+  EXPECT_EQ(expected_drift_class(fall, traits("explicit-euler"), std::nullopt, span), DriftClass::secular);
+  EXPECT_EQ(expected_drift_class(fall, traits("velocity-verlet"), std::nullopt, span), DriftClass::bounded);
+  EXPECT_EQ(expected_drift_class(fall, traits("rk4"), std::nullopt, span), DriftClass::bounded);
   // Damping or a drive: the budget, of which these theories say nothing.
   EXPECT_EQ(expected_drift_class(damped, traits("velocity-verlet"), std::nullopt, span), std::nullopt);
   EXPECT_EQ(expected_drift_class(driven, traits("symplectic-euler"), std::nullopt, span), std::nullopt);

@@ -1,3 +1,4 @@
+#include <odeval/core/forces/uniform_gravity.hpp>
 #include <odeval/core/number_text.hpp>
 
 #include <odeval/execution/interrupt.hpp>
@@ -255,8 +256,19 @@ std::optional<DriftClass> expected_drift_class(const Problem& p, const Integrato
     if (*rate == 0) return DriftClass::bounded;
     return std::abs(*rate) * span >= kExponentialSpan ? DriftClass::exponential : DriftClass::secular;
   }
-  // A symplectic method conserves a modified energy, within O(h^p) of E;
-  // a non-symplectic one of order p lets the error grow as h^p t.
+  // Under a constant force alone the motion is unbounded and the
+  // modified-energy argument below does not apply: the energy error is m g
+  // times the position error, exact (rounding) for the methods of order 2
+  // and more, which integrate the parabola exactly, and g h t / 2 (growing
+  // as t) for the first-order ones, symplectic or not.
+  const auto& forces = p.system.forces();
+  const bool constant_force_only = !forces.empty() && std::all_of(forces.begin(), forces.end(), [](const auto& f) {
+    return dynamic_cast<const BasicUniformGravity<Real>*>(f.get()) != nullptr;
+  });
+  if (constant_force_only) return integrator.order >= 2 ? DriftClass::bounded : DriftClass::secular;
+  // A symplectic method conserves a modified energy, within O(h^p) of E,
+  // while the motion stays bounded; a non-symplectic one of order p lets the
+  // error grow as h^p t.
   if (integrator.symplectic) return DriftClass::bounded;
   if (integrator.name == "rk4") return DriftClass::secular;
   return std::nullopt;
