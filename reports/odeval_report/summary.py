@@ -25,11 +25,14 @@ class Summary:
 
 
 def order_summary(summary, fits, integrators):
-    wanted = ["problem", "integrator", "order", "order_velocity", "expected_order", "verdict", "adequacy"]
+    wanted = ["problem", "integrator", "order", "order_velocity", "expected_order", "verdict_code", "adequacy_code",
+              "verdict", "adequacy"]
     summary.order_columns = [c for c in wanted if c in fits.columns]
     rows = sorted(fits.rows, key=lambda r: (str(r.get("problem")), integrators.sort_key(r.get("integrator"))))
     summary.order_rows = [[r.get(c) for c in summary.order_columns] for r in rows]
-    summary.order_counts = sorted(Counter(str(r.get("verdict")) for r in rows).items())
+    # Counted by the machine-readable code; a table without one (an older odeval) counts as "—".
+    coded = "verdict_code" in fits.columns
+    summary.order_counts = sorted(Counter(str(r.get("verdict_code")) if coded else "—" for r in rows).items())
 
 
 def drift_summary(summary, drift, integrators):

@@ -45,20 +45,3 @@ def esc(value):
 
 def md_cell(value):
     return format_value(value).replace("|", "\\|").replace("\n", " ")
-
-
-VERDICT_GOOD = ("as theory", "bounded", "pass", "passed", "ok", "agree", "agrees")
-VERDICT_BAD = ("differs", "diverged", "exponential", "fail", "failed", "disagree")
-
-
-def verdict_tone(text):
-    """good / bad / neutral, for colour AND a symbol (the page must read in greyscale too)."""
-    t = str(text or "").strip().lower()
-    if any(t.startswith(b) or b in t.split() for b in VERDICT_BAD) or "differs" in t:
-        return "bad"
-    if any(t == g or t.startswith(g) for g in VERDICT_GOOD):
-        return "good"
-    return "neutral"
-
-
-TONE_SYMBOL = {"good": "✓", "bad": "✗", "neutral": "•"}
