@@ -82,19 +82,77 @@ def series_rows(series_table, problem):
     return dt, [r for r in rows if r.get("dt") == dt]
 
 
+WINDOWS = 28  # logarithmically spaced windows over the run for the envelope
+BAND_DECADES = 1.5
+
+
+def envelope(points):
+    """(t, max, min) over logarithmically spaced windows of t > 0: the error's envelope (what grows)
+    and the lower edge of the band the raw oscillating curve fills."""
+    points = [(t, e) for t, e, _ in points if t > 0]
+    if not points:
+        return []
+    lo, hi = points[0][0], points[-1][0]
+    if hi <= lo:
+        return [(hi, max(e for _, e in points), min(e for _, e in points))]
+    edges = [lo * (hi / lo) ** (k / WINDOWS) for k in range(WINDOWS + 1)]
+    out, k = [], 0
+    for a, b in zip(edges, edges[1:]):
+        window = []
+        while k < len(points) and points[k][0] <= b * (1 + 1e-12):
+            if points[k][0] >= a:
+                window.append(points[k][1])
+            k += 1
+        if window:
+            out.append((b, max(window), min(window)))
+    return out
+
+
 def energy_figure(problem, series_table, drift_table, scales, styles, folder):
     dt, rows = series_rows(series_table, problem)
     integrators = integrators_of(rows, styles.integrators)
     t_scale, t_label, time_note = scales.time_axis(problem)
-    drawn = series_points(rows, integrators, "rel_energy_error", t_scale, positive_t=False)
+    drawn = series_points(rows, integrators, "rel_energy_error", t_scale, positive_t=True)
     if not drawn:
         return None
     classes = drift_classes(drift_table, problem, dt)
     measure = next((r.get("measure") for r in classes.values() if r.get("measure")), None)
-    png, svg = series_figure(drawn, lambda n: class_label(n, classes.get(n)), styles, folder,
-                             f"energy_{slug(problem)}", t_label, "relative energy error |ΔE| / E_s",
-                             f"{problem}: energy error, dt = {dt:.4g}")
-    caption = (f"Relative energy error against time at the common step dt = {dt:.4g}; legend: the drift class "
+    handles = [method_handle(styles.integrator(n), label=class_label(n, classes.get(n))) for n, _ in drawn]
+    labels = [h.get_label() for h in handles]
+    fig, (ax,) = new_figure(1, width_per_panel=8.0, height=4.6, legend_labels=labels)
+    xs, ys = [], []
+    for index, (name, points) in enumerate(drawn):
+        style = styles.integrator(name)
+        edge = envelope(points)
+        if not edge:
+            continue
+        ts = [p[0] for p in edge]
+        # The band's lower edge no further than BAND_DECADES below the envelope: an oscillation through
+        # zero would otherwise draw spikes down the whole axis.
+        floor = [max(p[2], p[1] * 10.0 ** -BAND_DECADES) for p in edge]
+        ax.fill_between(ts, floor, [p[1] for p in edge], color=style["color"], alpha=0.1, linewidth=0, zorder=1)
+        ax.plot(ts, [p[1] for p in edge], color=style["color"], linestyle=style["linestyle"], marker=style["marker"],
+                markevery=marker_spacing(len(edge), index, markers=6), markersize=5, markeredgecolor="black",
+                markeredgewidth=0.4, zorder=2)
+        xs += ts
+        ys += [p[1] for p in edge] + floor
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    x_lim = log_limits(xs, pad=1.2)
+    y_lim = log_limits(ys, pad=2.0)
+    if x_lim and y_lim:
+        draw_power_guides(ax, x_lim, y_lim, [1, 2], "t^")
+        ax.set_xlim(*x_lim)
+        ax.set_ylim(*y_lim)
+    ax.set_xlabel(t_label)
+    ax.set_ylabel("relative energy error |ΔE| / E_s")
+    ax.set_title(f"{problem}: energy error envelope, dt = {dt:.4g}")
+    figure_legend_below(fig, handles, labels)
+    png, svg = save_figure(fig, folder, f"energy_{slug(problem)}")
+    caption = (f"Relative energy error at the common step dt = {dt:.4g}, log-log: the line is its maximum over "
+               f"{WINDOWS} logarithmically spaced windows of time (the envelope), the faint band the range the raw "
+               f"curve sweeps in each window (down to {BAND_DECADES:g} decades below the envelope); grey guides: growth as t and t^2. A bounded error keeps a flat "
+               "envelope, a secular one climbs along a guide, an exponential one bends up. Legend: the drift class "
                "(bounded, secular with its power of t, exponential, diverged). ")
     if measure:
         caption += f"Measure: {measure}. "
