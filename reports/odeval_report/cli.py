@@ -9,20 +9,21 @@ import multiprocessing
 import os
 import sys
 
-from . import fig_advice, fig_convergence, fig_drift, fig_stability, fig_trajectories, fig_workprecision
+from . import fig_animation, fig_advice, fig_convergence, fig_drift, fig_stability, fig_trajectories, fig_workprecision
 from .figure_common import Scales
-from .html_page import render_html
+from .html_page import TABLES_PAGE, render_index, render_tables
 from .integrators import Integrators
 from .runs import check_runs
 from .style import StyleBook, report_style
 from .summary import build_summary
 from .summary_md import render_summary_md
+from .verdicts import verdict_matrix
 from .tables import REPORT_SUBDIR, ReportError, load_results
 
 EXIT_INPUT_ERROR = 2
 
 # Each family module offers problems(results) and draw(problem, results, scales, styles, folder).
-FIGURE_FAMILIES = [fig_convergence, fig_drift, fig_workprecision, fig_stability, fig_trajectories, fig_advice]
+FIGURE_FAMILIES = [fig_animation, fig_convergence, fig_drift, fig_workprecision, fig_stability, fig_trajectories, fig_advice]
 JOBS_VARIABLE = "ODEVAL_REPORT_JOBS"  # worker processes for the figures; 1 draws them in this process
 
 # What the workers draw from: set before the pool forks, so the tables are not pickled per job.
@@ -34,7 +35,9 @@ SKIPPED_WITHOUT = {
     "drift_series": "energy and position error against time",
     "workprecision": "work-precision plots",
     "stability": "stability bar charts",
-    "trajectories": "phase portraits, orbits and cloth frames",
+    "trajectories": "phase portraits and orbits",
+    "animation_frames": "animations of the light problems (rope, orbits)",
+    "animation_cloth": "the cloth's meshes and animation",
 }
 
 
@@ -42,7 +45,7 @@ def prepare_report_folder(folder):
     """Creates DIR/report and removes figures of an earlier run (a problem may have gone)."""
     os.makedirs(folder, exist_ok=True)
     for name in sorted(os.listdir(folder)):
-        if name.endswith((".png", ".svg")) or name in ("index.html", "summary.md"):
+        if name.endswith((".png", ".svg", ".gif", ".mp4")) or name in ("index.html", TABLES_PAGE, "summary.md"):
             os.remove(os.path.join(folder, name))
 
 
@@ -123,7 +126,10 @@ def make_report(results_folder):
     records = draw_figures(results, scales, styles, report_folder)
     notes = skipped_notes(results)
     summary = build_summary(results, integrators)
-    write_text(os.path.join(report_folder, "index.html"), render_html(results, summary, records, notes, runs))
+    matrix = verdict_matrix(results, integrators)
+    write_text(os.path.join(report_folder, "index.html"),
+               render_index(results, matrix, integrators, summary, records, notes, runs, scales))
+    write_text(os.path.join(report_folder, TABLES_PAGE), render_tables(results, runs))
     write_text(os.path.join(report_folder, "summary.md"), render_summary_md(results, summary, records, notes, runs))
     return report_folder, records
 

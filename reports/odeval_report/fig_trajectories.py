@@ -6,6 +6,7 @@ x-y plane, the cloth a few frames as point clouds."""
 import re
 
 
+from . import fig_animation
 from .figure_common import FigureRecord, integrators_of, new_figure, problems_of, slug
 from .fig_drift import common_dt
 from .style import REFERENCE_TRACE, save_figure
@@ -165,11 +166,12 @@ def table_of(problem, results):
 
 
 def problems(results):
+    drawn_as_meshes = set(fig_animation.mesh_problems(results))
     found = []
     for name in TRAJECTORY_TABLES:
         table = results.get(name)
         if table is not None:
-            found += [p for p in problems_of(table) if p not in found]
+            found += [p for p in problems_of(table) if p not in found and p not in drawn_as_meshes]
     return found
 
 

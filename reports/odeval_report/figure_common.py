@@ -16,8 +16,9 @@ class FigureRecord:
     problem: str
     title: str
     caption: str
-    png: str       # file names inside the report folder (relative links)
-    svg: str
+    png: str       # file names inside the report folder (relative links); an animation's GIF
+    svg: str       # "" for an animation
+    mp4: str = ""  # an animation's MP4, where ffmpeg wrote one
 
 
 def slug(text):

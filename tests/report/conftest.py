@@ -9,3 +9,6 @@ sys.dont_write_bytecode = True
 for folder in (os.path.join(REPO, "reports"), os.path.join(REPO, "tests", "support")):
     if folder not in sys.path:
         sys.path.insert(0, folder)
+
+# The tests draw a few frames of each animation, not the report's full count.
+os.environ.setdefault("ODEVAL_REPORT_FRAMES", "4")

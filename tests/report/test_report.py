@@ -77,15 +77,23 @@ def convergence_tables(folder):
                              "diverged at t = 3.2" if diverged else "ok", 0.001, 1e-15, None])
             fits.append([problem, name, order + 0.01, order, order - 0.02, 5, "dt = 0.25 (pre-asymptotic)",
                          "closed-form", 1e-15, "closed form in double against long double",
-                         "adequate: every error is above 100 x the reference's", "as theory"])
-    fits[-1][-1] = "DIFFERS from theory"
+                         "adequate: every error is above 100 x the reference's", "as theory", "as_theory",
+                         "adequate"])
+    fits[-1][-3] = "DIFFERS from theory"
+    fits[-1][-2] = "differs"
     write_table(folder, "convergence", ["problem", "integrator", "dt", "steps", "force_evaluations",
                                         "error_position", "error_velocity", "local_order", "in_fit", "status",
                                         "wall_seconds", "reference_error", "error_position_long_double"], rows,
                 notes=["errors / L over 10 output times"])
     write_table(folder, "convergence_fits", ["problem", "integrator", "order", "expected_order", "order_velocity",
                                              "points_used", "left_out", "reference", "reference_error",
-                                             "reference_error_method", "adequacy", "verdict"], fits)
+                                             "reference_error_method", "adequacy", "verdict", "verdict_code",
+                                             "adequacy_code"], fits)
+
+
+# What theory expects of each method's energy error (rk4: none stated, so its secular class is no verdict).
+EXPECTED_CLASS = {"explicit-euler": "exponential", "symplectic-euler": "bounded", "velocity-verlet": "bounded",
+                  "rk4": "", "forest-ruth": "secular"}
 
 
 def drift_tables(folder):
@@ -102,11 +110,11 @@ def drift_tables(folder):
                           "secular": 1e-10 * (t + 1)}[classes[name]]
                 series.append([problem, name, dt, t, energy if i else 0.0, 1e-6 * (t + 1) ** (1 + (not _))])
             summary.append([problem, name, dt, 300 * period, "energy", 1e-3, 1e-4, classes[name], 1.0, 0.1, 1e-2,
-                            1e-12, 1e-12, "ok", 0.1])
+                            1e-12, 1e-12, "ok", 0.1, "ok", EXPECTED_CLASS[name]])
     write_table(folder, "drift", ["problem", "integrator", "dt", "t_end", "measure", "max_rel_energy_error",
                                   "final_rel_energy_error", "class", "growth_exponent", "growth_rate",
                                   "max_position_error", "max_momentum_drift", "max_angular_momentum_drift",
-                                  "status", "wall_seconds"], summary)
+                                  "status", "wall_seconds", "status_code", "expected_class"], summary)
     write_table(folder, "drift_series", ["problem", "integrator", "dt", "t", "rel_energy_error", "position_error"],
                 series)
 
@@ -115,9 +123,12 @@ def other_tables(folder):
     limits = {"explicit-euler": None, "symplectic-euler": 2.0, "velocity-verlet": 2.0, "rk4": 2.828,
               "forest-ruth": 1.5735}
     stability = [["spring", n, "none" if limits[n] is None else 0.99 * limits[n], limits[n],
-                  None if limits[n] is None else 0.99, "h w < limit", 40] for n, _, _ in INTEGRATORS]
+                  None if limits[n] is None else 0.99, "h w < limit", 40, None,
+                  "unstable" if limits[n] is None else "as_theory"] for n, _, _ in INTEGRATORS]
+    # An implicit method that stayed stable to the search's end: "no limit up to 1000".
+    stability.append(["spring", "implicit-euler", 1000.0, None, None, "A-stable", 12, None, "no_limit_found"])
     write_table(folder, "stability", ["problem", "integrator", "span", "largest_stable_dt", "theoretical_dt",
-                                      "ratio", "theory_note", "runs"],
+                                      "ratio", "theory_note", "runs", "stable_at_frame_time", "verdict_code"],
                 [[r[0], r[1], "100 periods"] + r[2:] for r in stability])
     work = []
     for name, order, _ in INTEGRATORS:
@@ -156,12 +167,45 @@ def trajectory_table(folder):
     write_table(folder, "trajectories", columns, rows)
 
 
+ANIMATION_FRAMES = 8
+
+
+def animation_tables(folder):
+    """A rope of 5 particles swinging down (springs i, i+1) and two bodies on a circle, each method
+    drifting off the reference a little; explicit Euler's rope diverges half way (empty positions)."""
+    particles = 5
+    columns = ["problem", "integrator", "dt", "frame", "t"] + [f"{a}{i}" for i in range(particles) for a in "xyz"]
+    rows = []
+    for problem in ("rope", "kepler-circular"):
+        for name in ["reference"] + [n for n, _, _ in INTEGRATORS]:
+            off = 0.0 if name == "reference" else 0.02 * (1 + [n for n, _, _ in INTEGRATORS].index(name))
+            for k in range(ANIMATION_FRAMES + 1):
+                t = 0.25 * k
+                state = []
+                for p in range(particles):
+                    if problem == "rope":
+                        angle = (1 + off) * 0.8 * math.sin(t) - math.pi / 2
+                        state += [p * 0.2 * math.cos(angle), p * 0.2 * math.sin(angle), 0.0]
+                    elif p < 2:
+                        a = (1 + off) * t + math.pi * p
+                        state += [math.cos(a), math.sin(a), 0.0]
+                    else:
+                        state += [None] * 3
+                if name == "explicit-euler" and problem == "rope" and k > ANIMATION_FRAMES // 2:
+                    state = [None] * len(state)
+                rows.append([problem, name, None if name == "reference" else 0.05, k, t] + state)
+    write_table(folder, "animation_frames", columns, rows)
+    write_table(folder, "animation_frames_springs", ["problem", "i", "j"],
+                [["rope", i, i + 1] for i in range(particles - 1)])
+
+
 def write_synthetic_results(folder):
     os.makedirs(folder, exist_ok=True)
     convergence_tables(folder)
     drift_tables(folder)
     other_tables(folder)
     trajectory_table(folder)
+    animation_tables(folder)
     return folder
 
 
@@ -188,6 +232,12 @@ def built(results_dir):
     report = os.path.join(results_dir, "report")
     with open(os.path.join(report, "index.html"), encoding="utf-8") as f:
         return results_dir, report, f.read()
+
+
+def tables_text(report):
+    """tables.html: every raw table and the manifest."""
+    with open(os.path.join(report, "tables.html"), encoding="utf-8") as f:
+        return f.read()
 
 
 def load(results_dir, name):
@@ -252,7 +302,7 @@ def run_script(*args, jobs=None):
 
 def report_bytes(report):
     return {name: open(os.path.join(report, name), "rb").read() for name in sorted(os.listdir(report))
-            if name.endswith((".png", ".svg"))}
+            if name.endswith((".png", ".svg", ".gif"))}
 
 
 # ---------------------------------------------------------------- the report on good inputs
@@ -271,7 +321,8 @@ def test_every_expected_figure_is_written_and_not_empty(built):
 
 
 def test_every_json_table_appears_in_the_html(built):
-    results_dir, _, page = built
+    results_dir, report, _ = built
+    page = tables_text(report)
     tables = [n[:-5] for n in sorted(os.listdir(results_dir)) if n.endswith(".json")]
     assert tables
     for name in tables:
@@ -280,26 +331,37 @@ def test_every_json_table_appears_in_the_html(built):
         assert html.escape(title) in page, f"the title of {name} is not in index.html"
 
 
-def test_html_has_summary_before_tables_figures_and_manifest(built):
-    _, _, page = built
-    positions = [page.index(f'<section id="{s}">') for s in ("summary", "tables", "figures", "manifest")]
-    assert positions == sorted(positions)
+def test_index_opens_on_the_matrix_then_the_problems_and_tables_have_a_page(built):
+    results_dir, report, page = built
+    glance = page.index('<section id="glance">')
+    problems = [m.start() for m in re.finditer(r'<section id="problem-', page)]
+    assert problems and glance < min(problems)
+    assert '<section id="tables">' not in page
+    tables = tables_text(report)
+    assert tables.index('<section id="tables">') < tables.index('<section id="manifest">')
+
+
+def page_ids(text):
+    return set(re.findall(r'\bid="([^"]+)"', text))
 
 
 def test_html_has_no_absolute_paths_and_no_missing_links(built):
-    results_dir, report, page = built
-    assert results_dir not in page and os.path.realpath(results_dir) not in page
-    assert REPO not in page
-    assert not re.search(r"(?<![\w.:/~<-])/(?:home|root|tmp|usr|opt|work|var|mnt|Users)/", page)
-    collector = LinkCollector()
-    collector.feed(page)
-    assert collector.links
-    for link in collector.links:
-        if link.startswith("#"):
-            assert f'id="{link[1:]}"' in page, f"dangling anchor {link}"
-            continue
-        assert not re.match(r"^(/|file:|[A-Za-z]:\\|[a-z]+://)", link), f"non-relative link {link}"
-        assert os.path.isfile(os.path.normpath(os.path.join(report, link))), f"link to a missing file: {link}"
+    results_dir, report, index = built
+    pages = {"index.html": index, "tables.html": tables_text(report)}
+    for name, page in pages.items():
+        assert results_dir not in page and os.path.realpath(results_dir) not in page
+        assert REPO not in page
+        assert not re.search(r"(?<![\w.:/~<-])/(?:home|root|tmp|usr|opt|work|var|mnt|Users)/", page)
+        collector = LinkCollector()
+        collector.feed(page)
+        assert collector.links
+        for link in collector.links:
+            target, _, fragment = html.unescape(link).partition("#")
+            assert not re.match(r"^(/|file:|[A-Za-z]:\\|[a-z]+://)", target), f"non-relative link {link}"
+            if target:
+                assert os.path.isfile(os.path.normpath(os.path.join(report, target))), f"link to a missing file: {link}"
+            if fragment:
+                assert fragment in page_ids(pages[target or name]), f"{name}: dangling anchor {link}"
 
 
 def test_summary_md_lists_the_verdicts(built):
@@ -328,7 +390,8 @@ def test_two_runs_give_identical_figures(built):
 
 
 def test_every_table_names_the_run_it_comes_from(built):
-    results_dir, report, page = built
+    results_dir, report, _ = built
+    page = tables_text(report)
     with open(os.path.join(report, "summary.md"), encoding="utf-8") as f:
         summary = f.read()
     for name in sorted(n[:-5] for n in os.listdir(results_dir) if n.endswith(".json")):
@@ -344,14 +407,16 @@ def test_every_table_names_the_run_it_comes_from(built):
 
 # ---------------------------------------------------------------- synthetic-only checks of content
 
-def test_synthetic_summary_shows_orders_drift_classes_and_gates(built):
+def test_synthetic_matrix_shows_orders_drift_classes_stability_and_gates(built):
     results_dir, _, page = built
     if load(results_dir, "gates") is None or "…/build/odeval" not in page:
         pytest.skip("checks the synthetic results' verdicts")
-    summary = page[page.index('<section id="summary">'):page.index('<section id="tables">')]
-    assert "Accuracy gates" in summary and "✗ fail" in summary and "✓ pass" in summary
-    assert "DIFFERS from theory" in summary and "as theory" in summary
-    assert "exponential" in summary and "bounded" in summary and "secular" in summary
+    glance = page[page.index('<section id="glance">'):page.index('<section id="problem-')]
+    assert "Accuracy gates" in glance and "✗ fail" in glance and "✓ pass" in glance
+    assert 'href="#order-kepler-circular-forest-ruth"' in glance and "p 4.01 ≠ 4" in glance
+    assert "exponential" in glance and "bounded ≠ secular" in glance and "• secular" in glance
+    assert "✗ unstable" in glance and "none to 1000" in glance
+    assert '<th class="problem"><a href="#problem-spring">spring</a></th>' in glance
     assert "…/build/odeval" in page  # the command line, without the machine's folders
 
 
@@ -493,8 +558,12 @@ def small_results(tmp_path):
 
 
 def report_page(folder):
-    with open(os.path.join(folder, "report", "index.html"), encoding="utf-8") as f:
-        return f.read()
+    """index.html and tables.html, one after the other."""
+    pages = []
+    for name in ("index.html", "tables.html"):
+        with open(os.path.join(folder, "report", name), encoding="utf-8") as f:
+            pages.append(f.read())
+    return "\n".join(pages)
 
 
 def test_one_run_is_one_result_without_a_warning(tmp_path, capsys):

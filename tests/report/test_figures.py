@@ -1,0 +1,116 @@
+"""What the figures draw, read from the matplotlib objects before they are saved: stability on a
+logarithmic axis with "no limit up to X" as an open arrow (never a bar), the energy error as an
+envelope on log-log axes, meshes as springs (lines), animations that update their artists."""
+
+import os
+
+import pytest
+from matplotlib.collections import LineCollection, PolyCollection
+from matplotlib.patches import Rectangle
+from matplotlib.text import Annotation
+
+from odeval_report import fig_animation, fig_drift, fig_stability
+from odeval_report.figure_common import Scales
+from odeval_report.integrators import Integrators
+from odeval_report.style import StyleBook, report_style
+from odeval_report.tables import load_results
+
+from test_report import ANIMATION_FRAMES, write_synthetic_results
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory):
+    return load_results(write_synthetic_results(str(tmp_path_factory.mktemp("figures") / "results")))
+
+
+@pytest.fixture
+def captured(monkeypatch):
+    """The figures the modules save, instead of files."""
+    figures = {}
+
+    def keep(fig, folder, stem):
+        figures[stem] = fig
+        return stem + ".png", stem + ".svg"
+    for module in (fig_stability, fig_drift, fig_animation):
+        monkeypatch.setattr(module, "save_figure", keep)
+    return figures
+
+
+def context(results):
+    return Scales(results.manifest()), StyleBook(Integrators.from_results(results))
+
+
+def test_stability_is_logarithmic_and_no_limit_found_is_an_open_arrow(results, captured, tmp_path):
+    scales, styles = context(results)
+    with report_style():
+        fig_stability.draw("spring", results, scales, styles, str(tmp_path))
+    ax = captured["stability_spring"].axes[0]
+    assert ax.get_yscale() == "log"
+    assert not [p for p in ax.patches if isinstance(p, Rectangle)], "bars drawn"
+    arrows = [a for a in ax.texts if isinstance(a, Annotation) and a.arrow_patch is not None]
+    assert len(arrows) == 1, "one arrow: implicit-euler's no limit found"
+    assert arrows[0].arrow_patch.get_facecolor()[:3] == (1.0, 1.0, 1.0), "the arrow's head is open"
+    texts = " ".join(a.get_text() for a in ax.texts)
+    assert "no limit\nup to" in texts and "unstable at\nevery dt" in texts
+    # every limit that was measured shows: the axis spans the smallest and the search's end
+    low, high = ax.get_ylim()
+    assert low < 0.2 * 2 * 3.14159 / (2 * 3.14159) and high > 1000 / (2 * 3.14159)
+
+
+def test_energy_drift_is_an_envelope_on_log_log_axes_with_guides(results, captured, tmp_path):
+    scales, styles = context(results)
+    with report_style():
+        fig_drift.draw("spring", results, scales, styles, str(tmp_path))
+    ax = captured["energy_spring"].axes[0]
+    assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
+    assert len([c for c in ax.collections if isinstance(c, PolyCollection)]) == 5, "one faint band per method"
+    assert {"t^1", "t^2"} <= {t.get_text() for t in ax.texts}
+
+
+def test_envelope_is_the_maximum_over_windows():
+    points = [(t, 1.0 + (t % 2), None) for t in range(1, 1001)]
+    edge = fig_drift.envelope(points)
+    assert len(edge) <= fig_drift.WINDOWS
+    late = [e for e in edge if e[0] > 10]  # windows wide enough to hold an odd and an even t
+    assert late and all(top == 2.0 and bottom == 1.0 for _, top, bottom in late)
+    assert [t for t, _, _ in edge] == sorted(t for t, _, _ in edge)
+
+
+def test_mesh_frames_draw_the_springs_over_the_reference(results, captured, tmp_path):
+    scales, styles = context(results)
+    with report_style():
+        records = fig_animation.draw("rope", results, scales, styles, str(tmp_path))
+    assert [r.kind for r in records] == ["trajectory", "animation"]
+    fig = captured["trajectory_rope"]
+    panels = [ax for ax in fig.axes if ax.get_visible()]
+    assert [ax.get_title() for ax in panels] == ["explicit-euler", "symplectic-euler", "velocity-verlet", "rk4",
+                                                 "forest-ruth"]
+    verlet = panels[2]
+    lines = [c for c in verlet.collections if isinstance(c, LineCollection)]
+    assert len(lines) == 6, "three instants, each the reference's ghost and the method's mesh"
+    assert all(len(c.get_segments()) == 4 for c in lines), "four springs each"
+    assert "diverged" in " ".join(t.get_text() for t in panels[0].texts)
+    gif = os.path.join(str(tmp_path), records[1].png)
+    assert os.path.getsize(gif) > 1000
+
+
+def test_animation_frames_update_the_same_artists(results, tmp_path, monkeypatch):
+    """Every frame draws the same artists (updated, not added): the figure's artist count is the same
+    after each frame."""
+    counts = []
+    original = fig_animation.FuncAnimation
+
+    def counting(fig, show, frames, **options):
+        def counted(k):
+            result = show(k)
+            counts.append(sum(len(ax.get_children()) for ax in fig.axes))
+            return result
+        return original(fig, counted, frames=frames, **options)
+    monkeypatch.setattr(fig_animation, "FuncAnimation", counting)
+    monkeypatch.setenv(fig_animation.FRAMES_VARIABLE, "3")
+    scales, styles = context(results)
+    with report_style():
+        record = fig_animation.animation("kepler-circular", results, scales, styles, str(tmp_path))
+    assert record.kind == "animation" and record.png == "animation_kepler-circular.gif"
+    assert len(counts) >= 3 and len(set(counts)) == 1
+    assert fig_animation.chosen_frames(ANIMATION_FRAMES + 1, 3) == [0, ANIMATION_FRAMES // 2, ANIMATION_FRAMES]
