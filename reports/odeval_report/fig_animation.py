@@ -23,10 +23,11 @@ REFERENCE = "reference"
 FRAMES_VARIABLE = "ODEVAL_REPORT_FRAMES"  # at most this many frames per animation (tests: a few)
 MAX_FRAMES = 60
 FPS = 10
-DPI = 60
+DPI = 64
 GHOST = dict(color="#B8B8B8", linewidth=2.2, alpha=0.9)            # an orbit's or a rope's ghost
 MESH_GHOST = dict(color="#BDBDBD", linewidth=0.6)                   # a cloth's: thin, so it reads as a mesh
 LOST = 4.0  # a frame with a particle this many view widths off the view's centre has left it (diverging)
+WIDEN = 1.0  # the view holds the reference and the methods' frames within this many of its widths
 TRAIL = 12  # frames of an orbit's trail
 
 
@@ -98,6 +99,15 @@ def view_kind(problem, springs):
     return "cloth" if problem.startswith("cloth") else "rope"
 
 
+def view_limits(ghost, projected):
+    """The box that holds the reference and every frame of a method that has not left it (a diverging
+    run would stretch it to nothing)."""
+    box = limits(ghost if ghost is not None else next(iter(projected.values())))
+    kept = [ghost] if ghost is not None else []
+    kept += [frame[None] for frames in projected.values() for frame in frames if not lost(frame, box, WIDEN)]
+    return limits(np.concatenate(kept, axis=0)) if kept else box
+
+
 def limits(projected, pad=0.08):
     finite = projected[np.isfinite(projected).all(axis=-1)]
     lo, hi = finite.min(axis=0), finite.max(axis=0)
@@ -127,7 +137,7 @@ class Panel:
 
     def __init__(self, ax, name, style, springs, kind, bodies):
         self.ax, self.springs, self.kind = ax, springs, kind
-        ax.set_title(name, fontsize=11, color="black")
+        ax.set_title(name, fontsize=13, color="black")
         if len(springs):
             self.ghost = LineCollection([], **(MESH_GHOST if kind == "cloth" else GHOST), zorder=1)
             self.mesh = LineCollection([], color=style["color"], linewidth=1.0, zorder=2)
@@ -139,10 +149,11 @@ class Panel:
         self.points = ax.plot([], [], linestyle="none", marker=style["marker"], color=style["color"],
                               markeredgecolor="black", markeredgewidth=0.4, markersize=5 if kind != "cloth" else 0,
                               zorder=3)[0]
-        self.status = ax.text(0.5, 0.5, "", transform=ax.transAxes, ha="center", va="center", fontsize=11,
-                              color="#B00000", fontweight="bold", zorder=4)
+        self.status = ax.text(0.5, 0.06, "", transform=ax.transAxes, ha="center", va="bottom", fontsize=13,
+                              color="#B00000", fontweight="bold", zorder=4,
+                              bbox=dict(facecolor="white", edgecolor="none", alpha=0.85, pad=1.5))
 
-    def update(self, k, ghost, mine, diverged_at, gone):
+    def update(self, k, ghost, mine, diverged_text, gone):
         if len(self.springs):
             self.ghost.set_segments(segments(ghost[k], self.springs) if ghost is not None else [])
             self.mesh.set_segments([] if gone else segments(mine[k], self.springs))
@@ -157,7 +168,7 @@ class Panel:
             self.points.set_data(mine[k, :, 0], mine[k, :, 1])
             if gone:
                 self.points.set_data([], [])
-        self.status.set_text(f"diverged (t ≈ {diverged_at:.3g} s)" if gone else "")
+        self.status.set_text(diverged_text if gone else "")
 
 
 def load(problem, results, integrators):
@@ -176,18 +187,19 @@ def load(problem, results, integrators):
     return methods, runs, springs, particles, dt
 
 
-def lost(frame, view_limits):
-    """Whether a projected frame is no drape any more: not finite, or far out of the view."""
+def lost(frame, box, widths=None):
+    """Whether a projected frame is no drape any more: not finite, or a particle more than LOST (or
+    `widths`) view widths from the box's centre."""
     if not np.isfinite(frame).all():
         return True
-    (x0, x1), (y0, y1) = view_limits
+    (x0, x1), (y0, y1) = box
     centre, width = np.array([(x0 + x1) / 2, (y0 + y1) / 2]), max(x1 - x0, y1 - y0)
-    return bool((np.abs(frame - centre) > LOST * width).any())
+    return bool((np.abs(frame - centre) > (LOST if widths is None else widths) * width).any())
 
 
-def first_lost(times, projected, view_limits):
+def first_lost(times, projected, box):
     """The time of the first frame that is lost, or None."""
-    bad = [t for t, f in zip(times, projected) if lost(f, view_limits)]
+    bad = [t for t, f in zip(times, projected) if lost(f, box)]
     return bad[0] if bad else None
 
 
@@ -212,7 +224,7 @@ def animation(problem, results, scales, styles, folder):
     times = runs[methods[0]][0]
     ghost = view(runs[REFERENCE][1]) if REFERENCE in runs else None
     projected = {m: view(runs[m][1]) for m in methods}
-    x_lim, y_lim = limits(ghost if ghost is not None else projected[methods[0]])
+    x_lim, y_lim = view_limits(ghost, projected)
     columns = grid(methods)
     lost_at = {m: first_lost(runs[m][0], projected[m], (x_lim, y_lim)) for m in methods}
     fig, axes = new_figure(len(methods), width_per_panel=3.3, height=3.0, columns=columns, suptitle=True,
@@ -226,7 +238,10 @@ def animation(problem, results, scales, styles, folder):
     t_scale, _, _ = scales.time_axis(problem)
     unit = "T" if t_scale != 1.0 else "s"
     step = f", dt = {dt:.4g}" if isinstance(dt, (int, float)) else ""
-    title = fig.suptitle("", fontsize=12, fontweight="bold")
+    title = fig.suptitle("", fontsize=15, fontweight="bold")
+
+    def lost_text(t):
+        return f"diverged (t ≈ {t / t_scale:.3g} {unit})" if t is not None else ""
     frames = chosen_frames(len(times), frame_limit())
 
     def show(k):
@@ -235,7 +250,7 @@ def animation(problem, results, scales, styles, folder):
             g = ghost if ghost is not None and k < len(ghost) else None
             j = min(k, len(mine) - 1)
             gone = lost_at[method] is not None and times[j] is not None and times[j] >= lost_at[method]
-            panel.update(j, g, mine, lost_at[method], gone)
+            panel.update(j, g, mine, lost_text(lost_at[method]), gone)
         t = times[k] if k < len(times) and times[k] is not None else 0.0
         title.set_text(f"{problem}{step}: t = {t / t_scale:.3g} {unit}")
         return []
@@ -258,7 +273,7 @@ def animation(problem, results, scales, styles, folder):
     gone = [m for m in methods if lost_at[m] is not None]
     if gone:
         caption += (" Diverged (positions not finite, or the mesh more than 4 views away): "
-                    + ", ".join(f"{m} (t ≈ {lost_at[m]:.3g} s)" for m in gone) + ".")
+                    + ", ".join(f"{m} (t ≈ {lost_at[m] / t_scale:.3g} {unit})" for m in gone) + ".")
     return FigureRecord("animation", problem, f"{problem}: animation", caption, gif, "", mp4)
 
 
@@ -275,10 +290,12 @@ def still(problem, results, scales, styles, folder):
     count = len(runs[methods[0]][0])
     instants = sorted({count // 3, (2 * count) // 3, count - 1})
     ghost = view(runs[REFERENCE][1]) if REFERENCE in runs else None
-    x_lim, y_lim = limits(ghost if ghost is not None else view(runs[methods[0]][1]))
+    x_lim, y_lim = view_limits(ghost, {m: view(runs[m][1]) for m in methods})
     fig, axes = new_figure(len(methods), width_per_panel=3.6, height=3.3, columns=grid(methods), suptitle=True,
                            left_inches=0.3, bottom_inches=0.25)
     times = runs[methods[0]][0]
+    t_scale, _, _ = scales.time_axis(problem)
+    unit = "T" if t_scale != 1.0 else "s"
     for ax, method in zip(axes, methods):
         style = styles.integrator(method)
         mine = view(runs[method][1])
@@ -291,14 +308,13 @@ def still(problem, results, scales, styles, folder):
                 ax.add_collection(LineCollection(segments(mine[k], springs), color=style["color"], alpha=shade,
                                                  linewidth=0.8 if kind == "cloth" else 1.4, zorder=2))
         if gone is not None:
-            ax.text(0.5, 0.5, f"diverged (t ≈ {gone:.3g} s)", transform=ax.transAxes, ha="center", va="center",
+            ax.text(0.5, 0.06, f"diverged (t ≈ {gone / t_scale:.3g} {unit})", transform=ax.transAxes, ha="center",
+                    va="bottom",
                     fontsize=11, color="#B00000", fontweight="bold")
         ax.set_xlim(*x_lim)
         ax.set_ylim(*y_lim)
         frame_panel(ax)
         ax.set_title(method, fontsize=11)
-    t_scale, _, _ = scales.time_axis(problem)
-    unit = "T" if t_scale != 1.0 else "s"
     at = ", ".join(f"{times[k] / t_scale:.3g}" for k in instants if times[k] is not None)
     step = f", dt = {dt:.4g}" if isinstance(dt, (int, float)) else ""
     fig.suptitle(f"{problem}{step}: the mesh at t = {at} {unit}", fontsize=13, fontweight="bold")

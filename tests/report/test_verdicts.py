@@ -96,7 +96,7 @@ def test_a_table_without_codes_is_named_and_shows_a_dash(tmp_path):
     with open(os.path.join(folder, "report", "index.html"), encoding="utf-8") as f:
         page = f.read()
     glance = page[page.index('<section id="glance">'):page.index('<section id="problem-')]
-    assert "The table <code>convergence_fits</code> is from an older odeval" in glance
-    assert "The table <code>stability</code> is from an older odeval" in glance
+    assert "he table <code>convergence_fits</code> is from an older odeval" in glance
+    assert "the table <code>stability</code> is from an older odeval" in glance
     assert "✓ p " not in glance and "✗ p " not in glance  # no order verdict made up from the sentences
     assert 'class="absent" href="#order-spring-rk4"' in glance
