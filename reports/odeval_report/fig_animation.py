@@ -164,10 +164,8 @@ class Panel:
             for b, (g, line) in enumerate(zip(self.ghost_lines, self.lines)):
                 if ghost is not None:
                     g.set_data(ghost[start:k + 1, b, 0], ghost[start:k + 1, b, 1])
-                line.set_data(mine[start:k + 1, b, 0], mine[start:k + 1, b, 1])
-            self.points.set_data(mine[k, :, 0], mine[k, :, 1])
-            if gone:
-                self.points.set_data([], [])
+                line.set_data(([], []) if gone else (mine[start:k + 1, b, 0], mine[start:k + 1, b, 1]))
+            self.points.set_data(([], []) if gone else (mine[k, :, 0], mine[k, :, 1]))
         self.status.set_text(diverged_text if gone else "")
 
 
