@@ -130,7 +130,8 @@ def make_report(results_folder):
     write_text(os.path.join(report_folder, "index.html"),
                render_index(results, matrix, integrators, summary, records, notes, runs, scales))
     write_text(os.path.join(report_folder, TABLES_PAGE), render_tables(results, runs))
-    write_text(os.path.join(report_folder, "summary.md"), render_summary_md(results, summary, records, notes, runs))
+    write_text(os.path.join(report_folder, "summary.md"),
+               render_summary_md(results, summary, records, notes, runs, matrix, integrators))
     return report_folder, records
 
 

@@ -22,7 +22,23 @@ def run_text(run):
     return f"run `{run.id}`{shard}"
 
 
-def render_summary_md(results, summary, records, notes, runs):
+MATRIX_LABEL = {"order": "o", "drift": "d", "stability": "dt"}
+
+
+def matrix_md(matrix, integrators):
+    """The at-a-glance matrix: per cell the symbols of order, drift and stability, in that order."""
+    names = sorted({n for cells in matrix.values() for n in cells}, key=integrators.sort_key)
+    rows = []
+    for problem, cells in matrix.items():
+        row = [problem]
+        for name in names:
+            cell = cells.get(name)
+            row.append(" ".join(f"{MATRIX_LABEL[kind]}{v.symbol}" for kind, v in cell.verdicts()) if cell else "")
+        rows.append(row)
+    return md_table(["problem"] + names, rows)
+
+
+def render_summary_md(results, summary, records, notes, runs, matrix=None, integrators=None):
     m = results.manifest()
     out = ["# odeval validation report", ""]
     if m.get("git_revision") or m.get("libraries"):
@@ -32,6 +48,11 @@ def render_summary_md(results, summary, records, notes, runs):
     out += [f"**Warning:** {w}" for w in runs.warnings] + ([""] if runs.warnings else [])
     if summary.missing:
         out += ["Not in this results folder: " + ", ".join(f"`{n}`" for n in summary.missing) + ".", ""]
+    if matrix:
+        out += ["## At a glance", "",
+                "o: fitted order against theory, d: drift class against the expected one, dt: stable dt against "
+                "the linear limit; ✓ as theory (or better), ✗ against it, • no verdict, — no code in the table.", "",
+                matrix_md(matrix, integrators), ""]
     if summary.gates is not None:
         out += ["## Accuracy gates", ""]
         if summary.gate_counts:

@@ -408,8 +408,8 @@ def test_every_table_names_the_run_it_comes_from(built):
 # ---------------------------------------------------------------- synthetic-only checks of content
 
 def test_synthetic_matrix_shows_orders_drift_classes_stability_and_gates(built):
-    results_dir, _, page = built
-    if load(results_dir, "gates") is None or "…/build/odeval" not in page:
+    results_dir, report, page = built
+    if load(results_dir, "gates") is None or "…/build/odeval" not in tables_text(report):
         pytest.skip("checks the synthetic results' verdicts")
     glance = page[page.index('<section id="glance">'):page.index('<section id="problem-')]
     assert "Accuracy gates" in glance and "✗ fail" in glance and "✓ pass" in glance
@@ -417,7 +417,10 @@ def test_synthetic_matrix_shows_orders_drift_classes_stability_and_gates(built):
     assert "exponential" in glance and "bounded ≠ secular" in glance and "• secular" in glance
     assert "✗ unstable" in glance and "none to 1000" in glance
     assert '<th class="problem"><a href="#problem-spring">spring</a></th>' in glance
-    assert "…/build/odeval" in page  # the command line, without the machine's folders
+    with open(os.path.join(results_dir, "report", "summary.md"), encoding="utf-8") as f:
+        summary = f.read()
+    assert "## At a glance" in summary and "| kepler-circular | o✓ d✓ |" in summary and "| o✗ d✗ |" in summary
+    assert "…/build/odeval" in tables_text(report)  # the command line, without the machine's folders
 
 
 def keep_only(folder, *names):
