@@ -62,7 +62,7 @@ def main():
         expect(done, 0, what="report on two whole runs")
         if "warning" in done.stderr:
             failures.append(f"report on two runs of one revision and problem: {done.stderr.strip()}")
-        with open(path("results", "report", "index.html"), encoding="utf-8") as f:
+        with open(path("results", "report", "tables.html"), encoding="utf-8") as f:  # the tables' page
             page = f.read()
         for table in ("convergence", "drift"):
             if f"Run <code>{run_id(path('results'), table)}</code>" not in page:

@@ -71,9 +71,11 @@ def test_a_study_is_one_run_that_names_its_tables_and_their_files(results):
     assert runs[0]["command"] == "study"
     assert sorted(runs[0]["tables"]) == sorted(documents)
     for name, d in documents.items():
-        for ext in ("csv", "md"):
+        # the animation tables are CSV and JSON only (docs/studies.md)
+        for ext in ("csv",) if name.startswith("animation_") else ("csv", "md"):
             file = pathlib.Path(results) / f"{name}.{ext}"
             assert d["files"][file.name] == hashlib.sha256(file.read_bytes()).hexdigest(), file.name
+        assert sorted(d["files"]) == sorted(f"{name}.{ext}" for ext in ("csv", "md") if f"{name}.{ext}" in d["files"])
     for bad in ({"id": "not hex"}, {}):
         doc = copy.deepcopy(next(iter(documents.values())))
         doc["manifest"]["run"] = dict(doc["manifest"]["run"], **bad) if bad else {"id": runs[0]["id"]}
