@@ -33,7 +33,7 @@ th{background:#eee}td.num{text-align:right;font-variant-numeric:tabular-nums}
 .good{background:#dff2df}.bad{background:#fbd9d3;font-weight:bold}.neutral{background:#fff3cf}
 .absent{background:#f3f3f3;color:#777}
 .note{color:#555;font-size:.9em}.missing{border-left:4px solid #c90;padding:.3em .8em;background:#fff8e6}
-table.glance{font-size:.74em;line-height:1.25}table.glance td{padding:0}table.glance th{padding:.15em .3em}
+table.glance{font-size:.72em;line-height:1.25}table.glance td{padding:0}table.glance th{padding:.15em .3em}
 table.glance thead th{font-size:.92em;max-width:7em;word-break:break-word}table.glance th.problem{white-space:nowrap}
 table.glance a{display:block;padding:0 .3em;color:#111;text-decoration:none;white-space:nowrap}
 table.glance a:hover{text-decoration:underline}.kind{color:#555;font-size:.85em;margin-right:.25em}

@@ -122,7 +122,7 @@ def drift_verdict(row, has_code=True):
         return Verdict(tone, cls, "no expected class", a)
     if cls == expected:
         return Verdict("good", cls, "as theory", a)
-    return Verdict("bad", cls, f"theory: {expected}", a, f"{cls} ≠ {expected}")
+    return Verdict("bad", cls, f"theory: {expected}", a)
 
 
 def stability_verdict(row, has_code=True):
