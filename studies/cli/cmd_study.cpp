@@ -2,6 +2,7 @@
 // work-precision on the built-in catalog, then the report.
 #include "common.hpp"
 
+#include <odeval/runs/animation_frames.hpp>
 #include <odeval/runs/convergence.hpp>
 #include <odeval/runs/drift.hpp>
 #include <odeval/runs/manifest.hpp>
@@ -19,6 +20,8 @@ using execution::RunControl;
 using output::prepare_output_dir;
 using output::Table;
 using output::to_markdown;
+using runs::animation_tables;
+using runs::AnimationTables;
 using runs::convergence_memory;
 using runs::ConvergenceResult;
 using runs::describe_references;
@@ -110,6 +113,14 @@ int run(const Args& a, const std::string& command_line) {
   const std::vector<Problem> cloth = subset(problems, {"cloth"});
   const bool has_cloth = !cloth.empty();
   const Table frames = has_cloth ? trajectories_table(cloth, integrators, 3, rc, "cloth_frames") : Table{};
+  // The report's animations: positions at 30 instants, the cloths apart (as above).
+  std::vector<AnimationTables> animations;
+  for (const auto& [name, which] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"animation_frames", {"rope", "figure-eight", "outer-solar-system", "kepler-eccentric"}},
+           {"animation_cloth", {"cloth"}},
+           {"animation_cloth_stiff", {"cloth-stiff"}}}) {
+    animations.push_back(animation_tables(subset(problems, which), integrators, 30, rc, name));
+  }
   phase_done("trajectories");
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -121,6 +132,9 @@ int run(const Args& a, const std::string& command_line) {
               dser = drift.series_table(), st = stab.table();
   std::vector<const Table*> tables = {&points, &fits, &dsum, &dser, &st, &wp.table, &traj};
   if (has_cloth) tables.push_back(&frames);
+  for (const auto& a : animations) {
+    if (!a.frames.rows.empty()) tables.insert(tables.end(), {&a.frames, &a.springs});
+  }
   report_reference_work("study", *rc.references, &manifest);
   publish(a.control, tables, fits, manifest);
   if (a.control.format.empty()) std::cout << to_markdown(dsum) << "\n" << to_markdown(st) << "\n";

@@ -10,6 +10,7 @@ add_library(odeval_runs
   src/workprecision.cpp
   src/advice.cpp
   src/trajectories.cpp
+  src/animation_frames.cpp
   src/memory_estimate.cpp
   src/crosscheck.cpp
   src/manifest.cpp)

@@ -60,10 +60,14 @@ void add_tables(Publication& publication, const std::vector<const Table*>& table
   if (manifests.size() != tables.size()) throw std::logic_error("add_tables: one manifest per table");
   std::vector<nlohmann::json> files;
   for (const Table* t : tables) {
-    std::string csv = to_csv(*t), md = to_markdown(*t);
-    files.push_back({{t->name + ".csv", sha256_hex(csv)}, {t->name + ".md", sha256_hex(md)}});
+    std::string csv = to_csv(*t);
+    files.push_back({{t->name + ".csv", sha256_hex(csv)}});
+    if (t->markdown) {
+      std::string md = to_markdown(*t);
+      files.back()[t->name + ".md"] = sha256_hex(md);
+      publication.add(t->name + ".md", std::move(md));
+    }
     publication.add(t->name + ".csv", std::move(csv));
-    publication.add(t->name + ".md", std::move(md));
   }
   for (std::size_t i = 0; i < tables.size(); ++i) {
     nlohmann::json j = to_json(*tables[i], manifests[i]);

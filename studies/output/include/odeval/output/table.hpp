@@ -22,6 +22,7 @@ struct Table {
   std::vector<std::string> columns;
   std::vector<std::vector<Cell>> rows;
   std::vector<std::string> notes;  // printed under the Markdown table
+  bool markdown = true;            // false: CSV and JSON only (tables too wide to read)
   // For the tables of sharded studies: the index of the case each row belongs
   // to in the unsharded run (written as a last column "case" in CSV and
   // JSON), so that `odeval merge` can restore the unsharded order. Empty for
