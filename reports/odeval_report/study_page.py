@@ -12,11 +12,7 @@ import platform
 
 from .tables import finite_number
 from .text import md_cell
-
-# Marks readable without colour: the verdict of each fitted order.
-AS_THEORY = "✓"
-DIFFERS = "✗"
-
+from .verdicts import ADEQUACY_CODES, ORDER_CODES, STABILITY_CODES, TONE_SYMBOL, order_verdict
 
 def md_table(columns, rows):
     lines = ["| " + " | ".join(md_cell(c) for c in columns) + " |",
@@ -73,34 +69,37 @@ def matrix(table, cell, problems=None):
 
 
 def fit_cell(rows):
+    """The fitted order and its verdict's symbol, from the row's verdict_code."""
     r = rows[0]
+    verdict = order_verdict(r)
     order = finite_number(r.get("order"))
-    verdict = str(r.get("verdict") or "")
     if order is None:
-        return f"— ({verdict})" if verdict else "—"
-    mark = AS_THEORY if verdict.startswith("as theory") else DIFFERS
-    text = f"{order:.2f} {mark}"
-    return text if mark == AS_THEORY else f"**{text}** (expected {r.get('expected_order')})"
+        return f"{verdict.symbol} ({verdict.text})"
+    text = f"{order:.2f} {verdict.symbol}"
+    return text if verdict.tone == "good" else f"**{text}** (expected {r.get('expected_order')})"
+
+
+def code_counts(table, column, names):
+    counts = {}
+    for code in table.values(column):
+        counts[code] = counts.get(code, 0) + 1
+    return ", ".join(f"{names.get(code, code)}: {n}" for code, n in sorted(counts.items(), key=lambda kv: str(kv[0])))
 
 
 def fits_section(fits):
-    counts = {}
-    for v in fits.values("verdict"):
-        key = str(v).split(" at ")[0]
-        counts[key] = counts.get(key, 0) + 1
-    adequacy = {}
-    for v in fits.values("adequacy"):
-        key = str(v).split(":")[0]
-        adequacy[key] = adequacy.get(key, 0) + 1
+    order_names = {code: text for code, (_, text) in ORDER_CODES.items()}
+    adequacy_names = {code: (text or "adequate") for code, text in ADEQUACY_CODES.items()}
     out = ["## Fitted orders", "",
            "The slope of log(position error) against log(dt) over each ladder's asymptotic range, at most its "
-           f"four finest points ([studies.md](studies.md)). {AS_THEORY}: within 0.3 of the order the theory gives "
-           f"for the scheme on that problem ([integrators.md](integrators.md)); {DIFFERS}: not.", "",
+           f"four finest points ([studies.md](studies.md)). {TONE_SYMBOL['good']}: within 0.3 of the order the "
+           f"theory gives for the scheme on that problem, or exact to rounding ([integrators.md](integrators.md)); "
+           f"{TONE_SYMBOL['bad']}: not; {TONE_SYMBOL['neutral']}: no verdict (no asymptotic range, or not "
+           "measured). Each mark is the table's `verdict_code`.", "",
            matrix(fits, fit_cell), "",
-           "Verdicts: " + ", ".join(f"{k}: {n}" for k, n in sorted(counts.items())) + ".", "",
-           "References: " + ", ".join(f"{k}: {n}" for k, n in sorted(adequacy.items())) +
+           "Verdicts: " + code_counts(fits, "verdict_code", order_names) + ".", "",
+           "References: " + code_counts(fits, "adequacy_code", adequacy_names) +
            " (adequate: every fitted error is above 100 times the reference's measured error).", ""]
-    inadequate = [r for r in fits.rows if str(r.get("adequacy", "")).startswith("INADEQUATE")]
+    inadequate = [r for r in fits.rows if r.get("adequacy_code") == "inadequate"]
     if inadequate:
         out += ["Where a reference could not resolve every point (those points are left out of the fit, "
                 "and the `left_out` column of `convergence_fits` says so):", ""]
@@ -142,14 +141,17 @@ def stability_cell(rows):
         text += f" ({number(theory)})"
     if r.get("islands"):
         text += f"; islands {r['islands']}"
-    return text
+    tone = STABILITY_CODES.get(r.get("verdict_code"), ("absent", ""))[0]
+    return f"{text} {TONE_SYMBOL[tone]}"
 
 
 def stability_section(stability):
     return ["## Largest stable dt", "",
             "The largest dt below which every dt is stable, in the problem's time unit, with the linear "
             "theory's limit in brackets where there is one, and the stable stretches above it "
-            "([stability.md](stability.md)).", "",
+            f"([stability.md](stability.md)); the mark is the table's `verdict_code` ({TONE_SYMBOL['good']}: "
+            f"as the theory or stable to the search's end, {TONE_SYMBOL['bad']}: below it or unstable, "
+            f"{TONE_SYMBOL['neutral']}: no theory or not bisected).", "",
             matrix(stability, stability_cell), ""]
 
 

@@ -2,6 +2,7 @@
 // work-precision on the built-in catalog, then the report.
 #include "study_command.hpp"
 
+#include <odeval/runs/animation_frames.hpp>
 #include <odeval/runs/convergence.hpp>
 #include <odeval/runs/drift.hpp>
 #include <odeval/runs/manifest.hpp>
@@ -16,6 +17,8 @@
 namespace odeval::cli {
 
 using output::to_markdown;
+using runs::animation_tables;
+using runs::AnimationTables;
 using runs::convergence_memory;
 using runs::ConvergenceResult;
 using runs::ConvergenceSettings;
@@ -103,6 +106,14 @@ int run(const Options& o, StudyRun& study) {
   const std::vector<Problem> cloth = subset(problems, {"cloth"});
   const bool has_cloth = !cloth.empty();
   const Table frames = has_cloth ? trajectories_table(cloth, integrators, 3, rc, "cloth_frames") : Table{};
+  // The report's animations: positions at 30 instants, the cloths apart (as above).
+  std::vector<AnimationTables> animations;
+  for (const auto& [name, which] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"animation_frames", {"rope", "figure-eight", "outer-solar-system", "kepler-eccentric"}},
+           {"animation_cloth", {"cloth"}},
+           {"animation_cloth_stiff", {"cloth-stiff"}}}) {
+    animations.push_back(animation_tables(subset(problems, which), integrators, 30, rc, name));
+  }
   phase_done("trajectories");
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - options.started).count();
@@ -113,6 +124,9 @@ int run(const Options& o, StudyRun& study) {
               dser = drift.series_table(), st = stab.table();
   std::vector<const Table*> tables = {&points, &fits, &dsum, &dser, &st, &wp.table, &traj};
   if (has_cloth) tables.push_back(&frames);
+  for (const auto& animation : animations) {
+    if (!animation.frames.rows.empty()) tables.insert(tables.end(), {&animation.frames, &animation.springs});
+  }
   study.publish(tables, fits, conv.references);
   if (options.format.empty()) std::cout << to_markdown(dsum) << "\n" << to_markdown(st) << "\n";
   std::cerr << "odeval study: " << conv.cases.size() << " convergence, " << drift.cases.size() << " drift, "

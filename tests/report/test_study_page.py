@@ -58,18 +58,18 @@ def matrix_cells(text, heading):
 
 
 def test_every_fit_shows_the_tables_order_and_verdict(page):
+    """The cell's mark is read from verdict_code (good: as_theory or exact_to_rounding)."""
     results, text = page
     cells = matrix_cells(text, "## Fitted orders")
     rows = fits_rows(results)
     assert rows
+    good = {"as_theory", "exact_to_rounding"}
     for r in rows:
         cell = cells[(r["problem"], r["integrator"])]
-        if r["order"] is None:
-            assert cell.startswith("—"), cell
-            assert r["verdict"] in cell, cell
-        else:
+        if r["order"] is not None:
             assert f"{r['order']:.2f}" in cell, (cell, r["order"])
-            assert ("✓" in cell) == r["verdict"].startswith("as theory"), (cell, r["verdict"])
+        assert ("✓" in cell) == (r["verdict_code"] in good), (cell, r["verdict_code"])
+        assert ("✗" in cell) == (r["verdict_code"] == "differs"), (cell, r["verdict_code"])
 
 
 def test_header_names_the_machine_date_and_run(page):
