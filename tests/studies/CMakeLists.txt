@@ -1,5 +1,5 @@
 odeval_test(studies_tests
-  SOURCES fit_test.cpp drift_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp stiff_stability_test.cpp
+  SOURCES fit_test.cpp drift_test.cpp table_test.cpp study_test.cpp gate_file_test.cpp stiff_stability_test.cpp xpbd_stability_test.cpp
           reference_cache_test.cpp interrupt_test.cpp memory_estimate_test.cpp plugin_integrator_test.cpp
           advice_test.cpp parallel_test.cpp problem_reference_test.cpp publication_test.cpp run_record_test.cpp
           merge_test.cpp extended_reference_test.cpp measured_reference_test.cpp stability_islands_test.cpp

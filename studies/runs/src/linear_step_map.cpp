@@ -77,6 +77,9 @@ bool is_spring_problem(const Problem& p) {
 
 std::optional<LinearStepMap> LinearStepMap::make(const Problem& p, const IntegratorChoice& choice, Real probe) {
   if (!is_spring_problem(p)) return std::nullopt;
+  // The linearised force is no spring network: a step that projects the
+  // springs as constraints would see only its external forces in it.
+  if (choice.make()->traits().projects_springs) return std::nullopt;
   const ParticleSystem& system = p.system;
   const Index n = system.size();
   std::vector<bool> pinned;

@@ -98,7 +98,8 @@ std::optional<Real> computed_frequency(const Problem& p) {
 }
 
 // The theoretical limit and its note.
-void set_theory(StabilityCase& c, const Problem& p, const std::string& integrator, std::optional<Real> computed_w) {
+void set_theory(StabilityCase& c, const Problem& p, const IntegratorChoice& choice, std::optional<Real> computed_w) {
+  const std::string& integrator = choice.name;
   const auto limit = oscillator_stability_limit(integrator);
   if (is_implicit(integrator)) {
     // A-stability is a statement about linear oscillations: where the
@@ -107,6 +108,12 @@ void set_theory(StabilityCase& c, const Problem& p, const std::string& integrato
     c.theory_note = computed_w || p.max_frequency
                         ? "unconditionally stable (A-stable)"
                         : "A-stable: no step limit on linear oscillations (this problem states no frequency)";
+  } else if (is_spring_problem(p) && choice.make()->traits().projects_springs) {
+    // Its prediction alone is symplectic Euler's, limit 2 / w_max; the
+    // projection is what removes the limit (docs/xpbd.md, its one-step map).
+    c.theory_note =
+        "no step limit on linear spring chains: converged, the substep is backward Euler's (A-stable); with "
+        "finite sweeps the chain's one-step map was found stable at every h (xpbd.md)";
   } else if (computed_w && limit) {
     c.theoretical_dt = *limit / *computed_w;
     c.theory_note = "computed: " + number_text(*limit, 6) +
@@ -230,7 +237,7 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
   const bool stiff = p.stiffness == Stiffness::stiff;
   if (stiff && is_implicit(choice.name) && !s.bisect_implicit_on_stiff) {
     c.bisected = false;
-    set_theory(c, p, choice.name, computed_w);
+    set_theory(c, p, choice, computed_w);
     if (kFrameTime <= c.span) c.stable_at_frame_time = stable(kFrameTime);
     return c;
   }
@@ -238,7 +245,7 @@ StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const S
   // time scales: the floor comes down to h w_max = 0.25.
   Real floor = s.dt_floor * T;
   if (const auto w = computed_w ? computed_w : p.max_frequency) floor = std::min(floor, Real{0.25} / *w);
-  set_theory(c, p, choice.name, computed_w);
+  set_theory(c, p, choice, computed_w);
   // Bracket: halve until stable (or the floor), double until unstable. Where
   // theory gives a limit the bracket starts as its +-2%, which the runs
   // confirm or widen: the bisection then needs 6 runs near the limit, the
@@ -427,7 +434,9 @@ Table StabilityResult::table() const {
       "problems; elsewhere the linear limit. linear_dt: the smallest h where the spectral radius of the one-step map "
       "of the linearisation at t0 exceeds 1 (bisected to 1e-6; \"none\": already at the floor). Implicit methods: "
       "A-stable, no linear limit (a measured limit is nonlinear: where Newton stops converging, or the midpoint "
-      "rule's energy instability). stable_at_frame_time: one run at dt = 1/60 s, stiff problems only (\"not "
+      "rule's energy instability). xpbd: no linear limit on spring problems either (its projection, not a force, holds "
+      "the springs, so the linearised force has no map for it: its every dt is checked by runs). stable_at_frame_time: "
+      "one run at dt = 1/60 s, stiff problems only (\"not "
       "bisected\": an implicit method on a stiff problem, run at the frame time only).");
   t.notes.push_back(
       "verdict_code: as_theory where largest_stable_dt / theoretical_dt is within " + number_text(100 * tolerance, 3) +
@@ -436,7 +445,7 @@ Table StabilityResult::table() const {
       "no_theory: a measured limit, no "
       "formula; unstable: \"none\"; not_bisected; no_limit_found: every dt up to the span stable, so "
       "largest_stable_dt is where the search stopped (the first doubling at or past the span, bisected against "
-      "the one below), not a limit (the implicit methods on the springs).");
+      "the one below), not a limit (the implicit methods and xpbd on the springs).");
   return t;
 }
 

@@ -55,6 +55,10 @@ struct IntegratorTraits {
   int order;
   int order_velocity_dependent;
   bool symplectic;  // for position-only forces
+  // The step moves the particles by projecting the springs' constraints
+  // (XPBD) rather than through the springs' force: a study that replaces
+  // the forces by their linearisation would leave it only its prediction.
+  bool projects_springs = false;
 };
 
 // One parameter of a method that takes some, written "name:key=value,..."

@@ -106,7 +106,7 @@ class BasicXpbd final : public BasicIntegrator<S> {
 
   // The name is "xpbd" for the defaults and "xpbd:substeps=S,iterations=N"
   // (both keys, in that order) otherwise.
-  [[nodiscard]] IntegratorTraits traits() const override { return {name_, 1, 1, false}; }
+  [[nodiscard]] IntegratorTraits traits() const override { return {name_, 1, 1, false, true}; }
 
   [[nodiscard]] int substeps() const { return substeps_; }
   [[nodiscard]] int iterations() const { return iterations_; }
