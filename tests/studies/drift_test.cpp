@@ -171,12 +171,42 @@ TEST(Drift, BackwardEulersDecayIsFittedBeforeItsEnergyReachesRounding) {
   EXPECT_NEAR(c.fit.rate / rate_of(1 / (1 + c.dt * w * c.dt * w), c.dt), 1, 0.05);
 }
 
+// xpbd with s substeps is backward Euler in each on one spring (one sweep
+// solves a single linear constraint exactly), so its energy factor a step is
+// (1 + (h w / s)^2)^-s; the full linearised backward Euler is backward
+// Euler on the linear force. Both have an expected class, and it is theirs.
+TEST(Drift, XpbdAndTheLinearisedBackwardEulerDecayAtTheirTheoreticalRates) {
+  const Problem p = make_problem("spring");
+  const Real w = *p.max_frequency;
+  DriftSettings s;
+  s.position_error = false;
+  const DriftResult r = run_drift({p},
+                                  {builtin_integrator("implicit-euler-linear-full"), builtin_integrator("xpbd"),
+                                   builtin_integrator("xpbd:substeps=10,iterations=1")},
+                                  s, RunControl{1});
+  ASSERT_EQ(r.cases.size(), 3u);
+  const Real substeps[] = {1, 1, 10};
+  for (std::size_t i = 0; i < r.cases.size(); ++i) {
+    const DriftCase& c = r.cases[i];
+    SCOPED_TRACE(c.integrator);
+    const Real hs = c.dt / substeps[i];
+    const Real theory = substeps[i] * rate_of(1 / (1 + hs * w * hs * w), c.dt);
+    ASSERT_TRUE(c.theoretical_rate);
+    EXPECT_NEAR(*c.theoretical_rate / theory, 1, 1e-12);
+    ASSERT_TRUE(c.expected_class);
+    EXPECT_EQ(*c.expected_class, DriftClass::exponential);
+    EXPECT_EQ(c.fit.kind, DriftClass::exponential);
+    EXPECT_NEAR(c.fit.rate / theory, 1, 0.05);
+  }
+}
+
 TEST(Drift, TheTheoreticalRateIsKnownOnlyOnTheUndampedOscillator) {
   EXPECT_TRUE(theoretical_energy_rate(make_problem("spring"), "explicit-euler", 0.1));
   EXPECT_FALSE(theoretical_energy_rate(make_problem("spring-damped-under"), "explicit-euler", 0.1));
   EXPECT_FALSE(theoretical_energy_rate(make_problem("spring-driven"), "explicit-euler", 0.1));
   EXPECT_FALSE(theoretical_energy_rate(make_problem("kepler-circular"), "explicit-euler", 0.1));
   EXPECT_FALSE(theoretical_energy_rate(make_problem("spring"), "some-plugin", 0.1));
+  EXPECT_FALSE(theoretical_energy_rate(make_problem("spring"), "xpbd-of-a-plugin", 0.1));
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
 #include <odeval/core/forces/uniform_gravity.hpp>
+#include <odeval/core/integrator_catalog.hpp>
+#include <odeval/core/integrators/xpbd.hpp>
 #include <odeval/core/number_text.hpp>
 
 #include <odeval/execution/interrupt.hpp>
@@ -14,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
@@ -241,7 +244,26 @@ std::optional<Real> theoretical_energy_rate(const Problem& p, std::string_view i
   const Real x = h * std::sqrt(form->oscillator.k / form->oscillator.m);
   const Real x2 = x * x;
   if (integrator == "explicit-euler") return std::log1p(x2) / h;
-  if (integrator == "implicit-euler" || integrator == "implicit-euler-linear") return -std::log1p(x2) / h;
+  // Backward Euler, and its linearised forms: one Newton step is exact on
+  // the linear force.
+  if (integrator == "implicit-euler" || integrator == "implicit-euler-linear" ||
+      integrator == "implicit-euler-linear-full")
+    return -std::log1p(x2) / h;
+  // xpbd on one spring: backward Euler in each of its s substeps (one sweep
+  // solves a single linear constraint exactly), so g = (1 + (h w / s)^2)^-s.
+  // (A name that only starts like it, a plugin's, is not the built-in.)
+  if (integrator.rfind("xpbd", 0) == 0) {
+    std::unique_ptr<Integrator> made;
+    try {
+      made = make_integrator(integrator);
+    } catch (const std::invalid_argument&) {
+      return std::nullopt;
+    }
+    if (const auto* xpbd = dynamic_cast<const Xpbd*>(made.get())) {
+      const Real s = xpbd->substeps();
+      return -s * std::log1p(x2 / (s * s)) / h;
+    }
+  }
   if (integrator == "rk4") return std::log1p(-std::pow(x, 6) / 72 + std::pow(x, 8) / 576) / h;
   if (integrator == "symplectic-euler" || integrator == "symplectic-euler-x" || integrator == "velocity-verlet" ||
       integrator == "forest-ruth" || integrator == "implicit-midpoint")

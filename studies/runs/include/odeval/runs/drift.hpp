@@ -93,7 +93,8 @@ struct EnvelopeFit {
 // The rate of log(E / E0) that theory gives, where it is known: the
 // integrators whose one-step map multiplies a harmonic oscillator's energy
 // by a fixed factor g(h w) (explicit Euler 1 + (h w)^2, rk4
-// 1 - (h w)^6 / 72 + (h w)^8 / 576, backward Euler 1 / (1 + (h w)^2)): ln g / h;
+// 1 - (h w)^6 / 72 + (h w)^8 / 576, backward Euler and its linearised forms
+// 1 / (1 + (h w)^2), xpbd with s substeps (1 + (h w / s)^2)^-s): ln g / h;
 // and 0 for the symplectic methods, whose energy error stays bounded. Known
 // on problems whose closed form is an undamped, undriven oscillator and that
 // move one particle; empty elsewhere.
