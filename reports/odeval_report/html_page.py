@@ -33,14 +33,14 @@ th{background:#eee}td.num{text-align:right;font-variant-numeric:tabular-nums}
 .good{background:#dff2df}.bad{background:#fbd9d3;font-weight:bold}.neutral{background:#fff3cf}
 .absent{background:#f3f3f3;color:#777}
 .note{color:#555;font-size:.9em}.missing{border-left:4px solid #c90;padding:.3em .8em;background:#fff8e6}
-table.glance{font-size:.72em;line-height:1.25}table.glance td{padding:0}table.glance th{padding:.15em .3em}
-table.glance thead th{font-size:.92em;max-width:7em;word-break:break-word}table.glance th.problem{white-space:nowrap}
+table.glance{font-size:.68em;line-height:1.25}table.glance td{padding:0}table.glance th{padding:.15em .3em}
+table.glance thead th{font-size:.92em;max-width:7em;word-break:break-word}table.glance th.problem{max-width:8em}table.glance th.problem a{white-space:normal}
 table.glance a{display:block;padding:0 .3em;color:#111;text-decoration:none;white-space:nowrap}
 table.glance a:hover{text-decoration:underline}.kind{color:#555;font-size:.85em;margin-right:.25em}
 .legend span{display:inline-block;margin-right:1em;padding:0 .4em}
 .problem-body{display:flex;flex-wrap:wrap;gap:1.2em;align-items:flex-start}
 .verdicts{flex:0 1 30em;position:sticky;top:.5em}.evidence{flex:1 1 44em;min-width:0}
-.verdicts td{font-size:.95em}
+.verdicts td{font-size:.95em}.verdicts tbody th{max-width:8em}
 figure{margin:0 0 1.6em}figure img{max-width:100%;height:auto;border:1px solid #ddd}
 figcaption{font-size:.88em;color:#444;max-width:60em}code{background:#f2f2f2;padding:0 .25em}
 dl{display:grid;grid-template-columns:max-content auto;gap:.2em 1em}dt{font-weight:bold}dd{margin:0}
@@ -165,7 +165,7 @@ def glance_section(results, matrix, integrators, notes, runs, summary):
         parts.append(f'<p class="note">Each cell: {kinds}. Each verdict links to its evidence.</p>')
         parts.append(tone_legend())
         parts.append(counts_line(tone_counts(matrix)))
-        head = '<th>problem</th>' + "".join(f"<th>{esc(n)}</th>" for n in names)
+        head = '<th>problem</th>' + "".join(f"<th>{breakable(n)}</th>" for n in names)
         rows = []
         for problem, cells in matrix.items():
             rows.append(f'<tr><th class="problem"><a href="#{attr(problem_id(problem))}">{esc(problem)}</a></th>'
@@ -196,9 +196,14 @@ def verdict_cell(verdict):
     return f'<td id="{attr(verdict.anchor)}" class="{verdict.tone}">{verdict.symbol} {esc(verdict.text)}{detail}</td>'
 
 
+def breakable(name):
+    """A name that may break after its '-', ':' and ',' (xpbd:substeps=10,iterations=1) in a narrow column."""
+    return esc(name).replace("-", "-<wbr>").replace(":", ":<wbr>").replace(",", ",<wbr>")
+
+
 def verdict_rows(cells):
     head = "<th>integrator</th>" + "".join(f"<th>{label}</th>" for _, label, _ in VERDICT_KINDS)
-    rows = ["<tr><th>" + esc(name) + "</th>" + "".join(verdict_cell(getattr(c, kind)) for kind, _, _ in VERDICT_KINDS)
+    rows = ["<tr><th>" + breakable(name) + "</th>" + "".join(verdict_cell(getattr(c, kind)) for kind, _, _ in VERDICT_KINDS)
             + "</tr>" for name, c in cells.items()]
     return f'<table><thead><tr>{head}</tr></thead><tbody>' + "\n".join(rows) + "</tbody></table>"
 

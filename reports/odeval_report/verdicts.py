@@ -75,10 +75,14 @@ def anchor(kind, problem, integrator):
 
 
 def number(value, digits=4):
+    """Compact: 0.0811, 2571, 1.3e-4 (no padded exponent: the matrix's cells are narrow)."""
     v = finite_number(value)
     if v is None:
         return ""
-    return f"{v:.{digits}g}" if 1e-3 <= abs(v) < 1e5 or v == 0 else f"{v:.{digits - 2}e}"
+    if 1e-3 <= abs(v) < 1e5 or v == 0:
+        return f"{v:.{digits}g}"
+    mantissa, exponent = f"{v:.{digits - 2}e}".split("e")
+    return f"{mantissa}e{int(exponent)}"
 
 
 def order_verdict(row, has_code=True):
@@ -90,8 +94,9 @@ def order_verdict(row, has_code=True):
     tone, text = ORDER_CODES[row["verdict_code"]]
     order = finite_number(row.get("order"))
     detail = f"p = {order:.2f}" if order is not None else ""
-    short = {"as_theory": f"p {order:.2f}" if order is not None else "as theory",
-             "differs": f"p {order:.2f} ≠ {row.get('expected_order')}" if order is not None else "differs",
+    # The cell's "p" label says what the number is.
+    short = {"as_theory": f"{order:.2f}" if order is not None else "as theory",
+             "differs": f"{order:.2f} ≠ {row.get('expected_order')}" if order is not None else "differs",
              "exact_to_rounding": "exact", "below_reference": "below ref.", "no_asymptotic_range": "no range",
              "not_measured": "not measured"}[row["verdict_code"]]
     expected = row.get("expected_order")
@@ -138,11 +143,12 @@ def stability_verdict(row, has_code=True):
     short = text
     if code == "no_limit_found":
         detail = f"stable up to dt = {measured}, the search's end" if measured else ""
-        short = f"none to {measured}" if measured else "no limit"
+        # Stable up to the search's end: the limit is at least that.
+        short = f"≥ {measured}" if measured else "no limit"
     elif code == "not_bisected":
         frame = row.get("stable_at_frame_time")
         detail = {True: "stable at 1/60 s", False: "unstable at 1/60 s"}.get(frame, "")
-        short = {True: "ok at 1/60 s", False: "✗ at 1/60 s"}.get(frame, "not bisected")
+        short = {True: "ok at 1/60", False: "✗ at 1/60"}.get(frame, "not bisected")
     elif code == "unstable":
         detail, short = "no dt > 0 is stable", "unstable"
     else:

@@ -413,11 +413,11 @@ def test_synthetic_matrix_shows_orders_drift_classes_stability_and_gates(built):
         pytest.skip("checks the synthetic results' verdicts")
     glance = page[page.index('<section id="glance">'):page.index('<section id="problem-')]
     assert "Accuracy gates" in glance and "✗ fail" in glance and "✓ pass" in glance
-    assert 'href="#order-kepler-circular-forest-ruth"' in glance and "p 4.01 ≠ 4" in glance
+    assert 'href="#order-kepler-circular-forest-ruth"' in glance and "4.01 ≠ 4" in glance
     assert "exponential" in glance and "• secular" in glance
     assert 'href="#drift-kepler-circular-forest-ruth" title="bounded: theory: secular"><span class="kind">E</span>✗ bounded' \
         in glance
-    assert "✗ unstable" in glance and "none to 1000" in glance
+    assert "✗ unstable" in glance and "≥ 1000" in glance
     assert '<th class="problem"><a href="#problem-spring">spring</a></th>' in glance
     with open(os.path.join(results_dir, "report", "summary.md"), encoding="utf-8") as f:
         summary = f.read()

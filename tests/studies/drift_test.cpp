@@ -112,6 +112,10 @@ TEST(Drift, ADivergedRunSaysHowItsErrorGrewBeforeTheDivergence) {
   const Table t = r.summary_table();
   const std::string status = std::get<std::string>(t.rows[0][column(t, "status")]);
   EXPECT_EQ(status.rfind("diverged at t = ", 0), 0u) << status;
+  // Its energy passes half the scale while the mass is still within 1000
+  // scales: the status says which blow-up ended the run.
+  EXPECT_NE(status.find(" (an energy gain past half the energy scale, positions in range)"), std::string::npos)
+      << status;
   EXPECT_NE(status.find("; exponential at rate "), std::string::npos) << status;
   EXPECT_NE(status.find(" before it"), std::string::npos) << status;
 }

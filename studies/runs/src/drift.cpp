@@ -330,6 +330,7 @@ struct SampledRun {
   std::vector<DriftSample> samples;
   IntegrationOutcome outcome;
   bool blown = false;
+  const char* blown_by = "";        // what the blow-up was (the status says it)
   std::int64_t last_good_step = 0;  // the last step before the blow-up (all of them when none)
   Real max_momentum_drift = 0;
   Real max_angular_momentum_drift = 0;
@@ -366,6 +367,7 @@ SampledRun sample_run(const Problem& p, const IntegratorChoice& choice, Real dt,
         // it happens.
         if (excursion(p, st) > kBlowUpExcursion) {
           run.blown = true;
+          run.blown_by = "an excursion past 1000 scales";
           return false;
         }
         if (budget) {
@@ -399,6 +401,11 @@ SampledRun sample_run(const Problem& p, const IntegratorChoice& choice, Real dt,
         // Euler) loses at most E(0), and its error saturates there.
         if (!std::isfinite(smp.energy_error) || change > kEnergyBlowUp) {
           run.blown = true;
+          // A gain with every position in range (xpbd's unconverged sweeps
+          // on a stiff cloth store energy in stretched springs) is said so.
+          run.blown_by = std::isfinite(smp.energy_error)
+                             ? "an energy gain past half the energy scale, positions in range"
+                             : "an energy that is not finite";
           // The series stops at the last sample still in range: no
           // infinities, no saturated tail on the plots.
           return false;
@@ -451,6 +458,7 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
   if (run.outcome.diverged || run.blown) {
     c.diverged = true;
     c.diverged_at = run.outcome.time;
+    c.diverged_by = run.blown ? run.blown_by : "a state that is not finite";
     c.failure = run.outcome.failure;
     c.fit.kind = DriftClass::diverged;
     // The run's own samples are spread over the whole span and few of them
@@ -590,7 +598,9 @@ Table DriftResult::summary_table() const {
                "expected_class"};
   for (const auto& c : cases) {
     const bool d = c.diverged;
-    std::string status = !c.failure.empty() ? c.failure : d ? "diverged at t = " + number_text(c.diverged_at, 6) : "ok";
+    std::string status = !c.failure.empty() ? c.failure
+                         : d ? "diverged at t = " + number_text(c.diverged_at, 6) + " (" + c.diverged_by + ")"
+                             : "ok";
     if (const auto& g = c.growth_before_divergence) {
       status += std::string("; ") + to_string(g->kind);
       if (g->kind == DriftClass::secular) status += " (t^" + number_text(g->exponent, 6) + ")";

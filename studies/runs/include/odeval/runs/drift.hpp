@@ -137,7 +137,8 @@ struct DriftCase {
   std::optional<EnvelopeFit> growth_before_divergence;
   bool diverged = false;
   Real diverged_at = 0;
-  std::string failure;  // a failed step's message (an implicit method's Newton iteration)
+  std::string diverged_by;  // the blow-up: non-finite state, excursion or energy gain
+  std::string failure;      // a failed step's message (an implicit method's Newton iteration)
   std::string reference_failure;
   std::int64_t steps = 0;  // taken (up to the divergence)
   std::uint64_t force_evaluations = 0;
