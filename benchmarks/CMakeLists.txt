@@ -6,6 +6,7 @@ add_executable(odeval_benchmarks
   cases.cpp
   plain_springs.cpp
   core_integrator_benchmarks.cpp
+  xpbd_benchmarks.cpp
   force_benchmarks.cpp
   raw_loop_benchmarks.cpp
   odeint_benchmarks.cpp

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
 
   odeval::bench::CaseLibrary cases;  // outlives every benchmark that reads it
   odeval::bench::register_core_integrator_benchmarks(cases);
+  odeval::bench::register_xpbd_benchmarks(cases);
   odeval::bench::register_force_benchmarks(cases);
   odeval::bench::register_raw_loop_benchmarks(cases);
   odeval::bench::register_odeint_benchmarks(cases);

@@ -27,6 +27,7 @@ benchmark::internal::Benchmark* register_case(CaseLibrary& cases, std::string_vi
 void register_core_integrator_benchmarks(CaseLibrary& cases);  // core/<integrator>/<case>
 void register_force_benchmarks(CaseLibrary& cases);            // force/core|raw/<case>
 void register_raw_loop_benchmarks(CaseLibrary& cases);         // raw/symplectic-euler.../<case>
+void register_xpbd_benchmarks(CaseLibrary& cases);             // core/xpbd:substeps=S,iterations=N.../<case>
 void register_odeint_benchmarks(CaseLibrary& cases);           // odeint/<stepper>/<case>
 void register_gsl_benchmarks(CaseLibrary& cases);              // gsl/rk4/<case>
 void register_cvode_benchmarks(CaseLibrary& cases);            // cvode/adams-serial|adams-odeval/<case>
