@@ -10,7 +10,13 @@ same per force evaluation. Standard library only.
     benchmarks/table.py build/bench/benchmarks/odeval_benchmarks
     benchmarks/table.py BINARY --repetitions 9 --min-time 0.2 --filter cloth64
     benchmarks/table.py --json results.json      # re-print a saved run
-    benchmarks/table.py BINARY --page docs/performance.md   # replace the page's measured table
+    benchmarks/table.py BINARY --page docs/performance.md   # replace the page's measured tables
+    benchmarks/table.py BINARY --filter 'xpbd|^raw/symplectic-euler/cloth(64|256)$' --xpbd-page docs/performance.md
+
+The xpbd rows also get a table of their own: nanoseconds per particle and
+constraint sweep (one sweep visits every spring once, as the raw loop's force
+pass does once a particle-step), its ratio to the raw loop's particle-step and
+to the same setting with the springs in the case's own order.
 """
 
 import argparse
@@ -40,6 +46,15 @@ CORE_ORDER = [
     "implicit-euler", "implicit-euler-fresh-matrix", "implicit-midpoint", "implicit-midpoint-fresh-matrix",
     "implicit-euler-linear",
 ]
+# The xpbd rows (benchmarks/xpbd_benchmarks.cpp): settings, then the same
+# settings with the springs reordered (a "+springs-..." suffix).
+XPBD_SETTINGS = [
+    "xpbd:substeps=1,iterations=10", "xpbd:substeps=10,iterations=1",
+    "xpbd:substeps=1,iterations=1", "xpbd:substeps=4,iterations=4",
+]
+XPBD_ORDERS = ["", "+springs-by-family", "+springs-shuffled"]
+XPBD_ORDER_LABELS = {"": "as built", "+springs-by-family": "by family", "+springs-shuffled": "shuffled"}
+CORE_ORDER += [setting + order for order in XPBD_ORDERS for setting in XPBD_SETTINGS]
 
 
 def parse_args():
@@ -56,26 +71,46 @@ def parse_args():
     parser.add_argument("--save", type=Path, help="also keep the raw JSON output here")
     parser.add_argument("--page", type=Path,
                         help="replace the part of this Markdown page between the markers "
-                             f"'{PAGE_BEGIN}' and '{PAGE_END}' with the table, instead of printing it")
+                             f"'{PAGE_BEGIN}' and '{PAGE_END}' with the table, and the part between "
+                             f"'{XPBD_BEGIN}' and '{XPBD_END}' (if the page has them) with the xpbd table, "
+                             "instead of printing them")
+    parser.add_argument("--xpbd-page", type=Path,
+                        help=f"replace only the part of this page between '{XPBD_BEGIN}' and '{XPBD_END}' with the "
+                             "xpbd table (for a run filtered to the xpbd rows and their raw loops)")
     args = parser.parse_args()
     if (args.binary is None) == (args.json is None):
         parser.error("give either the benchmark binary or --json FILE")
+    if args.page and args.xpbd_page:
+        parser.error("give --page or --xpbd-page, not both")
     return args
 
 
 PAGE_BEGIN = "<!-- benchmarks/table.py: begin -->"
 PAGE_END = "<!-- benchmarks/table.py: end -->"
+XPBD_BEGIN = "<!-- benchmarks/table.py xpbd: begin -->"
+XPBD_END = "<!-- benchmarks/table.py xpbd: end -->"
 
 
-def replace_in_page(page, table):
-    """The page with its measured part replaced (never appended to), written through a temporary file."""
+def has_markers(text, begin, end):
+    return text.count(begin) == 1 and text.count(end) == 1 and text.index(begin) < text.index(end)
+
+
+def replace_between(page, text, begin, end, table):
+    if not has_markers(text, begin, end):
+        sys.exit(f"table.py: error: {page} must hold the markers {begin} and {end} once each, in that order")
+    head, rest = text.split(begin)
+    _, tail = rest.split(end)
+    return f"{head}{begin}\n{table.strip()}\n{end}{tail}"
+
+
+def replace_in_page(page, blocks):
+    """The page with its measured parts replaced (never appended to), written through a temporary file.
+    blocks: [(begin, end, table)]."""
     text = page.read_text(encoding="utf-8")
-    if text.count(PAGE_BEGIN) != 1 or text.count(PAGE_END) != 1 or text.index(PAGE_BEGIN) > text.index(PAGE_END):
-        sys.exit(f"table.py: error: {page} must hold the markers {PAGE_BEGIN} and {PAGE_END} once each, in that order")
-    head, rest = text.split(PAGE_BEGIN)
-    _, tail = rest.split(PAGE_END)
+    for begin, end, table in blocks:
+        text = replace_between(page, text, begin, end, table)
     temporary = page.with_name(page.name + ".tmp")
-    temporary.write_text(f"{head}{PAGE_BEGIN}\n{table.strip()}\n{PAGE_END}{tail}", encoding="utf-8")
+    temporary.write_text(text, encoding="utf-8")
     os.replace(temporary, page)
 
 
@@ -156,6 +191,9 @@ def label(family, method):
     if family == "force":
         return f"acceleration evaluation only ({method})"
     if family == "core":
+        for order in XPBD_ORDERS[1:]:
+            if method.endswith(order):
+                return f"core {method.removesuffix(order)} (springs {XPBD_ORDER_LABELS[order]})"
         return f"core {method}"
     return f"{family} {method}"
 
@@ -168,8 +206,7 @@ def ratio(value, base):
     return f"{value / base:.2f}" if base else "-"
 
 
-def print_table(report):
-    results, failures = medians(report)
+def print_header(report):
     context = report["context"]
     date = context.get("date", datetime.datetime.now().isoformat())
     caches = ", ".join(f"L{c['level']} {c['type'].lower()} {c['size'] // 1024} KiB"
@@ -180,6 +217,11 @@ def print_table(report):
           f"flags `{context.get('compile_flags', '?')}`; Google Benchmark "
           f"{context.get('library_build_type', '?')} build (Debian's package reports debug; it does not compile "
           f"the measured code); {date}.")
+
+
+def print_table(report):
+    results, failures = medians(report)
+    print_header(report)
     print("Medians of the repetitions; ns per particle-step; x raw: ratio to the raw loop of the same run "
           "(undamped cloths: to the undamped raw loop, elastic force only).")
     print()
@@ -236,19 +278,75 @@ def print_scaling(results):
             print(f"- core {method}: step time ~ N^{exponent:.2f} from N = 100 to 1000")
 
 
-def main():
-    args = parse_args()
-    if args.page and not args.page.is_file():
-        sys.exit(f"table.py: error: --page {args.page}: no such file")
-    report = json.loads(args.json.read_text()) if args.json else run_benchmarks(args)
-    if not args.page:
-        print_table(report)
+def xpbd_split(method):
+    """(setting, order suffix) of an xpbd row's method, or None."""
+    for order in reversed(XPBD_ORDERS):  # the empty suffix last
+        setting = method.removesuffix(order) if order else method
+        if setting in XPBD_SETTINGS and (not order or method.endswith(order)):
+            return setting, order
+    return None
+
+
+def print_xpbd_table(report):
+    """Per particle and constraint sweep against the raw loop's particle-step, and the cost of the spring order."""
+    results, _ = medians(report)
+    rows = {k: b for k, b in results.items() if k[0] == "core" and xpbd_split(k[1])}
+    if not rows:
         return
+    print_header(report)
+    print("Medians of the repetitions. ns/particle-sweep: time / (steps particles substeps iterations), one "
+          "Gauss-Seidel sweep over every spring per particle; x raw per sweep: that over the raw loop's "
+          "ns/particle-step of the same run (one force pass over the same springs); x as built: over the same "
+          "setting with the springs in the case's own order (cell by cell).")
+    print()
+    print("| case | setting | springs | sweeps/step | ns/particle-step | ns/particle-sweep | x raw per sweep | "
+          "x as built |")
+    print("|---|---|---|---|---|---|---|---|")
+    cases = sorted({k[2] for k in rows}, key=lambda c: CASE_ORDER.index(c) if c in CASE_ORDER else 99)
+    for case in cases:
+        base = results.get(baseline_key(case))
+        base_step = base["particle_step"] if base else 0
+        for key in sorted((k for k in rows if k[2] == case), key=lambda k: (XPBD_ORDERS.index(xpbd_split(k[1])[1]),
+                                                                            XPBD_SETTINGS.index(xpbd_split(k[1])[0]))):
+            b = rows[key]
+            setting, order = xpbd_split(key[1])
+            built = rows.get(("core", setting, case))
+            substeps, iterations = (int(v.split("=")[1]) for v in setting.split(":")[1].split(","))
+            print(f"| {case} | {substeps} x {iterations} | {XPBD_ORDER_LABELS[order]} | {substeps * iterations} | "
+                  f"{ns(b['particle_step'])} | {ns(b['particle_sweep'])} | {ratio(b['particle_sweep'], base_step)} | "
+                  f"{ratio(b['particle_sweep'], built['particle_sweep'] if built else 0)} |")
+    print()
+
+
+def captured(print_function, report):
     table = io.StringIO()
     with contextlib.redirect_stdout(table):
+        print_function(report)
+    return table.getvalue()
+
+
+def main():
+    args = parse_args()
+    page = args.page or args.xpbd_page
+    if page and not page.is_file():
+        sys.exit(f"table.py: error: {'--page' if args.page else '--xpbd-page'} {page}: no such file")
+    report = json.loads(args.json.read_text()) if args.json else run_benchmarks(args)
+    if not page:
         print_table(report)
-    replace_in_page(args.page, table.getvalue())
-    print(f"table.py: replaced the measured table in {args.page}")
+        print_xpbd_table(report)
+        return
+    xpbd = captured(print_xpbd_table, report)
+    if args.xpbd_page:
+        if not xpbd:
+            sys.exit("table.py: error: --xpbd-page: the run has no xpbd rows")
+        replace_in_page(page, [(XPBD_BEGIN, XPBD_END, xpbd)])
+        print(f"table.py: replaced the xpbd table in {page}")
+        return
+    blocks = [(PAGE_BEGIN, PAGE_END, captured(print_table, report))]
+    if xpbd and has_markers(page.read_text(encoding="utf-8"), XPBD_BEGIN, XPBD_END):
+        blocks.append((XPBD_BEGIN, XPBD_END, xpbd))
+    replace_in_page(page, blocks)
+    print(f"table.py: replaced the measured table{'s' if len(blocks) > 1 else ''} in {page}")
 
 
 if __name__ == "__main__":
