@@ -52,8 +52,9 @@ XPBD_SETTINGS = [
     "xpbd:substeps=1,iterations=10", "xpbd:substeps=10,iterations=1",
     "xpbd:substeps=1,iterations=1", "xpbd:substeps=4,iterations=4",
 ]
-XPBD_ORDERS = ["", "+springs-by-family", "+springs-shuffled"]
-XPBD_ORDER_LABELS = {"": "as built", "+springs-by-family": "by family", "+springs-shuffled": "shuffled"}
+XPBD_ORDERS = ["", "+springs-by-family", "+springs-coloured", "+springs-shuffled"]
+XPBD_ORDER_LABELS = {"": "as built", "+springs-by-family": "by family", "+springs-coloured": "coloured",
+                     "+springs-shuffled": "shuffled"}
 CORE_ORDER += [setting + order for order in XPBD_ORDERS for setting in XPBD_SETTINGS]
 
 

@@ -1,9 +1,13 @@
 // The core's xpbd on the cloths' edge-list springs, driven as the studies
 // drive it (one virtual step() per iteration), at several substeps x
-// iterations, and with the springs in three orders:
+// iterations, and with the springs in four orders:
 //   core/xpbd:substeps=S,iterations=N/<case>                    the case's order
 //   core/xpbd:substeps=S,iterations=N+springs-by-family/<case>  one family after another
+//   core/xpbd:substeps=S,iterations=N+springs-coloured/<case>   one colour after another
 //   core/xpbd:substeps=S,iterations=N+springs-shuffled/<case>   a fixed random permutation
+// A sweep's projection reads the positions the previous ones wrote, so the
+// order sets both how far apart in memory consecutive springs are and how
+// many of them wait for the one before (a colour's springs share no particle).
 // Besides the usual counters each row reports particle_sweep, seconds per
 // particle and constraint sweep (time / (steps particles substeps
 // iterations)): one sweep visits every spring once, as the raw loop's force
@@ -44,7 +48,7 @@ constexpr std::array<Setting, 4> kSettings = {{{1, 10}, {10, 1}, {1, 1}, {4, 4}}
 // The spring orders are compared at the default study's two settings.
 constexpr std::array<Setting, 2> kOrderSettings = {{{1, 10}, {10, 1}}};
 
-enum class SpringOrder { as_built, by_family, shuffled };
+enum class SpringOrder { as_built, by_family, coloured, shuffled };
 
 // Fixed, so that the shuffled order is the same in every run.
 constexpr std::uint32_t kShuffleSeed = 20261223;
@@ -59,6 +63,8 @@ std::string_view order_suffix(SpringOrder order) {
       return "";
     case SpringOrder::by_family:
       return "+springs-by-family";
+    case SpringOrder::coloured:
+      return "+springs-coloured";
     case SpringOrder::shuffled:
       return "+springs-shuffled";
   }
@@ -82,6 +88,33 @@ std::vector<Spring> by_family(const std::vector<Spring>& springs) {
   std::vector<Spring> out;
   out.reserve(springs.size());
   for (const auto& [family, s] : keyed) out.push_back(s);
+  return out;
+}
+
+// A greedy edge colouring in the case's order (each spring takes the lowest
+// colour neither of its particles has yet), then the springs colour by
+// colour, each colour in the case's order: no two springs of a colour share a
+// particle. A grid of degree 8 needs at most 15 colours.
+std::vector<Spring> coloured(const std::vector<Spring>& springs, Index particles) {
+  constexpr int kMaxColours = 32;
+  std::vector<std::uint32_t> used(static_cast<std::size_t>(particles), 0);
+  std::vector<std::pair<int, Spring>> keyed;
+  keyed.reserve(springs.size());
+  for (const Spring& s : springs) {
+    std::uint32_t& ui = used[static_cast<std::size_t>(s.i)];
+    std::uint32_t& uj = used[static_cast<std::size_t>(s.j)];
+    const std::uint32_t taken = ui | uj;
+    int colour = 0;
+    while (colour < kMaxColours && (taken >> colour & 1U) != 0) ++colour;
+    if (colour == kMaxColours) throw std::invalid_argument("xpbd benchmark: a particle with more than 31 springs");
+    ui |= 1U << colour;
+    uj |= 1U << colour;
+    keyed.emplace_back(colour, s);
+  }
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Spring> out;
+  out.reserve(springs.size());
+  for (const auto& [colour, s] : keyed) out.push_back(s);
   return out;
 }
 
@@ -116,7 +149,9 @@ ParticleSystem with_spring_order(const BenchCase& c, SpringOrder order) {
     throw std::invalid_argument("xpbd benchmark on '" + c.name + "': expected an edge list (SpringNetwork) first");
   }
   const std::vector<Spring>& springs = network->springs();
-  std::vector<Spring> reordered = order == SpringOrder::by_family ? by_family(springs) : shuffled(springs);
+  std::vector<Spring> reordered = order == SpringOrder::by_family  ? by_family(springs)
+                                  : order == SpringOrder::coloured ? coloured(springs, c.system.size())
+                                                                   : shuffled(springs);
   if (!same_springs(springs, reordered)) {
     throw std::logic_error("xpbd benchmark on '" + c.name + "': the reordered springs are not the case's");
   }
@@ -170,6 +205,7 @@ void register_xpbd_benchmarks(CaseLibrary& cases) {
     for (const Setting s : kSettings) register_xpbd(cases, c, s, SpringOrder::as_built);
     for (const Setting s : kOrderSettings) {
       register_xpbd(cases, c, s, SpringOrder::by_family);
+      register_xpbd(cases, c, s, SpringOrder::coloured);
       register_xpbd(cases, c, s, SpringOrder::shuffled);
     }
   }
