@@ -271,7 +271,7 @@ add_test(NAME cli.plugin_failures_are_rows
                  --plugin $<TARGET_FILE:test_plugin_nan_step> --format csv -q --no-cache
                  --out ${_out}/plugin_failures_are_rows)
 set_tests_properties(cli.plugin_failures_are_rows PROPERTIES LABELS cli TIMEOUT 120
-                     PASS_REGULAR_EXPRESSION "status 7: the solver gave up,[^\n]*\nspring,nan-step,[^\n]*,diverged at t = 1.1,")
+                     PASS_REGULAR_EXPRESSION "status 7: the solver gave up,[^\n]*\nspring,nan-step,[^\n]*,diverged at t = 1.1 \\(a state that is not finite\\),")
 
 # The dt advisor on the command line, and its report: a table and one
 # error-against-cost figure per problem.

@@ -62,12 +62,12 @@ void add_tables(Publication& publication, const std::vector<const Table*>& table
   for (const Table* t : tables) {
     std::string csv = to_csv(*t);
     files.push_back({{t->name + ".csv", sha256_hex(csv)}});
+    publication.add(t->name + ".csv", std::move(csv));
     if (t->markdown) {
       std::string md = to_markdown(*t);
       files.back()[t->name + ".md"] = sha256_hex(md);
       publication.add(t->name + ".md", std::move(md));
     }
-    publication.add(t->name + ".csv", std::move(csv));
   }
   for (std::size_t i = 0; i < tables.size(); ++i) {
     nlohmann::json j = to_json(*tables[i], manifests[i]);
