@@ -8,6 +8,7 @@ import argparse
 import multiprocessing
 import os
 import sys
+import time
 
 from . import fig_animation, fig_advice, fig_convergence, fig_drift, fig_stability, fig_trajectories, fig_workprecision
 from .figure_common import Scales
@@ -92,25 +93,62 @@ def worker_count(jobs):
     return max(1, min(wanted, 8, len(jobs)))
 
 
-def draw_figures(results, scales, styles, folder):
+class Progress:
+    """The studies' progress line (label, bar, done/total, elapsed and ETA) on stderr, one job at a time."""
+
+    WIDTH = 30
+
+    def __init__(self, label, total, enabled):
+        self.label, self.total, self.enabled = label, total, enabled
+        self.done, self.start = 0, time.monotonic()
+        self.draw()
+
+    def advance(self):
+        self.done += 1
+        self.draw()
+
+    def draw(self):
+        if not self.enabled:
+            return
+        elapsed = time.monotonic() - self.start
+        eta = elapsed * (self.total - self.done) / self.done if self.done else 0.0
+        filled = self.WIDTH * self.done // self.total if self.total else self.WIDTH
+        bar = ("#" * filled).ljust(self.WIDTH, ".")
+        sys.stderr.write(f"\r{self.label:<14} [{bar}] {self.done}/{self.total}  {elapsed:.1f}s elapsed, ETA {eta:.1f}s ")
+        sys.stderr.flush()
+
+    def close(self):
+        if self.enabled:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def draw_figures(results, scales, styles, folder, progress=False):
     """Draws every figure, in worker processes when there are several (each figure is independent,
     so the files are the same either way); returns the records in job order."""
     global _context
     _context = (results, scales, styles, folder)
     jobs = figure_jobs(results)
     workers = worker_count(jobs)
+    shown = Progress("report", len(jobs), progress)
+    drawn = []
     try:
         if workers == 1:
-            drawn = [draw_job(job) for job in jobs]
+            for job in jobs:
+                drawn.append(draw_job(job))
+                shown.advance()
         else:
             with multiprocessing.get_context("fork").Pool(workers) as pool:
-                drawn = pool.map(draw_job, jobs, chunksize=1)
+                for records in pool.imap(draw_job, jobs, chunksize=1):
+                    drawn.append(records)
+                    shown.advance()
     finally:
         _context = None
+        shown.close()
     return [record for records in drawn for record in records]
 
 
-def make_report(results_folder):
+def make_report(results_folder, progress=False):
     """Builds the report; returns (report folder, figure records). Refuses (ReportError) a folder whose
     tables are not whole runs; says on stderr what is worth knowing about a mixture of runs."""
     results = load_results(results_folder)
@@ -123,7 +161,7 @@ def make_report(results_folder):
     styles = StyleBook(integrators)
     styles.register(*known_methods(results, integrators))
     scales = Scales(results.manifest())
-    records = draw_figures(results, scales, styles, report_folder)
+    records = draw_figures(results, scales, styles, report_folder, progress)
     notes = skipped_notes(results)
     summary = build_summary(results, integrators)
     matrix = verdict_matrix(results, integrators)
@@ -139,13 +177,15 @@ def parse_arguments(argv):
     parser = argparse.ArgumentParser(prog="python3 -m odeval_report",
                                      description="Plots and an HTML report from an odeval results folder.")
     parser.add_argument("results", nargs="?", default="results", help="results folder written by a study")
+    parser.add_argument("--progress", action="store_true",
+                        help="a progress line on stderr as the figures are drawn (odeval passes it unless --quiet)")
     return parser.parse_args(argv)
 
 
 def main(argv=None):
     args = parse_arguments(sys.argv[1:] if argv is None else argv)
     try:
-        report_folder, records = make_report(args.results)
+        report_folder, records = make_report(args.results, args.progress and sys.stderr.isatty())
     except ReportError as e:
         print(f"odeval report: error: {e}", file=sys.stderr)
         return EXIT_INPUT_ERROR

@@ -2,6 +2,8 @@
 // drawn by the Python package odeval_report (reports/odeval_report).
 #include "common.hpp"
 
+#include <odeval/execution/progress.hpp>
+
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -138,7 +140,7 @@ std::string report_help() {
 
 }  // namespace
 
-bool build_report(const std::string& dir, const std::stop_token& stop) {
+bool build_report(const std::string& dir, const std::stop_token& stop, bool progress) {
   const std::string python = ODEVAL_PYTHON;
   if (python.empty()) {
     std::cerr << "odeval: report skipped: " << ODEVAL_PYTHON_STATUS << "\n";
@@ -151,6 +153,7 @@ bool build_report(const std::string& dir, const std::stop_token& stop) {
     for (char** e = environ; *e != nullptr; ++e) env.emplace_back(*e);
   } else if (const auto package_dir = find_report_package()) {
     argv = {python, "-m", "odeval_report", dir};
+    if (progress) argv.emplace_back("--progress");
     env = report_environment(*package_dir);
   } else {
     std::string looked;
@@ -179,7 +182,7 @@ void add_report(CLI::App& app, Invocation& inv) {
     inv.action = [&inv, dir] {
       if (!std::filesystem::is_directory(*dir)) throw UsageError("report: no results folder " + *dir);
       try {
-        return build_report(*dir, inv.stop) ? 0 : kExitFailure;
+        return build_report(*dir, inv.stop, execution::Progress::stderr_is_terminal()) ? 0 : kExitFailure;
       } catch (const ReportInputError& e) {
         throw UsageError(e.what());
       }

@@ -2,6 +2,7 @@
 // work-precision on the built-in catalog, then the report.
 #include "study_command.hpp"
 
+#include <odeval/execution/progress.hpp>
 #include <odeval/runs/animation_frames.hpp>
 #include <odeval/runs/convergence.hpp>
 #include <odeval/runs/drift.hpp>
@@ -140,7 +141,8 @@ int run(const Options& o, StudyRun& study) {
   std::cerr << std::setprecision(6) << "); tables in " << options.out << "/\n";
   bool report_built = false;
   try {
-    report_built = !o.no_report && build_report(options.out, options.stop);
+    report_built = !o.no_report &&
+                   build_report(options.out, options.stop, !options.quiet && execution::Progress::stderr_is_terminal());
   } catch (const Interrupted&) {
     throw Interrupted("the tables in " + options.out + "/ are complete; the report was not finished");
   }

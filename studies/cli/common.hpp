@@ -139,8 +139,9 @@ struct ReportInputError : std::runtime_error {
 // why on stderr) when no suitable Python was found at configure time. A
 // triggered `stop` ends the script (and its workers) and throws Interrupted.
 // Throws ReportInputError when the script refuses the tables, and
-// std::runtime_error when it fails otherwise.
-bool build_report(const std::string& dir, const std::stop_token& stop);
+// std::runtime_error when it fails otherwise. `progress`: the script draws
+// the studies' progress line as its figures are done.
+bool build_report(const std::string& dir, const std::stop_token& stop, bool progress);
 
 // Publishes the tables to the output folder as one publication, all or none
 // (publication.hpp; OutputError on failure), and prints `shown` to stdout in
