@@ -184,7 +184,9 @@ def frame_time_section(workprecision, stability, problem="cloth-stiff"):
             "over the span (of the length scale), its force evaluations and linear solves, its work (force "
             "evaluations plus the measured cost of its linear algebra, [metrics.md](metrics.md#cost)), and "
             "whether a run at dt = 1/60 s stays stable; CVODE BDF at each tolerance of the work-precision "
-            "sweep beside them ([xpbd.md](xpbd.md)).", "",
+            "sweep beside them ([xpbd.md](xpbd.md)). xpbd's work counts each constraint sweep as one force "
+            "evaluation, unmeasured: a sweep takes longer than a spring-force evaluation "
+            "([performance.md](performance.md#xpbd) measures by how much), so its work is a lower bound.", "",
             md_table(["method", "step", "error", "force evaluations", "linear solves", "work",
                       "stable at 1/60 s", "status"], table), ""]
 

@@ -124,7 +124,9 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
       "one of each took in force evaluations, measured in that run against its own force evaluations; work = "
       "force_evaluations + the linear algebra so weighted, the figure's work axis. GSL msbdf reports no "
       "factorisations or solves: its linear algebra is the rest of its solve beyond the force and Jacobian "
-      "evaluations. Explicit methods: work = force_evaluations.");
+      "evaluations. Explicit methods: work = force_evaluations. xpbd: force_evaluations counts one per substep "
+      "(its prediction) and one per constraint sweep, a sweep weighted as one force evaluation, not measured: a "
+      "sweep takes longer (docs/performance.md#xpbd), so its work is a lower bound.");
   return result;
 }
 
