@@ -407,10 +407,19 @@ def test_every_table_names_the_run_it_comes_from(built):
 
 # ---------------------------------------------------------------- synthetic-only checks of content
 
-def test_synthetic_matrix_shows_orders_drift_classes_stability_and_gates(built):
-    results_dir, report, page = built
-    if load(results_dir, "gates") is None or "…/build/odeval" not in tables_text(report):
-        pytest.skip("checks the synthetic results' verdicts")
+@pytest.fixture(scope="module")
+def synthetic_built(tmp_path_factory):
+    """(results folder, report folder, index.html text) of the synthetic results alone: the checks
+    below know what those tables say."""
+    results_dir = write_synthetic_results(str(tmp_path_factory.mktemp("synthetic-only") / "results"))
+    assert report_cli.main([results_dir]) == 0
+    report = os.path.join(results_dir, "report")
+    with open(os.path.join(report, "index.html"), encoding="utf-8") as f:
+        return results_dir, report, f.read()
+
+
+def test_synthetic_matrix_shows_orders_drift_classes_stability_and_gates(synthetic_built):
+    results_dir, report, page = synthetic_built
     glance = page[page.index('<section id="glance">'):page.index('<section id="problem-')]
     assert "Accuracy gates" in glance and "✗ fail" in glance and "✓ pass" in glance
     assert 'href="#order-kepler-circular-forest-ruth"' in glance and "4.01 ≠ 4" in glance
