@@ -3,6 +3,7 @@
 #include "support/systems.hpp"
 
 #include <odeval/core/forces/grid_springs.hpp>
+#include <odeval/core/forces/springs.hpp>
 #include <odeval/core/integrate.hpp>
 #include <odeval/core/integrator_catalog.hpp>
 #include <odeval/core/integrators/implicit_euler.hpp>
@@ -12,8 +13,10 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace odeval {
 namespace {
@@ -48,6 +51,51 @@ TEST(Xpbd, IsBackwardEulerOnTheSpringProblem) {
       }
     }
   }
+}
+
+// Two free particles (masses 1 and 3) at rest on one undamped spring
+// (k = 10, rest length 1) stretched to 1.5 along n = (0.6, 0.8, 0); one step
+// of h = 0.2, one sweep. By hand: alpha~ = 1 / (k h^2) = 2.5, C = 0.5,
+// dlambda = -C / (w_i + w_j + alpha~) = -3/23, so x_i' = (3/23) n,
+// x_j' = (1.5 - 1/23) n = (67/46) n, and v = dx / h: (15/23) n and
+// -(5/23) n (momentum stays zero).
+TEST(Xpbd, OneProjectionOfOneSpringIsTheHandComputation) {
+  VectorX mass(2);
+  mass << 1, 3;
+  ParticleSystem system(mass, {false, false});
+  system.add(std::make_shared<SpringNetwork>(std::vector<Spring>{{0, 1, 10, 1, 0}}, 2));
+  const Vec3 n(0.6, 0.8, 0);
+  State s(2);
+  s.x().col(1) = 1.5 * n;
+  auto xpbd = make_integrator("xpbd:substeps=1,iterations=1");
+  xpbd->step(system, s, 0, 0.2);
+  constexpr Real kTight = 4e-16;
+  EXPECT_LT((s.x().col(0) - (3.0 / 23) * n).cwiseAbs().maxCoeff(), kTight);
+  EXPECT_LT((s.x().col(1) - (67.0 / 46) * n).cwiseAbs().maxCoeff(), kTight);
+  EXPECT_LT((s.v().col(0) - (15.0 / 23) * n).cwiseAbs().maxCoeff(), 4 * kTight);
+  EXPECT_LT((s.v().col(1) + (5.0 / 23) * n).cwiseAbs().maxCoeff(), 4 * kTight);
+}
+
+// Compliance 0 is PBD: dlambda = -C / (w_i + w_j), the constraint met
+// exactly. A spring of k = 1e300 has alpha~ = 2.5e-299, below the ulp of
+// w_i + w_j: the step computes (-a C) / (a (w_i + w_j) + 1) with a = 1 /
+// alpha~, which differs from -C / (w_i + w_j) only by the roundings of the
+// two products (a couple of ulp), not by the compliance. Same two particles
+// as above: PBD puts them at (3/8) n and (11/8) n, one rest length apart.
+TEST(Xpbd, ZeroComplianceIsPbdsProjection) {
+  VectorX mass(2);
+  mass << 1, 3;
+  ParticleSystem system(mass, {false, false});
+  system.add(std::make_shared<SpringNetwork>(std::vector<Spring>{{0, 1, 1e300, 1, 0}}, 2));
+  const Vec3 n(0.6, 0.8, 0);
+  State s(2);
+  s.x().col(1) = 1.5 * n;
+  auto xpbd = make_integrator("xpbd:substeps=1,iterations=1");
+  xpbd->step(system, s, 0, 0.2);
+  constexpr Real kUlps = 8e-16;
+  EXPECT_LT((s.x().col(0) - 0.375 * n).cwiseAbs().maxCoeff(), kUlps);
+  EXPECT_LT((s.x().col(1) - 1.375 * n).cwiseAbs().maxCoeff(), kUlps);
+  EXPECT_NEAR((s.x().col(1) - s.x().col(0)).norm(), 1, kUlps);
 }
 
 // A collinear chain from a pinned anchor, its ends moving along it: the
