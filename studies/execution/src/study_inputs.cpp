@@ -14,7 +14,7 @@ namespace {
 constexpr std::array<std::string_view, 1> kStudiedSettings = {"xpbd:substeps=10,iterations=1"};
 
 IntegratorChoice choice(ResolvedIntegrator r) {
-  return {std::move(r.name), std::move(r.make), std::move(r.make_long_double)};
+  return {std::move(r.name), std::move(r.make), std::move(r.make_float), std::move(r.make_long_double)};
 }
 
 }  // namespace
@@ -24,7 +24,7 @@ IntegratorChoice builtin_integrator(const std::string& name) { return choice(res
 std::vector<IntegratorChoice> all_builtin_integrators() {
   std::vector<IntegratorChoice> out;
   for (const auto& e : integrator_catalog()) {
-    out.push_back({std::string(e.name), e.make, e.make_long_double});
+    out.push_back({std::string(e.name), e.make, e.make_float, e.make_long_double});
     for (std::string_view s : kStudiedSettings) {
       if (s.substr(0, s.find(':')) == e.name) out.push_back(choice(resolve_integrator(s)));
     }

@@ -20,6 +20,10 @@ namespace odeval::execution {
 struct IntegratorChoice {
   std::string name;
   IntegratorFactory make;
+  // The same method in float, where it exists (the explicit built-in methods
+  // and xpbd; empty for the implicit methods and plugins): the convergence
+  // study's float runs step with it.
+  BasicIntegratorFactory<float> make_float{};
   // The same method in long double, where it exists (the explicit built-in
   // methods): the convergence study reruns its finest points with it to see
   // whether double's rounding limits them.
