@@ -10,6 +10,8 @@ namespace odeval::cli {
 using runs::convergence_memory;
 using runs::ConvergenceResult;
 using runs::ConvergenceSettings;
+using runs::Precision;
+using runs::precision_name;
 using runs::run_convergence;
 
 namespace {
@@ -21,6 +23,7 @@ struct Options {
   std::optional<double> dt_max;
   std::optional<int> levels;
   std::optional<double> t_end;
+  std::string precision = "double";
 };
 
 void add_options(CLI::App& cmd, Options& o) {
@@ -33,6 +36,10 @@ void add_options(CLI::App& cmd, Options& o) {
   cmd.add_option("--levels", o.levels, "Number of dt in the halving ladder")->needs(dt_max);
   dt->excludes(dt_max);
   cmd.add_option("--t-end", o.t_end, "End of the span (default: the problem's)");
+  cmd.add_option("--precision", o.precision,
+                 "Scalar the integrators step in: double, float (the explicit methods and xpbd; the problem rounded "
+                 "to float, compared with the same double reference) or both, each its own case (default: double)")
+      ->check(CLI::IsMember({"double", "float", "both"}));
 }
 
 ConvergenceSettings settings(const Options& o) {
@@ -47,6 +54,8 @@ ConvergenceSettings settings(const Options& o) {
   s.dt_max = o.dt_max;
   s.levels = o.levels;
   s.t_end = o.t_end;
+  if (o.precision == "float") s.precisions = {Precision::float_precision};
+  if (o.precision == "both") s.precisions = {Precision::double_precision, Precision::float_precision};
   return s;
 }
 
@@ -58,6 +67,9 @@ StudySize size(const ConvergenceSettings& s, const StudyInputs& in) {
 
 int run(const ConvergenceSettings& s, StudyRun& study) {
   const ConvergenceResult r = run_convergence(study.problems(), study.integrators(), s, study.control());
+  nlohmann::json precisions = nlohmann::json::array();
+  for (Precision p : s.precisions) precisions.push_back(precision_name(p));
+  study.manifest["precisions"] = precisions;
   const Table points = r.points_table(), fits = r.fits_table();
   study.publish({&points, &fits}, fits, r.references);
   return r.complete() ? 0 : kExitIncomplete;

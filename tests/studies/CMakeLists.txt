@@ -3,7 +3,7 @@ odeval_test(studies_tests
           reference_cache_test.cpp interrupt_test.cpp memory_estimate_test.cpp plugin_integrator_test.cpp
           advice_test.cpp parallel_test.cpp problem_reference_test.cpp publication_test.cpp run_record_test.cpp
           merge_test.cpp extended_reference_test.cpp measured_reference_test.cpp stability_islands_test.cpp
-          advice_stability_test.cpp cost_test.cpp verdict_codes_test.cpp
+          advice_stability_test.cpp cost_test.cpp verdict_codes_test.cpp convergence_precision_test.cpp
   LIBS odeval::studies
   LABELS unit)
 
@@ -50,6 +50,9 @@ odeval_cli_failure(convergence_zero_dt 2 "--dt: expected a finite value > 0, got
 odeval_cli_failure(convergence_zero_dt_max 2 "--dt-max: expected a finite value > 0" convergence -p spring --dt-max 0 --no-cache --out ${_out}/convergence_zero_dt_max)
 odeval_cli_failure(convergence_zero_levels 2 "--levels: expected at least 2, got 0" convergence -p spring --dt-max 0.1 --levels 0 --no-cache --out ${_out}/convergence_zero_levels)
 odeval_cli_failure(convergence_zero_t_end 2 "--t-end: expected a time after t0" convergence -p spring --t-end 0 --no-cache --out ${_out}/convergence_zero_t_end)
+odeval_cli_failure(convergence_bad_precision 2 "--precision: single not in [{]double, ?float, ?both[}]" convergence -p spring --precision single --no-cache --out ${_out}/convergence_bad_precision)
+odeval_cli_failure(convergence_float_implicit 2 "--precision: no float form of implicit-euler [(]only the explicit methods and xpbd exist in float" convergence -p spring -i rk4 -i implicit-euler --precision float --no-cache --out ${_out}/convergence_float_implicit)
+odeval_cli_failure(convergence_both_plugin 2 "--precision: no float form of leapfrog " convergence -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog> --precision both --no-cache --out ${_out}/convergence_both_plugin)
 odeval_cli_failure(drift_zero_dt 2 "--dt: expected a finite value > 0, got 0$" drift -p spring --dt 0 --no-cache --out ${_out}/drift_zero_dt)
 odeval_cli_failure(drift_zero_periods 2 "--periods: expected a finite value > 0" drift -p spring --periods 0 --no-cache --out ${_out}/drift_zero_periods)
 odeval_cli_failure(drift_zero_t_end 2 "--t-end: expected a finite value > 0" drift -p spring --t-end 0 --no-cache --out ${_out}/drift_zero_t_end)
@@ -134,11 +137,15 @@ set(_reproducible ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproducible
 set(_small_problems -p spring -p kepler-eccentric -p cloth --size 4)
 add_test(NAME cli.reproducible.convergence COMMAND ${_reproducible} ${_out}/reproducible_convergence
          $<TARGET_FILE:odeval> convergence ${_small_problems} --no-cache)
+add_test(NAME cli.reproducible.convergence_float COMMAND ${_reproducible} ${_out}/reproducible_convergence_float
+         $<TARGET_FILE:odeval> convergence ${_small_problems} -i symplectic-euler -i rk4 -i xpbd --precision both
+         --no-cache)
 add_test(NAME cli.reproducible.drift COMMAND ${_reproducible} ${_out}/reproducible_drift
          $<TARGET_FILE:odeval> drift ${_small_problems} --no-cache)
 add_test(NAME cli.reproducible.stability COMMAND ${_reproducible} ${_out}/reproducible_stability
          $<TARGET_FILE:odeval> stability ${_small_problems})
-set_tests_properties(cli.reproducible.convergence cli.reproducible.drift cli.reproducible.stability PROPERTIES
+set_tests_properties(cli.reproducible.convergence cli.reproducible.convergence_float cli.reproducible.drift
+                     cli.reproducible.stability PROPERTIES
                      LABELS cli TIMEOUT 300 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 
 # A reference that fails (two bodies falling into each other: no solver passes

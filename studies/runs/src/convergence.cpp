@@ -124,21 +124,70 @@ RunErrors run_against(const Problem& p, const BasicParticleSystem<S>& system, Ba
   return r;
 }
 
-// Whether double's rounding limits a double error `e`, given the same run's
-// error in long double (NaN: not rerun) and its rounding level.
-bool rounding_limits(Real e, Real e_long_double, Real level) {
+// Whether a run's rounding limits its error `e`, given the same run's error
+// in a wider scalar (long double for a double run, double for a float run;
+// NaN: not rerun) and its rounding level.
+bool rounding_limits(Real e, Real e_wider, Real level) {
   if (!(e < 100 * level)) return false;
-  if (std::isnan(e_long_double)) return true;  // no long double run: the level decides
-  return std::abs(e - e_long_double) > e / 10;
+  if (std::isnan(e_wider)) return true;  // no wider run: the level decides
+  return std::abs(e - e_wider) > e / 10;
+}
+
+}  // namespace
+
+const char* precision_name(Precision p) { return p == Precision::float_precision ? "float" : "double"; }
+
+namespace {
+
+// The float run of a point and its rounding: the level is float's (its
+// epsilon 2^-23, docs/precision.md), and where the error is within 100 times
+// it the same run in double takes the long double rerun's place.
+void run_float_point(ConvergencePoint& pt, const Problem& p, const IntegratorChoice& choice, Real dt,
+                     const ProblemReference& ref, const std::stop_token& stop, const ConvergencePoint* coarser) {
+  if (!choice.make_float) {
+    throw std::invalid_argument("--precision float: " + choice.name +
+                                " has no float form (only the explicit methods and xpbd exist in float)");
+  }
+  const BasicParticleSystem<float> system = scalar_cast<float>(p.system);
+  auto integrator = choice.make_float();
+  const auto start = std::chrono::steady_clock::now();
+  const RunErrors r = run_against<float>(p, system, *integrator, dt, ref, stop);
+  pt.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
+  pt.steps = r.steps;
+  pt.force_evaluations = r.force_evaluations;
+  pt.linear_algebra = r.linear_algebra;
+  pt.diverged = r.diverged;
+  pt.diverged_at = r.diverged_at;
+  pt.failure = r.failure;
+  pt.error_position = r.position;
+  pt.error_velocity = r.velocity;
+  if (pt.diverged) return;
+  const Real level =
+      rounding_level(pt.steps, coordinate_magnitude(p), static_cast<Real>(std::numeric_limits<float>::epsilon()));
+  const bool after_rounding = coarser && coarser->rounding_position;
+  if (!after_rounding && pt.error_position < 100 * level) {
+    auto exact = choice.make();
+    const RunErrors e = run_against<Real>(p, p.system, *exact, dt, ref, stop);
+    if (!e.diverged) {
+      pt.error_position_double = e.position;
+      pt.error_velocity_double = e.velocity;
+    }
+  }
+  pt.rounding_position = rounding_limits(pt.error_position, pt.error_position_double, level);
+  pt.rounding_velocity = rounding_limits(pt.error_velocity, pt.error_velocity_double, level);
 }
 
 }  // namespace
 
 ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice& choice, Real dt,
                                        const ProblemReference& ref, const std::stop_token& stop,
-                                       const ConvergencePoint* coarser) {
+                                       const ConvergencePoint* coarser, Precision precision) {
   ConvergencePoint pt;
   pt.dt = dt;
+  if (precision == Precision::float_precision) {
+    run_float_point(pt, p, choice, dt, ref, stop, coarser);
+    return pt;
+  }
   auto integrator = choice.make();
   const auto start = std::chrono::steady_clock::now();
   const RunErrors r = run_against<Real>(p, p.system, *integrator, dt, ref, stop);
@@ -222,18 +271,34 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   ConvergenceResult result;
   std::vector<std::vector<Real>> ladders;
   for (const auto& p : problems) ladders.push_back(convergence_ladder(p, settings));  // validate first
+  const std::vector<Precision>& precisions = settings.precisions;
+  if (precisions.empty()) throw std::invalid_argument("--precision: expected double, float or both");
+  if (std::find(precisions.begin(), precisions.end(), Precision::float_precision) != precisions.end()) {
+    std::string without;
+    for (const auto& i : integrators) {
+      if (!i.make_float) without += (without.empty() ? "" : ", ") + i.name;
+    }
+    if (!without.empty()) {
+      throw std::invalid_argument("--precision: no float form of " + without +
+                                  " (only the explicit methods and xpbd exist in float; name them with --integrator)");
+    }
+    for (const auto& p : problems) (void)scalar_cast<float>(p.system);  // throws on a force with no float form
+  }
 
   struct Job {
-    std::size_t problem, integrator;
+    std::size_t problem, integrator, precision;
   };
   std::vector<Job> jobs;
+  const std::size_t per_problem = integrators.size() * precisions.size();
   for (std::size_t i = 0; i < problems.size(); ++i) {
     for (std::size_t j = 0; j < integrators.size(); ++j) {
-      if (in_shard(control, i * integrators.size() + j)) jobs.push_back({i, j});
+      for (std::size_t k = 0; k < precisions.size(); ++k) {
+        if (in_shard(control, i * per_problem + j * precisions.size() + k)) jobs.push_back({i, j, k});
+      }
     }
   }
   result.cases.resize(jobs.size());
-  result.total_cases = static_cast<std::int64_t>(problems.size() * integrators.size());
+  result.total_cases = static_cast<std::int64_t>(problems.size() * per_problem);
   Progress progress("convergence", jobs.size(), control.progress);
   // One reference per problem, shared by every integrator and dt; a case
   // starts as soon as its own problem's reference is there.
@@ -253,9 +318,11 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
     const IntegratorChoice& choice = integrators[jobs[n].integrator];
     const ProblemReference& ref = *result.references[jobs[n].problem];
     ConvergenceCase& c = result.cases[n];
-    c.case_index = static_cast<std::int64_t>(jobs[n].problem * integrators.size() + jobs[n].integrator);
+    c.case_index = static_cast<std::int64_t>(jobs[n].problem * per_problem + jobs[n].integrator * precisions.size() +
+                                             jobs[n].precision);
     c.problem = p.name;
     c.integrator = choice.name;
+    c.precision = precisions[jobs[n].precision];
     c.expected_order = choice.make()->order_on(p.system);
     c.reference = result.references[jobs[n].problem];
     if (!ref.ok()) {
@@ -263,7 +330,7 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
     } else {
       for (Real dt : ladders[jobs[n].problem]) {
         const ConvergencePoint* coarser = c.points.empty() ? nullptr : &c.points.back();
-        c.points.push_back(run_convergence_point(p, choice, dt, ref, control.stop, coarser));
+        c.points.push_back(run_convergence_point(p, choice, dt, ref, control.stop, coarser, c.precision));
       }
       c.fit_position = fit_of(c, false, settings.fit);
       c.fit_velocity = fit_of(c, true, settings.fit);
@@ -286,6 +353,7 @@ Table ConvergenceResult::points_table() const {
   t.title = "Convergence: global error against dt";
   t.columns = {"problem",
                "integrator",
+               "precision",
                "dt",
                "steps",
                "force_evaluations",
@@ -296,12 +364,16 @@ Table ConvergenceResult::points_table() const {
                "status",
                "wall_seconds",
                "reference_error",
-               "error_position_long_double"};
+               "error_position_long_double",
+               "error_position_double"};
+  bool any_float = false;
   for (const auto& c : cases) {
+    any_float = any_float || c.precision == Precision::float_precision;
     if (!c.reference->ok()) {
       add_row(t, c.case_index,
               {c.problem,
                c.integrator,
+               precision_name(c.precision),
                {},
                {},
                {},
@@ -310,6 +382,7 @@ Table ConvergenceResult::points_table() const {
                {},
                false,
                "reference failed: " + c.reference->failure,
+               {},
                {},
                {},
                {}});
@@ -327,10 +400,12 @@ Table ConvergenceResult::points_table() const {
                                  : pt.diverged       ? "diverged at t = " + number_text(pt.diverged_at, 6)
                                                      : "ok";
       add_row(t, c.case_index,
-              {c.problem, c.integrator, pt.dt, pt.steps, static_cast<std::int64_t>(pt.force_evaluations),
-               pt.diverged ? Cell{} : Cell{pt.error_position}, pt.diverged ? Cell{} : Cell{pt.error_velocity}, local,
-               static_cast<bool>(c.fit_position.used[k]), status, pt.wall_seconds, reference_error,
-               std::isnan(pt.error_position_long_double) ? Cell{} : Cell{pt.error_position_long_double}});
+              {c.problem, c.integrator, precision_name(c.precision), pt.dt, pt.steps,
+               static_cast<std::int64_t>(pt.force_evaluations), pt.diverged ? Cell{} : Cell{pt.error_position},
+               pt.diverged ? Cell{} : Cell{pt.error_velocity}, local, static_cast<bool>(c.fit_position.used[k]), status,
+               pt.wall_seconds, reference_error,
+               std::isnan(pt.error_position_long_double) ? Cell{} : Cell{pt.error_position_long_double},
+               std::isnan(pt.error_position_double) ? Cell{} : Cell{pt.error_position_double}});
     }
   }
   t.notes.push_back("Errors are the maximum over the output times of max_i |x_i - x_ref,i| / L (and |v - v_ref| / V).");
@@ -342,6 +417,13 @@ Table ConvergenceResult::points_table() const {
       "error_position_long_double: the same run in long double, where the double error is within 100 times the "
       "run's rounding level eps sqrt(n) |x| / L; a double error that differs from it by more than a tenth is left "
       "out of the fit as the integrator's rounding.");
+  if (any_float) {
+    t.notes.push_back(
+        "precision float: the problem's system and initial state rounded to float, stepped in float, compared in "
+        "double with the same reference (docs/precision.md). error_position_double: the same run in double, where "
+        "the float error is within 100 times float's rounding level (eps = 2^-23); a float error that differs from "
+        "it by more than a tenth is left out of the fit as float's rounding.");
+  }
   return t;
 }
 
@@ -390,9 +472,10 @@ Table ConvergenceResult::fits_table() const {
   Table t;
   t.name = "convergence_fits";
   t.title = "Convergence: fitted orders";
-  t.columns = {"problem",     "integrator", "order",        "expected_order",  "order_velocity",
-               "points_used", "left_out",   "reference",    "reference_error", "reference_error_method",
-               "adequacy",    "verdict",    "verdict_code", "adequacy_code"};
+  t.columns = {
+      "problem",     "integrator",   "precision",    "order",           "expected_order",         "order_velocity",
+      "points_used", "left_out",     "reference",    "reference_error", "reference_error_method", "adequacy",
+      "verdict",     "verdict_code", "adequacy_code"};
   for (const auto& c : cases) {
     const ReferenceError& re = c.reference->error;
     const Cell error = re.measured() ? Cell{re.position} : Cell{};
@@ -402,6 +485,7 @@ Table ConvergenceResult::fits_table() const {
       add_row(t, c.case_index,
               {c.problem,
                c.integrator,
+               precision_name(c.precision),
                {},
                static_cast<std::int64_t>(c.expected_order),
                {},
@@ -419,9 +503,10 @@ Table ConvergenceResult::fits_table() const {
     const OrderFit& f = c.fit_position;
     const auto used = static_cast<std::int64_t>(std::count(f.used.begin(), f.used.end(), true));
     add_row(t, c.case_index,
-            {c.problem, c.integrator, f.ok ? Cell{f.order} : Cell{}, static_cast<std::int64_t>(c.expected_order),
-             c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used, f.why, c.reference->label(), error,
-             re.method, adequacy.sentence, verdict.sentence, verdict.code, adequacy.code});
+            {c.problem, c.integrator, precision_name(c.precision), f.ok ? Cell{f.order} : Cell{},
+             static_cast<std::int64_t>(c.expected_order), c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used,
+             f.why, c.reference->label(), error, re.method, adequacy.sentence, verdict.sentence, verdict.code,
+             adequacy.code});
   }
   t.notes.push_back(
       "order: least-squares slope of log error_position against log dt over the asymptotic range (docs/studies.md). "
@@ -442,6 +527,13 @@ Table ConvergenceResult::fits_table() const {
       "reference's), no_asymptotic_range, not_measured (the reference failed). adequacy_code: adequate, inadequate "
       "(errors within 100 x the reference's), unmeasured (the reference's error unknown), reference_failed. Each is "
       "one-to-one with the sentence beside it.");
+  if (std::any_of(cases.begin(), cases.end(),
+                  [](const ConvergenceCase& c) { return c.precision == Precision::float_precision; })) {
+    t.notes.push_back(
+        "precision: each (problem, integrator, precision) is its own fit. In float the rounding level is float's "
+        "(eps = 2^-23) and the rerun that decides whether rounding limits an error is the same run in double, not "
+        "long double (docs/precision.md).");
+  }
   return t;
 }
 

@@ -20,8 +20,8 @@ Real log_log_slope(const std::vector<Real>& x, const std::vector<Real>& y) {
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-Real rounding_level(std::int64_t steps, Real magnitude) {
-  return std::numeric_limits<Real>::epsilon() * std::sqrt(static_cast<Real>(steps)) * magnitude;
+Real rounding_level(std::int64_t steps, Real magnitude, Real epsilon) {
+  return epsilon * std::sqrt(static_cast<Real>(steps)) * magnitude;
 }
 
 std::size_t OrderFit::count(LeftOut reason) const {

@@ -17,6 +17,15 @@
 
 namespace odeval::runs {
 
+// The scalar a case steps in (docs/precision.md). A float case rounds the
+// problem's system and initial state to float once (scalar_cast), steps in
+// float and is compared, converted back to double, with the same double
+// reference as the double case.
+enum class Precision { double_precision, float_precision };
+
+// "double", "float".
+[[nodiscard]] const char* precision_name(Precision p);
+
 struct ConvergenceSettings {
   std::string reference;         // empty: per problem (default_reference)
   Real reference_tolerance = 0;  // rtol = atol of a numerical reference (scaled by L, V); 0: its default
@@ -26,6 +35,9 @@ struct ConvergenceSettings {
   std::optional<Real> t_end;  // span; default: the problem's
   OrderFitRule fit;
   long reference_max_steps = 0;  // cap on the reference solver's steps per output (0: default)
+  // Each problem and integrator is run in each, in this order, as its own
+  // case; float needs the integrator's make_float.
+  std::vector<Precision> precisions{Precision::double_precision};
 };
 
 struct ConvergencePoint {
@@ -42,6 +54,12 @@ struct ConvergencePoint {
   // finest error moves a 4-point fit's order by about 0.04).
   Real error_position_long_double = std::numeric_limits<Real>::quiet_NaN();
   Real error_velocity_long_double = std::numeric_limits<Real>::quiet_NaN();
+  // A float point's counterpart: the same run in double (NaN when not run:
+  // only a float point whose error is within 100 times float's rounding
+  // level is rerun). Where it differs from the float run's by more than a
+  // tenth, float's rounding limits the point.
+  Real error_position_double = std::numeric_limits<Real>::quiet_NaN();
+  Real error_velocity_double = std::numeric_limits<Real>::quiet_NaN();
   bool rounding_position = false;  // the point is left out of the position fit for rounding
   bool rounding_velocity = false;
   bool diverged = false;
@@ -51,9 +69,12 @@ struct ConvergencePoint {
 };
 
 struct ConvergenceCase {
-  std::int64_t case_index = 0;  // problem * integrators + integrator, in the unsharded run
+  // (problem * integrators + integrator) * precisions + precision, in the
+  // unsharded run.
+  std::int64_t case_index = 0;
   std::string problem;
   std::string integrator;
+  Precision precision = Precision::double_precision;
   int expected_order = 0;  // the theory of the scheme as implemented on this problem
   std::vector<ConvergencePoint> points;
   OrderFit fit_position;
@@ -87,12 +108,18 @@ struct ConvergenceResult {
 // non-finite state is reported as diverged at the step it happens.
 // `coarser`: the point at the next coarser dt of the same ladder, if any (a
 // point finer than one that rounding limits is taken as limited too, not
-// rerun in long double).
+// rerun in long double, or in double for a float point). In float, throws
+// std::invalid_argument when `choice` has no float form or p's forces no
+// float evaluation.
 [[nodiscard]] ConvergencePoint run_convergence_point(const Problem& p, const execution::IntegratorChoice& choice,
                                                      Real dt, const references::ProblemReference& ref,
                                                      const std::stop_token& stop = {},
-                                                     const ConvergencePoint* coarser = nullptr);
+                                                     const ConvergencePoint* coarser = nullptr,
+                                                     Precision precision = Precision::double_precision);
 
+// Throws std::invalid_argument before running anything on a bad ladder
+// (convergence_ladder), on float asked of an integrator without a float form
+// (naming it) or on a problem whose forces have no float evaluation.
 [[nodiscard]] ConvergenceResult run_convergence(const std::vector<Problem>& problems,
                                                 const std::vector<execution::IntegratorChoice>& integrators,
                                                 const ConvergenceSettings& settings,

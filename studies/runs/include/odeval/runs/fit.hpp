@@ -3,6 +3,7 @@
 
 #include <odeval/core/real.hpp>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -57,10 +58,12 @@ struct OrderFit {
 
 // The level of a run's accumulated rounding: n steps each rounding the
 // coordinates (of `magnitude` scales) by about eps |x|, with random signs,
-// walk to eps sqrt(n) |x| / L (eps: double's epsilon). Measured floors of
-// the built-in problems' fine ladders lie at 1 to 10 times it; an error
-// below 100 times it may be limited by rounding (docs/studies.md).
-[[nodiscard]] Real rounding_level(std::int64_t steps, Real magnitude);
+// walk to eps sqrt(n) |x| / L (eps: the run's scalar's epsilon, double's by
+// default, float's 2^-23 for a float run: docs/precision.md). Measured
+// floors of the built-in problems' fine ladders lie at 1 to 10 times it; an
+// error below 100 times it may be limited by rounding (docs/studies.md).
+[[nodiscard]] Real rounding_level(std::int64_t steps, Real magnitude,
+                                  Real epsilon = std::numeric_limits<Real>::epsilon());
 
 [[nodiscard]] OrderFit fit_order(const std::vector<LadderPoint>& ladder, const OrderFitRule& rule = {});
 

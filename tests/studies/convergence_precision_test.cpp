@@ -1,0 +1,192 @@
+// The convergence study in float (docs/precision.md): a float case is its own
+// fit against the same double reference, its rounding judged at float's
+// level, and it leaves the double cases' rows as they are.
+#include <odeval/problems/catalog.hpp>
+#include <odeval/runs/convergence.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace odeval {
+
+using execution::builtin_integrator;
+using execution::RunControl;
+using output::Cell;
+using output::column;
+using output::Table;
+using runs::ConvergenceCase;
+using runs::ConvergenceResult;
+using runs::ConvergenceSettings;
+using runs::Precision;
+using runs::run_convergence;
+
+namespace {
+
+// The rows of `precision` ("double", "float"), wall times and case indices
+// aside: what must not depend on which other cases ran.
+std::vector<std::vector<Cell>> rows_of(const Table& t, const std::string& precision) {
+  const std::size_t p = column(t, "precision");
+  const auto wall = std::find(t.columns.begin(), t.columns.end(), "wall_seconds");
+  std::vector<std::vector<Cell>> out;
+  for (auto row : t.rows) {
+    if (std::get<std::string>(row[p]) != precision) continue;
+    if (wall != t.columns.end()) row[static_cast<std::size_t>(wall - t.columns.begin())] = Cell{};
+    out.push_back(row);
+  }
+  return out;
+}
+
+const ConvergenceCase& case_of(const ConvergenceResult& r, const std::string& integrator, Precision precision) {
+  for (const auto& c : r.cases) {
+    if (c.integrator == integrator && c.precision == precision) return c;
+  }
+  throw std::logic_error("no case " + integrator);
+}
+
+// `spring`'s parameters (spring_on_anchor: k = m = 1, xi0 = 0.3, v0 = 0.4,
+// rest 10, L = 0.5), written here, not read from the problem.
+constexpr double kXi0 = 0.3, kV0 = 0.4, kL = 0.5;
+
+// Symplectic Euler's position error on the undamped oscillator (w = 1) from
+// its map's closed form (docs/precision.md): cos th = 1 - h^2 / 2,
+// xi_n = xi0 cos n th + (v0 - h xi0 / 2) / sqrt(1 - h^2 / 4) sin n th; the
+// largest over the outputs j = 1..outputs, each `per_output` steps apart.
+double symplectic_euler_error(double h, int per_output, int outputs) {
+  const double th = std::acos(1 - h * h / 2);
+  const double b = (kV0 - h * kXi0 / 2) / std::sqrt(1 - h * h / 4);
+  double e = 0;
+  for (int j = 1; j <= outputs; ++j) {
+    const double n = static_cast<double>(j) * per_output;
+    const double t = n * h;
+    const double map = kXi0 * std::cos(n * th) + b * std::sin(n * th);
+    e = std::max(e, std::abs(map - (kXi0 * std::cos(t) + kV0 * std::sin(t))) / kL);
+  }
+  return e;
+}
+
+ConvergenceSettings both_on(Real dt_max, int levels) {
+  ConvergenceSettings s;
+  s.dt_max = dt_max;
+  s.levels = levels;
+  s.precisions = {Precision::double_precision, Precision::float_precision};
+  return s;
+}
+
+}  // namespace
+
+TEST(ConvergencePrecision, FloatSymplecticEulerOnTheSpringIsItsMapsTruncationAtCoarseSteps) {
+  const Problem p = make_problem("spring");
+  const Real interval = p.run.output_interval;
+  const int outputs = static_cast<int>(std::lround((p.run.t_end - p.t0) / interval));
+  const ConvergenceResult r =
+      run_convergence({p}, {builtin_integrator("symplectic-euler")}, both_on(interval / 8, 5), RunControl{1});
+  ASSERT_TRUE(r.complete());
+  const ConvergenceCase& d = case_of(r, "symplectic-euler", Precision::double_precision);
+  const ConvergenceCase& f = case_of(r, "symplectic-euler", Precision::float_precision);
+  ASSERT_EQ(f.points.size(), 5u);
+  // Float rounds x at 10.3 on a grid of ulp = 2^-20: one rounding a step, a
+  // random walk of standard deviation ulp sqrt(n / 24) / L in the position
+  // after n steps, and the initial state's rounding (at most ulp / 2). Ten
+  // standard deviations and one ulp bound the float error's departure from
+  // the truncation error, which is 20 to 300 times larger on this ladder.
+  const double ulp = std::ldexp(1.0, -20);
+  for (std::size_t k = 0; k < f.points.size(); ++k) {
+    const auto& pt = f.points[k];
+    const int per_output = static_cast<int>(std::lround(interval / pt.dt));
+    const double truncation = symplectic_euler_error(pt.dt, per_output, outputs);
+    const double bound = 10 * ulp * std::sqrt(static_cast<double>(pt.steps) / 24) / kL + ulp / kL;
+    EXPECT_NEAR(pt.error_position, truncation, bound) << "float, dt " << pt.dt;
+    EXPECT_NEAR(d.points[k].error_position, truncation, 1e-9) << "double, dt " << pt.dt;
+    EXPECT_NE(pt.error_position, d.points[k].error_position) << "the float case must have stepped in float";
+    EXPECT_FALSE(pt.rounding_position) << "truncation dominates at dt " << pt.dt;
+  }
+  ASSERT_TRUE(f.fit_position.ok) << f.fit_position.why;
+  ASSERT_TRUE(d.fit_position.ok) << d.fit_position.why;
+  EXPECT_NEAR(f.fit_position.order, 1, 0.1);
+  EXPECT_NEAR(f.fit_position.order, d.fit_position.order, 0.01);
+}
+
+TEST(ConvergencePrecision, FloatPointsAtFloatsRoundingAreLeftOutNotFittedAsAWrongOrder) {
+  // Velocity Verlet on the spring's default ladder: at its finest dt
+  // (1.68e-3) the truncation error 0.28 h^2 = 7.9e-7 is far below float's
+  // rounding walk (about 3.6e-5 L after 5120 steps, docs/precision.md), so
+  // the float error there is rounding, and off the double run's by far more
+  // than a tenth.
+  const Problem p = make_problem("spring");
+  ConvergenceSettings s;
+  s.precisions = {Precision::float_precision};
+  const ConvergenceResult r = run_convergence({p}, {builtin_integrator("velocity-verlet")}, s, RunControl{1});
+  ASSERT_TRUE(r.complete());
+  const ConvergenceCase& f = r.cases.at(0);
+  ASSERT_EQ(f.precision, Precision::float_precision);
+  const auto& finest = f.points.back();
+  ASSERT_LT(finest.dt, 2e-3);
+  EXPECT_TRUE(finest.rounding_position);
+  EXPECT_FALSE(f.fit_position.used.back());
+  EXPECT_GT(finest.error_position, 10 * 0.28 * finest.dt * finest.dt);
+  ASSERT_TRUE(f.fit_position.ok) << f.fit_position.why;
+  EXPECT_NEAR(f.fit_position.order, 2, 0.3) << f.fit_position.why;
+}
+
+TEST(ConvergencePrecision, FloatRunsAreTheSameBitsRunAfterRun) {
+  const std::vector<Problem> problems = {make_problem("spring"), make_problem("kepler-eccentric")};
+  const std::vector<execution::IntegratorChoice> integrators = {builtin_integrator("symplectic-euler"),
+                                                                builtin_integrator("rk4")};
+  ConvergenceSettings s;
+  s.precisions = {Precision::float_precision};
+  const ConvergenceResult one = run_convergence(problems, integrators, s, RunControl{1});
+  const ConvergenceResult two = run_convergence(problems, integrators, s, RunControl{2});
+  ASSERT_EQ(one.cases.size(), two.cases.size());
+  for (std::size_t c = 0; c < one.cases.size(); ++c) {
+    ASSERT_EQ(one.cases[c].points.size(), two.cases[c].points.size());
+    for (std::size_t k = 0; k < one.cases[c].points.size(); ++k) {
+      const auto &a = one.cases[c].points[k], &b = two.cases[c].points[k];
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.error_position), std::bit_cast<std::uint64_t>(b.error_position));
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a.error_velocity), std::bit_cast<std::uint64_t>(b.error_velocity));
+    }
+  }
+  EXPECT_EQ(rows_of(one.fits_table(), "float"), rows_of(two.fits_table(), "float"));
+}
+
+TEST(ConvergencePrecision, DoubleRowsDoNotDependOnWhetherFloatAlsoRan) {
+  const std::vector<Problem> problems = {make_problem("spring"), make_problem("kepler-eccentric")};
+  const std::vector<execution::IntegratorChoice> integrators = {builtin_integrator("velocity-verlet"),
+                                                                builtin_integrator("rk4")};
+  const ConvergenceResult alone = run_convergence(problems, integrators, {}, RunControl{2});
+  ConvergenceSettings s;
+  s.precisions = {Precision::double_precision, Precision::float_precision};
+  const ConvergenceResult both = run_convergence(problems, integrators, s, RunControl{2});
+  ASSERT_EQ(both.cases.size(), 2 * alone.cases.size());
+  EXPECT_EQ(rows_of(alone.points_table(), "double"), rows_of(both.points_table(), "double"));
+  EXPECT_EQ(rows_of(alone.fits_table(), "double"), rows_of(both.fits_table(), "double"));
+  EXPECT_FALSE(rows_of(both.points_table(), "float").empty());
+  // Double only: the case indices of the run without precisions.
+  for (std::size_t c = 0; c < alone.cases.size(); ++c) EXPECT_EQ(alone.cases[c].case_index, std::int64_t(c));
+}
+
+TEST(ConvergencePrecision, FloatOfAMethodWithoutAFloatFormIsRefusedNamingIt) {
+  const std::vector<Problem> problems = {make_problem("spring")};
+  ConvergenceSettings s;
+  s.precisions = {Precision::float_precision};
+  try {
+    (void)run_convergence(problems, {builtin_integrator("rk4"), builtin_integrator("implicit-euler")}, s,
+                          RunControl{1});
+    FAIL() << "implicit-euler in float was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("implicit-euler"), std::string::npos) << what;
+    EXPECT_EQ(what.find("rk4"), std::string::npos) << what;
+    EXPECT_NE(what.find("only the explicit methods and xpbd"), std::string::npos) << what;
+  }
+  s.precisions = {Precision::double_precision};
+  EXPECT_NO_THROW((void)run_convergence(problems, {builtin_integrator("implicit-euler")}, s, RunControl{1}));
+}
+
+}  // namespace odeval
