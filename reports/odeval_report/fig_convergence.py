@@ -1,6 +1,8 @@
 """Convergence: global error against dt on log-log axes, per problem, with
 guide slopes of order 1, 2 and 4 and the fitted order in the legend. Points
-the fit left out (roundoff floor, pre-asymptotic) are drawn hollow."""
+the fit left out (roundoff floor, pre-asymptotic) are drawn hollow. A float case
+(the `precision` column) is its own line, in its method's style but faded,
+beside the double one."""
 
 from matplotlib.lines import Line2D
 
@@ -9,15 +11,44 @@ from .figure_common import (FigureRecord, draw_power_guides, figure_legend_below
 from .style import save_figure
 from .tables import finite_number
 
+# A float case's line and markers: its method's style (the style names the
+# method), faded.
+FLOAT_ALPHA = 0.45
+
 PANELS = [("error_position", "max position error / L", "position"),
           ("error_velocity", "max velocity error / V", "velocity")]
 
 
+def precision_of(row):
+    """The scalar a row's case stepped in; tables without the column are double's."""
+    return row.get("precision") or "double"
+
+
+def series_of(rows, integrators):
+    """(integrator, precision) of every case, each method's double case before its float one."""
+    present = {(r.get("integrator"), precision_of(r)) for r in rows}
+    return [(n, p) for n in integrators for p in ("double", "float") if (n, p) in present]
+
+
+def series_name(name, precision):
+    return name if precision == "double" else f"{name} (float)"
+
+
+def series_alpha(precision):
+    return None if precision == "double" else FLOAT_ALPHA
+
+
+def series_handle(styles, name, precision, label):
+    handle = method_handle(styles.integrator(name), label=label)
+    handle.set_alpha(series_alpha(precision))
+    return handle
+
+
 def fitted_orders(fits_table, problem):
-    """integrator -> fit row of convergence_fits, for the legend."""
+    """(integrator, precision) -> fit row of convergence_fits, for the legend."""
     if fits_table is None:
         return {}
-    return {r.get("integrator"): r for r in fits_table.rows_where(problem=problem)}
+    return {(r.get("integrator"), precision_of(r)): r for r in fits_table.rows_where(problem=problem)}
 
 
 def legend_label(name, fit):
@@ -34,24 +65,26 @@ def legend_label(name, fit):
     return f"{name}: p = {order:.2f}{velocity}{theory}"
 
 
-def draw_panel(ax, rows, integrators, styles, column, y_label, x_scale, x_label):
+def draw_panel(ax, rows, series, styles, column, y_label, x_scale, x_label):
     all_x, all_y = [], []
-    for name in integrators:
+    for name, precision in series:
         style = styles.integrator(name)
-        points = plottable_points([r for r in rows if r.get("integrator") == name], "dt", column, x_scale)
+        alpha = series_alpha(precision)
+        points = plottable_points([r for r in rows if r.get("integrator") == name and precision_of(r) == precision],
+                                  "dt", column, x_scale)
         if not points:
             continue
         xs = [p[0] for p in points]
         ys = [p[1] for p in points]
         all_x += xs
         all_y += ys
-        ax.plot(xs, ys, color=style["color"], linestyle=style["linestyle"], linewidth=1.3, zorder=2)
+        ax.plot(xs, ys, color=style["color"], linestyle=style["linestyle"], linewidth=1.3, alpha=alpha, zorder=2)
         in_fit = [p for p in points if p[2].get("in_fit") is True]
         left_out = [p for p in points if p[2].get("in_fit") is not True]
         ax.plot([p[0] for p in in_fit], [p[1] for p in in_fit], linestyle="none", marker=style["marker"],
-                color=style["color"], markeredgecolor="black", markeredgewidth=0.5, zorder=3)
+                color=style["color"], markeredgecolor="black", markeredgewidth=0.5, alpha=alpha, zorder=3)
         ax.plot([p[0] for p in left_out], [p[1] for p in left_out], linestyle="none", marker=style["marker"],
-                color=style["color"], markerfacecolor="white", markeredgewidth=1.3, zorder=3)
+                color=style["color"], markerfacecolor="white", markeredgewidth=1.3, alpha=alpha, zorder=3)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(x_label)
@@ -66,17 +99,17 @@ def draw_panel(ax, rows, integrators, styles, column, y_label, x_scale, x_label)
 
 def convergence_figure(problem, table, fits_table, scales, styles, folder):
     rows = table.rows_where(problem=problem)
-    integrators = integrators_of(rows, styles.integrators)
+    series = series_of(rows, integrators_of(rows, styles.integrators))
     fits = fitted_orders(fits_table, problem)
     x_scale, x_label, time_note = scales.time_axis(problem, "dt")
-    handles = [method_handle(styles.integrator(n), label=legend_label(n, fits.get(n))) for n in integrators]
+    handles = [series_handle(styles, n, p, legend_label(series_name(n, p), fits.get((n, p)))) for n, p in series]
     handles.append(Line2D([], [], linestyle="none", marker="o", color="black", markerfacecolor="white",
                           label="hollow marker: left out of the fit"))
     labels = [h.get_label() for h in handles]
     fig, axes = new_figure(len(PANELS), legend_labels=labels, suptitle=True)
     drawn = False
     for ax, (column, y_label, title) in zip(axes, PANELS):
-        drawn |= draw_panel(ax, rows, integrators, styles, column, y_label, x_scale, x_label)
+        drawn |= draw_panel(ax, rows, series, styles, column, y_label, x_scale, x_label)
         ax.set_title(title)
     if not drawn:  # every run diverged or failed: nothing a log axis can show
         return None
@@ -86,6 +119,8 @@ def convergence_figure(problem, table, fits_table, scales, styles, folder):
     failed = [r for r in rows if finite_number(r.get("error_position")) is None]
     caption = ("Maximum error over the output times against dt, log-log. Grey dashed lines: slopes of order 1, 2 "
                "and 4. Legend: the order fitted over the asymptotic range (position) and the theory. ")
+    if any(p != "double" for _, p in series):
+        caption += "Faded, \"(float)\": the method stepped in float, against the same double reference. "
     if failed:
         caption += f"{len(failed)} run(s) without an error (diverged or failed) are not drawn. "
     caption += time_note

@@ -25,7 +25,7 @@ class Summary:
 
 
 def order_summary(summary, fits, integrators):
-    wanted = ["problem", "integrator", "order", "order_velocity", "expected_order", "verdict_code", "adequacy_code",
+    wanted = ["problem", "integrator", "precision", "order", "order_velocity", "expected_order", "verdict_code", "adequacy_code",
               "verdict", "adequacy"]
     summary.order_columns = [c for c in wanted if c in fits.columns]
     rows = sorted(fits.rows, key=lambda r: (str(r.get("problem")), integrators.sort_key(r.get("integrator"))))

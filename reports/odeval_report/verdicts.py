@@ -191,6 +191,10 @@ def verdict_matrix(results, integrators):
     if fits is not None:
         coded = "verdict_code" in fits.columns
         for r in fits.rows:
+            # The matrix judges the methods as the other studies run them, in double; a float case's fit
+            # (odeval convergence --precision) is in the table and the figure.
+            if (r.get("precision") or "double") != "double":
+                continue
             cell = matrix.setdefault(r.get("problem"), {}).setdefault(r.get("integrator"), Cell())
             cell.order = order_verdict(r, coded)
     drift = results.get("drift")

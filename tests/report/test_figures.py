@@ -114,3 +114,30 @@ def test_animation_frames_update_the_same_artists(results, tmp_path, monkeypatch
     assert record.kind == "animation" and record.png == "animation_kepler-circular.gif"
     assert len(counts) >= 3 and len(set(counts)) == 1
     assert fig_animation.chosen_frames(ANIMATION_FRAMES + 1, 3) == [0, ANIMATION_FRAMES // 2, ANIMATION_FRAMES]
+
+
+def test_a_float_case_is_its_own_dotted_line_with_its_own_fit(results, monkeypatch):
+    """A float case (precision column) beside the double one of the same method: two lines in the method's
+    style, the float one faded, each labelled with its own fitted order; rows without the column are double's."""
+    from dataclasses import replace
+    from odeval_report import fig_convergence
+    figures = {}
+    monkeypatch.setattr(fig_convergence, "save_figure", lambda fig, folder, stem: (figures.setdefault(stem, fig),
+                                                                                   (stem + ".png", stem + ".svg"))[1])
+    table, fits = results.get("convergence"), results.get("convergence_fits")
+    rows = [r for r in table.rows if r.get("problem") == "spring" and r.get("integrator") == "rk4"]
+    floats = [dict(r, precision="float", error_position=(r.get("error_position") or 0) * 3 + 1e-6) for r in rows]
+    fit = next(r for r in fits.rows if r.get("problem") == "spring" and r.get("integrator") == "rk4")
+    float_fit = dict(fit, precision="float", order=2.5)
+    table = replace(table, rows=rows + floats)
+    fits = replace(fits, rows=[fit, float_fit])
+    scales, styles = context(results)
+    record = fig_convergence.convergence_figure("spring", table, fits, scales, styles, "unused")
+    assert record is not None and "float" in record.caption
+    ax = figures["convergence_spring"].axes[0]
+    lines = [line for line in ax.get_lines() if len(line.get_xdata()) == len(rows) and line.get_linestyle() != "None"]
+    assert len(lines) == 2 and lines[0].get_linestyle() == lines[1].get_linestyle()
+    assert sorted(str(line.get_alpha()) for line in lines) == [str(fig_convergence.FLOAT_ALPHA), "None"]
+    labels = [t.get_text() for t in figures["convergence_spring"].legends[0].get_texts()]
+    assert any(label.startswith("rk4: p = 4.01") for label in labels), labels
+    assert any(label.startswith("rk4 (float): p = 2.50") for label in labels), labels

@@ -80,6 +80,14 @@ def test_matrix_takes_drift_at_the_common_dt_and_lists_every_problem():
     assert matrix["spring"]["symplectic-euler"].stability.tone == "good"
 
 
+def test_the_matrix_judges_the_double_case_when_a_float_one_ran_beside_it():
+    results = Results(folder="unused")
+    results.tables["convergence_fits"] = table("convergence_fits", [dict(fit("as_theory"), precision="double"),
+                                                                    dict(fit("differs"), precision="float")])
+    matrix = verdict_matrix(results, Integrators())
+    assert matrix["spring"]["velocity-verlet"].order.tone == "good"
+
+
 def test_a_table_without_codes_is_named_and_shows_a_dash(tmp_path):
     folder = write_synthetic_results(str(tmp_path / "results"))
 
