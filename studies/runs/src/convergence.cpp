@@ -139,6 +139,18 @@ const char* precision_name(Precision p) { return p == Precision::float_precision
 
 namespace {
 
+// What a run of the point measured: its steps, work, outcome and errors.
+void record_run(ConvergencePoint& pt, const RunErrors& r) {
+  pt.steps = r.steps;
+  pt.force_evaluations = r.force_evaluations;
+  pt.linear_algebra = r.linear_algebra;
+  pt.diverged = r.diverged;
+  pt.diverged_at = r.diverged_at;
+  pt.failure = r.failure;
+  pt.error_position = r.position;
+  pt.error_velocity = r.velocity;
+}
+
 // The float run of a point and its rounding: the level is float's (its
 // epsilon 2^-23, docs/precision.md), and where the error is within 100 times
 // it the same run in double takes the long double rerun's place.
@@ -153,14 +165,7 @@ void run_float_point(ConvergencePoint& pt, const Problem& p, const IntegratorCho
   const auto start = std::chrono::steady_clock::now();
   const RunErrors r = run_against<float>(p, system, *integrator, dt, ref, stop);
   pt.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
-  pt.steps = r.steps;
-  pt.force_evaluations = r.force_evaluations;
-  pt.linear_algebra = r.linear_algebra;
-  pt.diverged = r.diverged;
-  pt.diverged_at = r.diverged_at;
-  pt.failure = r.failure;
-  pt.error_position = r.position;
-  pt.error_velocity = r.velocity;
+  record_run(pt, r);
   if (pt.diverged) return;
   const Real level =
       rounding_level(pt.steps, coordinate_magnitude(p), static_cast<Real>(std::numeric_limits<float>::epsilon()));
@@ -192,14 +197,7 @@ ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice&
   const auto start = std::chrono::steady_clock::now();
   const RunErrors r = run_against<Real>(p, p.system, *integrator, dt, ref, stop);
   pt.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
-  pt.steps = r.steps;
-  pt.force_evaluations = r.force_evaluations;
-  pt.linear_algebra = r.linear_algebra;
-  pt.diverged = r.diverged;
-  pt.diverged_at = r.diverged_at;
-  pt.failure = r.failure;
-  pt.error_position = r.position;
-  pt.error_velocity = r.velocity;
+  record_run(pt, r);
   if (pt.diverged) return pt;
   const Real level = rounding_level(pt.steps, coordinate_magnitude(p));
   // Rerun in long double where the position error (the fitted one) is
