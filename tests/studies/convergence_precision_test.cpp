@@ -135,6 +135,42 @@ TEST(ConvergencePrecision, FloatPointsAtFloatsRoundingAreLeftOutNotFittedAsAWron
   EXPECT_NEAR(f.fit_position.order, 2, 0.3) << f.fit_position.why;
 }
 
+// Where float's error turns upward, the fits table says so, with the floor
+// and its dt. Velocity Verlet on the spring: docs/precision.md's theory (the
+// truncation 0.280 h^2 against the rounding walk R sqrt(T / h), R = 4.98e-7,
+// T = 8.608) puts the smallest error E* = 2.75e-5 at h* = 4.43e-3; the
+// ladder's points are a factor 2 apart and one run's walk scatters by a
+// factor 3 or so about its median. In double the error falls to the finest dt.
+TEST(ConvergencePrecision, TheFitsTableGivesFloatsFloorAndTheDtOfSmallestError) {
+  const Problem p = make_problem("spring");
+  ConvergenceSettings s;
+  s.precisions = {Precision::double_precision, Precision::float_precision};
+  const ConvergenceResult r = run_convergence({p}, {builtin_integrator("velocity-verlet")}, s, RunControl{1});
+  ASSERT_TRUE(r.complete());
+  const Table t = r.fits_table();
+  ASSERT_EQ(t.rows.size(), 2u);
+  const std::size_t precision = column(t, "precision"), error = column(t, "smallest_error"),
+                    dt = column(t, "dt_of_smallest_error"), turns = column(t, "error_turns_up");
+  for (const auto& row : t.rows) {
+    const bool in_float = std::get<std::string>(row[precision]) == "float";
+    SCOPED_TRACE(in_float ? "float" : "double");
+    const ConvergenceCase& c =
+        case_of(r, "velocity-verlet", in_float ? Precision::float_precision : Precision::double_precision);
+    if (in_float) {
+      EXPECT_TRUE(std::get<bool>(row[turns]));
+      EXPECT_GT(std::get<Real>(row[dt]), c.points.back().dt);
+      EXPECT_GT(std::get<Real>(row[dt]), 4.43e-3 / 2.5);
+      EXPECT_LT(std::get<Real>(row[dt]), 4.43e-3 * 2.5);
+      EXPECT_GT(std::get<Real>(row[error]), 2.75e-5 / 3);
+      EXPECT_LT(std::get<Real>(row[error]), 2.75e-5 * 3);
+    } else {
+      EXPECT_FALSE(std::get<bool>(row[turns]));
+      EXPECT_EQ(std::get<Real>(row[dt]), c.points.back().dt);
+      EXPECT_EQ(std::get<Real>(row[error]), c.points.back().error_position);
+    }
+  }
+}
+
 TEST(ConvergencePrecision, FloatRunsAreTheSameBitsRunAfterRun) {
   const std::vector<Problem> problems = {make_problem("spring"), make_problem("kepler-eccentric")};
   const std::vector<execution::IntegratorChoice> integrators = {builtin_integrator("symplectic-euler"),

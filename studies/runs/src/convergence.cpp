@@ -464,16 +464,44 @@ Verdict verdict_of(const ConvergenceCase& c) {
   return {"no_asymptotic_range", "no asymptotic range"};
 }
 
+// The smallest position error of the case's ladder, its dt, and whether a
+// finer dt measured a larger one (the error turned upward: in float, the
+// rounding's growth over more steps took over from the truncation's fall).
+struct SmallestError {
+  Cell error, dt, turns_up;
+};
+
+SmallestError smallest_error(const ConvergenceCase& c) {
+  const ConvergencePoint* best = nullptr;
+  bool turns_up = false;
+  for (const ConvergencePoint& pt : c.points) {  // coarse to fine
+    if (pt.diverged || !std::isfinite(pt.error_position)) continue;
+    if (best == nullptr || pt.error_position < best->error_position) {
+      best = &pt;
+      turns_up = false;
+    } else {
+      turns_up = true;
+    }
+  }
+  if (best == nullptr) return {};
+  return {best->error_position, best->dt, turns_up};
+}
+
 }  // namespace
 
 Table ConvergenceResult::fits_table() const {
   Table t;
   t.name = "convergence_fits";
   t.title = "Convergence: fitted orders";
-  t.columns = {
-      "problem",     "integrator",   "precision",    "order",           "expected_order",         "order_velocity",
-      "points_used", "left_out",     "reference",    "reference_error", "reference_error_method", "adequacy",
-      "verdict",     "verdict_code", "adequacy_code"};
+  t.columns = {"problem",         "integrator",
+               "precision",       "order",
+               "expected_order",  "order_velocity",
+               "points_used",     "left_out",
+               "smallest_error",  "dt_of_smallest_error",
+               "error_turns_up",  "reference",
+               "reference_error", "reference_error_method",
+               "adequacy",        "verdict",
+               "verdict_code",    "adequacy_code"};
   for (const auto& c : cases) {
     const ReferenceError& re = c.reference->error;
     const Cell error = re.measured() ? Cell{re.position} : Cell{};
@@ -489,6 +517,9 @@ Table ConvergenceResult::fits_table() const {
                {},
                {},
                {},
+               {},
+               {},
+               {},
                c.reference->label(),
                {},
                re.method,
@@ -500,11 +531,12 @@ Table ConvergenceResult::fits_table() const {
     }
     const OrderFit& f = c.fit_position;
     const auto used = static_cast<std::int64_t>(std::count(f.used.begin(), f.used.end(), true));
+    const SmallestError smallest = smallest_error(c);
     add_row(t, c.case_index,
             {c.problem, c.integrator, precision_name(c.precision), f.ok ? Cell{f.order} : Cell{},
              static_cast<std::int64_t>(c.expected_order), c.fit_velocity.ok ? Cell{c.fit_velocity.order} : Cell{}, used,
-             f.why, c.reference->label(), error, re.method, adequacy.sentence, verdict.sentence, verdict.code,
-             adequacy.code});
+             f.why, smallest.error, smallest.dt, smallest.turns_up, c.reference->label(), error, re.method,
+             adequacy.sentence, verdict.sentence, verdict.code, adequacy.code});
   }
   t.notes.push_back(
       "order: least-squares slope of log error_position against log dt over the asymptotic range (docs/studies.md). "
@@ -513,6 +545,11 @@ Table ConvergenceResult::fits_table() const {
       "no long double form); errors within 100 x the reference's measured error; errors above 0.05 of the scale; then "
       "the coarsest while its local order differs by more than 0.5 from the finest's; "
       "then at most the 4 finest are fitted (the others are listed as coarser than the 4 finest).");
+  t.notes.push_back(
+      "smallest_error: the smallest position error over the ladder's runs that did not diverge, at "
+      "dt_of_smallest_error; error_turns_up: a finer dt measured a larger error, so smallest_error is the floor "
+      "the ladder reached (in float, rounding taking over from truncation: docs/precision.md), not only its "
+      "finest point.");
   t.notes.push_back(
       "reference_error: the reference's own global position error at the output times, measured as "
       "reference_error_method says (docs/references.md).");
