@@ -1,4 +1,3 @@
-#include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/springs.hpp>
 #include <odeval/execution/interrupt.hpp>
 #include <odeval/execution/parallel.hpp>
@@ -30,12 +29,9 @@ constexpr Real kGhostTolerance = 1e-9;
 
 std::vector<std::pair<Index, Index>> spring_pairs(const Problem& p) {
   std::vector<std::pair<Index, Index>> pairs;
-  for (const auto& force : p.system.forces()) {
-    std::vector<Spring> springs;
-    if (const auto* n = dynamic_cast<const SpringNetwork*>(force.get())) springs = n->springs();
-    if (const auto* g = dynamic_cast<const GridSprings*>(force.get())) springs = g->edges();
-    for (const Spring& s : springs) pairs.emplace_back(std::min(s.i, s.j), std::max(s.i, s.j));
-  }
+  std::vector<Spring> springs;
+  for (const auto& force : p.system.forces()) force->append_springs(springs);
+  for (const Spring& s : springs) pairs.emplace_back(std::min(s.i, s.j), std::max(s.i, s.j));
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   return pairs;
