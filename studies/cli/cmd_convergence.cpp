@@ -10,8 +10,6 @@ namespace odeval::cli {
 using runs::convergence_memory;
 using runs::ConvergenceResult;
 using runs::ConvergenceSettings;
-using runs::Precision;
-using runs::precision_name;
 using runs::run_convergence;
 
 namespace {
@@ -36,10 +34,7 @@ void add_options(CLI::App& cmd, Options& o) {
   cmd.add_option("--levels", o.levels, "Number of dt in the halving ladder")->needs(dt_max);
   dt->excludes(dt_max);
   cmd.add_option("--t-end", o.t_end, "End of the span (default: the problem's)");
-  cmd.add_option("--precision", o.precision,
-                 "Scalar the integrators step in: double, float (the explicit methods and xpbd; the problem rounded "
-                 "to float, compared with the same double reference) or both, each its own case (default: double)")
-      ->check(CLI::IsMember({"double", "float", "both"}));
+  add_precision_option(cmd, o.precision);
 }
 
 ConvergenceSettings settings(const Options& o) {
@@ -54,8 +49,7 @@ ConvergenceSettings settings(const Options& o) {
   s.dt_max = o.dt_max;
   s.levels = o.levels;
   s.t_end = o.t_end;
-  if (o.precision == "float") s.precisions = {Precision::float_precision};
-  if (o.precision == "both") s.precisions = {Precision::double_precision, Precision::float_precision};
+  s.precisions = runs::parse_precisions(o.precision);
   return s;
 }
 
@@ -67,9 +61,7 @@ StudySize size(const ConvergenceSettings& s, const StudyInputs& in) {
 
 int run(const ConvergenceSettings& s, StudyRun& study) {
   const ConvergenceResult r = run_convergence(study.problems(), study.integrators(), s, study.control());
-  nlohmann::json precisions = nlohmann::json::array();
-  for (Precision p : s.precisions) precisions.push_back(precision_name(p));
-  study.manifest["precisions"] = precisions;
+  study.manifest["precisions"] = runs::precisions_json(s.precisions);
   const Table points = r.points_table(), fits = r.fits_table();
   study.publish({&points, &fits}, fits, r.references);
   return r.complete() ? 0 : kExitIncomplete;

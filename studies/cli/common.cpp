@@ -108,6 +108,14 @@ std::vector<IntegratorChoice> load_plugins(const std::vector<std::string>& files
   return out;
 }
 
+void add_precision_option(CLI::App& app, std::string& value) {
+  app.add_option("--precision", value,
+                 "Scalar the integrators step in: double, float (the explicit methods and xpbd; the problem rounded "
+                 "to float, measured in double against the same double reference) or both, each its own case "
+                 "(default: double)")
+      ->check(CLI::IsMember({"double", "float", "both"}));
+}
+
 void Control::add_options(CLI::App& app) {
   app.add_option("--jobs,-j", jobs, "Cases run in parallel (default: all cores)");
   app.add_flag("--quiet,-q", quiet, "No progress bar");

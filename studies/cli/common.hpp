@@ -80,6 +80,10 @@ struct Control {
   [[nodiscard]] RunControl run_control() const;  // throws UsageError on a bad --shard
 };
 
+// --precision double|float|both into `value` (checked by CLI11; its
+// meaning: runs::parse_precisions).
+void add_precision_option(CLI::App& app, std::string& value);
+
 // The reference cache of the commands that solve references: --cache-dir,
 // --no-cache; and --cvode-vector, the N_Vector their CVODE references use.
 struct CacheOptions {

@@ -1,6 +1,7 @@
 # odeval::runs: the studies (convergence, drift, stability, work-precision,
 # advice, reference cross-checks, trajectories) and the manifest they carry.
 add_library(odeval_runs
+  src/precision.cpp
   src/fit.cpp
   src/convergence.cpp
   src/drift.cpp

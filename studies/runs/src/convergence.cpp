@@ -135,8 +135,6 @@ bool rounding_limits(Real e, Real e_wider, Real level) {
 
 }  // namespace
 
-const char* precision_name(Precision p) { return p == Precision::float_precision ? "float" : "double"; }
-
 namespace {
 
 // What a run of the point measured: its steps, work, outcome and errors.
@@ -167,8 +165,7 @@ void run_float_point(ConvergencePoint& pt, const Problem& p, const IntegratorCho
   pt.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
   record_run(pt, r);
   if (pt.diverged) return;
-  const Real level =
-      rounding_level(pt.steps, coordinate_magnitude(p), static_cast<Real>(std::numeric_limits<float>::epsilon()));
+  const Real level = rounding_level(pt.steps, coordinate_magnitude(p), precision_epsilon(Precision::float_precision));
   const bool after_rounding = coarser && coarser->rounding_position;
   if (!after_rounding && pt.error_position < 100 * level) {
     auto exact = choice.make();
@@ -270,18 +267,7 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   std::vector<std::vector<Real>> ladders;
   for (const auto& p : problems) ladders.push_back(convergence_ladder(p, settings));  // validate first
   const std::vector<Precision>& precisions = settings.precisions;
-  if (precisions.empty()) throw std::invalid_argument("--precision: expected double, float or both");
-  if (std::find(precisions.begin(), precisions.end(), Precision::float_precision) != precisions.end()) {
-    std::string without;
-    for (const auto& i : integrators) {
-      if (!i.make_float) without += (without.empty() ? "" : ", ") + i.name;
-    }
-    if (!without.empty()) {
-      throw std::invalid_argument("--precision: no float form of " + without +
-                                  " (only the explicit methods and xpbd exist in float; name them with --integrator)");
-    }
-    for (const auto& p : problems) (void)scalar_cast<float>(p.system);  // throws on a force with no float form
-  }
+  require_precisions(precisions, problems, integrators);
 
   struct Job {
     std::size_t problem, integrator, precision;

@@ -9,6 +9,7 @@
 #include <odeval/output/table.hpp>
 #include <odeval/references/problem_reference.hpp>
 #include <odeval/runs/fit.hpp>
+#include <odeval/runs/precision.hpp>
 
 #include <limits>
 #include <memory>
@@ -16,15 +17,6 @@
 #include <vector>
 
 namespace odeval::runs {
-
-// The scalar a case steps in (docs/precision.md). A float case rounds the
-// problem's system and initial state to float once (scalar_cast), steps in
-// float and is compared, converted back to double, with the same double
-// reference as the double case.
-enum class Precision { double_precision, float_precision };
-
-// "double", "float".
-[[nodiscard]] const char* precision_name(Precision p);
 
 struct ConvergenceSettings {
   std::string reference;         // empty: per problem (default_reference)

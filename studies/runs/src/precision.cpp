@@ -1,0 +1,50 @@
+#include <odeval/core/scalar_cast.hpp>
+#include <odeval/runs/precision.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace odeval::runs {
+
+const char* precision_name(Precision p) { return p == Precision::float_precision ? "float" : "double"; }
+
+Real precision_epsilon(Precision p) {
+  return p == Precision::float_precision ? static_cast<Real>(std::numeric_limits<float>::epsilon())
+                                         : std::numeric_limits<Real>::epsilon();
+}
+
+std::vector<Precision> parse_precisions(std::string_view text) {
+  if (text == "double") return {Precision::double_precision};
+  if (text == "float") return {Precision::float_precision};
+  if (text == "both") return {Precision::double_precision, Precision::float_precision};
+  throw std::invalid_argument("--precision: expected double, float or both, got '" + std::string(text) + "'");
+}
+
+bool includes_float(const std::vector<Precision>& precisions) {
+  return std::find(precisions.begin(), precisions.end(), Precision::float_precision) != precisions.end();
+}
+
+void require_precisions(const std::vector<Precision>& precisions, const std::vector<Problem>& problems,
+                        const std::vector<execution::IntegratorChoice>& integrators) {
+  if (precisions.empty()) throw std::invalid_argument("--precision: expected double, float or both");
+  if (!includes_float(precisions)) return;
+  std::string without;
+  for (const auto& i : integrators) {
+    if (!i.make_float) without += (without.empty() ? "" : ", ") + i.name;
+  }
+  if (!without.empty()) {
+    throw std::invalid_argument("--precision: no float form of " + without +
+                                " (only the explicit methods and xpbd exist in float; name them with --integrator)");
+  }
+  for (const auto& p : problems) (void)scalar_cast<float>(p.system);  // throws on a force with no float form
+}
+
+nlohmann::json precisions_json(const std::vector<Precision>& precisions) {
+  nlohmann::json names = nlohmann::json::array();
+  for (Precision p : precisions) names.push_back(precision_name(p));
+  return names;
+}
+
+}  // namespace odeval::runs
