@@ -2,6 +2,7 @@
 // fit against the same double reference, its rounding judged at float's
 // level, and it leaves the double cases' rows as they are.
 #include <odeval/problems/catalog.hpp>
+#include <odeval/problems/closed_form.hpp>
 #include <odeval/runs/convergence.hpp>
 
 #include <gtest/gtest.h>
@@ -71,11 +72,14 @@ double symplectic_euler_error(double h, int per_output, int outputs) {
   return e;
 }
 
+// Both precisions on the ladder dt_max / 2^k, k < levels, float's not
+// extended past it.
 ConvergenceSettings both_on(Real dt_max, int levels) {
   ConvergenceSettings s;
   s.dt_max = dt_max;
   s.levels = levels;
   s.precisions = {Precision::double_precision, Precision::float_precision};
+  s.float_levels_beyond = 0;
   return s;
 }
 
@@ -122,6 +126,7 @@ TEST(ConvergencePrecision, FloatPointsAtFloatsRoundingAreLeftOutNotFittedAsAWron
   const Problem p = make_problem("spring");
   ConvergenceSettings s;
   s.precisions = {Precision::float_precision};
+  s.float_levels_beyond = 0;
   const ConvergenceResult r = run_convergence({p}, {builtin_integrator("velocity-verlet")}, s, RunControl{1});
   ASSERT_TRUE(r.complete());
   const ConvergenceCase& f = r.cases.at(0);
@@ -203,8 +208,129 @@ TEST(ConvergencePrecision, DoubleRowsDoNotDependOnWhetherFloatAlsoRan) {
   EXPECT_EQ(rows_of(alone.points_table(), "double"), rows_of(both.points_table(), "double"));
   EXPECT_EQ(rows_of(alone.fits_table(), "double"), rows_of(both.fits_table(), "double"));
   EXPECT_FALSE(rows_of(both.points_table(), "float").empty());
-  // Double only: the case indices of the run without precisions.
-  for (std::size_t c = 0; c < alone.cases.size(); ++c) EXPECT_EQ(alone.cases[c].case_index, std::int64_t(c));
+  // The double cases keep the indices of the run without float, the float
+  // cases follow them.
+  for (std::size_t c = 0; c < alone.cases.size(); ++c) {
+    EXPECT_EQ(alone.cases[c].case_index, std::int64_t(c));
+    EXPECT_EQ(both.cases[c].case_index, std::int64_t(c));
+    EXPECT_EQ(both.cases[c].precision, Precision::double_precision);
+    EXPECT_EQ(both.cases[alone.cases.size() + c].precision, Precision::float_precision);
+  }
+  const Table one = alone.points_table(), two = both.points_table();
+  ASSERT_GT(two.case_index.size(), one.case_index.size());
+  EXPECT_EQ(one.case_index,
+            std::vector<std::int64_t>(two.case_index.begin(),
+                                      two.case_index.begin() + static_cast<std::ptrdiff_t>(one.case_index.size())));
+}
+
+// Only the cases the subset names run in float; the double cases all run.
+TEST(ConvergencePrecision, AFloatSubsetRunsOnlyTheCasesItNames) {
+  const std::vector<Problem> problems = {make_problem("spring"), make_problem("free-fall")};
+  ConvergenceSettings s;
+  s.precisions = {Precision::double_precision, Precision::float_precision};
+  s.float_subset = {.problems = {"spring"}, .integrators = {"rk4"}};
+  // implicit-euler has no float form, but the subset does not ask it of it.
+  const ConvergenceResult r =
+      run_convergence(problems, {builtin_integrator("rk4"), builtin_integrator("implicit-euler")}, s, RunControl{2});
+  ASSERT_EQ(r.cases.size(), 5u);
+  std::size_t floats = 0;
+  for (const auto& c : r.cases) {
+    if (c.precision != Precision::float_precision) continue;
+    ++floats;
+    EXPECT_EQ(c.problem, "spring");
+    EXPECT_EQ(c.integrator, "rk4");
+    EXPECT_EQ(c.case_index, 4);  // (float * 2 problems + spring) * 2 integrators + rk4
+  }
+  EXPECT_EQ(floats, 1u);
+}
+
+// A float case's halving ladder goes on until its error turns upward, and
+// stops there: velocity Verlet on the spring turns within the default
+// ladder (docs/precision.md: h* = 4.4e-3), symplectic Euler below it
+// (h* = 6e-4, the ladder ending at 1.68e-3). An explicit ladder is kept.
+TEST(ConvergencePrecision, AFloatLadderGoesOnToWhereTheErrorTurnsUpward) {
+  const Problem p = make_problem("spring");
+  ConvergenceSettings s;
+  s.precisions = {Precision::double_precision, Precision::float_precision};
+  const ConvergenceResult r = run_convergence(
+      {p}, {builtin_integrator("symplectic-euler"), builtin_integrator("velocity-verlet")}, s, RunControl{2});
+  const std::size_t ladder = static_cast<std::size_t>(p.run.levels);
+  for (const std::string name : {"symplectic-euler", "velocity-verlet"}) {
+    SCOPED_TRACE(name);
+    const ConvergenceCase& d = case_of(r, name, Precision::double_precision);
+    const ConvergenceCase& f = case_of(r, name, Precision::float_precision);
+    EXPECT_EQ(d.points.size(), ladder);
+    ASSERT_GE(f.points.size(), ladder);
+    ASSERT_LE(f.points.size(), ladder + static_cast<std::size_t>(s.float_levels_beyond));
+    for (std::size_t k = 1; k < f.points.size(); ++k) EXPECT_EQ(f.points[k].dt, f.points[k - 1].dt / 2);
+    // The last point is the first to measure more than a coarser one.
+    double smallest = f.points.front().error_position;
+    for (std::size_t k = 1; k + 1 < f.points.size(); ++k) {
+      EXPECT_LE(f.points[k].error_position, smallest) << "turned up at dt " << f.points[k].dt << " and went on";
+      smallest = std::min(smallest, f.points[k].error_position);
+    }
+    EXPECT_GT(f.points.back().error_position, smallest);
+  }
+  EXPECT_GT(case_of(r, "symplectic-euler", Precision::float_precision).points.size(), ladder);
+
+  ConvergenceSettings listed;
+  listed.precisions = {Precision::float_precision};
+  listed.dts = {p.run.output_interval / 64, p.run.output_interval / 128};
+  const ConvergenceResult e = run_convergence({p}, {builtin_integrator("symplectic-euler")}, listed, RunControl{1});
+  EXPECT_EQ(e.cases.at(0).points.size(), 2u);
+}
+
+// Symplectic Euler's floor in float on the spring, against the theory of
+// docs/precision.md, derived here from the oscillator's constants: the error
+// C h (C from the map's closed form) plus the rounding of x, a random walk
+// R sqrt(T / h) and, below h_c, a coherent drift K T h^-3/2 (its rms over
+// the amplitude: a given amplitude's is a fixed function of it), the two in
+// quadrature; E* is that model's minimum over h. The coherent term is a
+// deterministic function of the amplitude, so one run samples it once: the
+// floor is taken as the median over spring variants whose initial velocity
+// spreads over 2% (which leaves C, a function of xi0 alone, unchanged), as
+// the page's independent simulation does (its median floor 0.57 E*).
+TEST(ConvergencePrecision, FloatSymplecticEulersFloorOnTheSpringIsTheTheorysWithinAFactor3) {
+  const double ulp = std::ldexp(1.0, -20);  // floats in [8, 16): x = 10 + xi, |xi| <= 0.5
+  const double T = 8.608, A = 0.5, w = 1;
+  const double C = symplectic_euler_error(1e-4, 8608, 10) / 1e-4;  // the largest over the 10 outputs
+  const double kappa = 1.28;  // a walk's maximum over the 11 outputs, in standard deviations (Monte Carlo)
+  const double R = kappa * ulp / (kL * std::sqrt(24.0));
+  const double K = 0.4935 * w * std::pow(ulp / (w * A), 1.5) * (A / kL) / (2 * std::acos(-1.0));
+  double e_star = 1e9;
+  for (double h = 1e-5; h < 1e-2; h *= 1.01) {
+    const double walk = R * std::sqrt(T / h), coherent = K * T * std::pow(h, -1.5);
+    e_star = std::min(e_star, C * h + std::hypot(walk, coherent));
+  }
+  ASSERT_GT(e_star, 2e-4);  // the model's minimum (docs/precision.md: 3.14e-4)
+  ASSERT_LT(e_star, 5e-4);
+
+  const Problem spring = make_problem("spring");
+  std::vector<Problem> members;
+  for (int j = 0; j < 32; j += 4) {
+    const double v0 = kV0 * (1 + 0.02 * j / 31);
+    Problem p = spring;
+    p.name = "spring-v0-" + std::to_string(j);
+    p.initial.v().col(1) = Vec3(v0, 0, 0);
+    p.closed_form = OscillatorMapping{closed_form::Oscillator1D{1, 1, 0, kXi0, v0}, 1, Vec3(10, 0, 0), Vec3::UnitX()};
+    p.exact = make_exact_solution(*p.closed_form, p.system, p.initial, p.t0);
+    members.push_back(p);
+  }
+  ConvergenceSettings s;
+  s.precisions = {Precision::float_precision};
+  const ConvergenceResult r = run_convergence(members, {builtin_integrator("symplectic-euler")}, s, RunControl{2});
+  ASSERT_TRUE(r.complete());
+  std::vector<double> floors;
+  for (const auto& c : r.cases) {
+    double smallest = 1e9;
+    for (const auto& pt : c.points) smallest = std::min(smallest, pt.error_position);
+    EXPECT_GT(c.points.back().error_position, smallest) << c.problem << ": the ladder ended before the floor";
+    floors.push_back(smallest);
+  }
+  std::sort(floors.begin(), floors.end());
+  const double median = (floors[3] + floors[4]) / 2;
+  EXPECT_GT(median, e_star / 3);
+  EXPECT_LT(median, e_star * 3);
 }
 
 TEST(ConvergencePrecision, FloatOfAMethodWithoutAFloatFormIsRefusedNamingIt) {

@@ -222,6 +222,23 @@ ConvergencePoint run_convergence_point(const Problem& p, const IntegratorChoice&
   return pt;
 }
 
+namespace {
+
+// Whether the finest point of a ladder measured a larger error than a
+// coarser one (a diverged point ends the ladder's fall too: nothing finer
+// is asked of it).
+bool turned_up(const std::vector<ConvergencePoint>& points) {
+  if (points.empty()) return false;
+  const ConvergencePoint& last = points.back();
+  if (last.diverged || !std::isfinite(last.error_position)) return true;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    if (!points[k].diverged && points[k].error_position < last.error_position) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::vector<Real> convergence_ladder(const Problem& p, const ConvergenceSettings& s) {
   std::vector<Real> dts = s.dts;
   if (dts.empty()) {
@@ -267,22 +284,28 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   std::vector<std::vector<Real>> ladders;
   for (const auto& p : problems) ladders.push_back(convergence_ladder(p, settings));  // validate first
   const std::vector<Precision>& precisions = settings.precisions;
-  require_precisions(precisions, problems, integrators);
+  require_precisions(precisions, problems, integrators, settings.float_subset);
 
   struct Job {
     std::size_t problem, integrator, precision;
+    std::int64_t index;
   };
+  // The precision outermost: a double case has the index it has in a run
+  // of double alone, so asking for float too leaves the double rows as they
+  // were, and the float rows follow them.
   std::vector<Job> jobs;
-  const std::size_t per_problem = integrators.size() * precisions.size();
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    for (std::size_t j = 0; j < integrators.size(); ++j) {
-      for (std::size_t k = 0; k < precisions.size(); ++k) {
-        if (in_shard(control, i * per_problem + j * precisions.size() + k)) jobs.push_back({i, j, k});
+  const std::size_t per_precision = problems.size() * integrators.size();
+  for (std::size_t k = 0; k < precisions.size(); ++k) {
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      for (std::size_t j = 0; j < integrators.size(); ++j) {
+        if (!runs_in(precisions[k], settings.float_subset, problems[i].name, integrators[j].name)) continue;
+        const auto index = static_cast<std::int64_t>(k * per_precision + i * integrators.size() + j);
+        if (in_shard(control, index)) jobs.push_back({i, j, k, index});
       }
     }
   }
   result.cases.resize(jobs.size());
-  result.total_cases = static_cast<std::int64_t>(problems.size() * per_problem);
+  result.total_cases = static_cast<std::int64_t>(precisions.size() * per_precision);
   Progress progress("convergence", jobs.size(), control.progress);
   // One reference per problem, shared by every integrator and dt; a case
   // starts as soon as its own problem's reference is there.
@@ -302,8 +325,7 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
     const IntegratorChoice& choice = integrators[jobs[n].integrator];
     const ProblemReference& ref = *result.references[jobs[n].problem];
     ConvergenceCase& c = result.cases[n];
-    c.case_index = static_cast<std::int64_t>(jobs[n].problem * per_problem + jobs[n].integrator * precisions.size() +
-                                             jobs[n].precision);
+    c.case_index = jobs[n].index;
     c.problem = p.name;
     c.integrator = choice.name;
     c.precision = precisions[jobs[n].precision];
@@ -315,6 +337,16 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
       for (Real dt : ladders[jobs[n].problem]) {
         const ConvergencePoint* coarser = c.points.empty() ? nullptr : &c.points.back();
         c.points.push_back(run_convergence_point(p, choice, dt, ref, control.stop, coarser, c.precision));
+      }
+      // A float case's halving ladder goes on until its error turns upward
+      // (docs/precision.md: the rounding's growth over more steps overtakes
+      // the truncation's fall), for at most float_levels_beyond more dt.
+      const bool halving = settings.dts.empty();
+      for (int extra = 0; halving && c.precision == Precision::float_precision &&
+                          extra < settings.float_levels_beyond && !turned_up(c.points);
+           ++extra) {
+        const ConvergencePoint& coarser = c.points.back();
+        c.points.push_back(run_convergence_point(p, choice, coarser.dt / 2, ref, control.stop, &coarser, c.precision));
       }
       c.fit_position = fit_of(c, false, settings.fit);
       c.fit_velocity = fit_of(c, true, settings.fit);

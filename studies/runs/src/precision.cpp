@@ -26,19 +26,37 @@ bool includes_float(const std::vector<Precision>& precisions) {
   return std::find(precisions.begin(), precisions.end(), Precision::float_precision) != precisions.end();
 }
 
+namespace {
+
+bool names(const std::vector<std::string>& list, const std::string& name) {
+  return list.empty() || std::find(list.begin(), list.end(), name) != list.end();
+}
+
+}  // namespace
+
+bool FloatSubset::includes(const std::string& problem, const std::string& integrator) const {
+  return names(problems, problem) && names(integrators, integrator);
+}
+
+bool runs_in(Precision p, const FloatSubset& subset, const std::string& problem, const std::string& integrator) {
+  return p == Precision::double_precision || subset.includes(problem, integrator);
+}
+
 void require_precisions(const std::vector<Precision>& precisions, const std::vector<Problem>& problems,
-                        const std::vector<execution::IntegratorChoice>& integrators) {
+                        const std::vector<execution::IntegratorChoice>& integrators, const FloatSubset& subset) {
   if (precisions.empty()) throw std::invalid_argument("--precision: expected double, float or both");
   if (!includes_float(precisions)) return;
   std::string without;
   for (const auto& i : integrators) {
-    if (!i.make_float) without += (without.empty() ? "" : ", ") + i.name;
+    if (!i.make_float && names(subset.integrators, i.name)) without += (without.empty() ? "" : ", ") + i.name;
   }
   if (!without.empty()) {
     throw std::invalid_argument("--precision: no float form of " + without +
                                 " (only the explicit methods and xpbd exist in float; name them with --integrator)");
   }
-  for (const auto& p : problems) (void)scalar_cast<float>(p.system);  // throws on a force with no float form
+  for (const auto& p : problems) {
+    if (names(subset.problems, p.name)) (void)scalar_cast<float>(p.system);  // throws on a force with no float form
+  }
 }
 
 nlohmann::json precisions_json(const std::vector<Precision>& precisions) {

@@ -28,8 +28,14 @@ struct ConvergenceSettings {
   OrderFitRule fit;
   long reference_max_steps = 0;  // cap on the reference solver's steps per output (0: default)
   // Each problem and integrator is run in each, in this order, as its own
-  // case; float needs the integrator's make_float.
+  // case (in float only those float_subset includes); float needs the
+  // integrator's make_float.
   std::vector<Precision> precisions{Precision::double_precision};
+  FloatSubset float_subset;
+  // A float case's halving ladder (not an explicit --dt list) goes on past
+  // its finest dt, halving, until the error turns upward, at most this many
+  // more dt.
+  int float_levels_beyond = 6;
 };
 
 struct ConvergencePoint {
@@ -61,8 +67,9 @@ struct ConvergencePoint {
 };
 
 struct ConvergenceCase {
-  // (problem * integrators + integrator) * precisions + precision, in the
-  // unsharded run.
+  // (precision * problems + problem) * integrators + integrator, in the
+  // unsharded run (a float case outside float_subset leaves its index
+  // unused).
   std::int64_t case_index = 0;
   std::string problem;
   std::string integrator;

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -27,11 +28,25 @@ enum class Precision { double_precision, float_precision };
 
 [[nodiscard]] bool includes_float(const std::vector<Precision>& precisions);
 
+// The cases a study runs in float when its precisions include float: every
+// problem and integrator where a list is empty, else only those it names.
+struct FloatSubset {
+  std::vector<std::string> problems;
+  std::vector<std::string> integrators;
+  [[nodiscard]] bool includes(const std::string& problem, const std::string& integrator) const;
+};
+
+// Whether the case (problem, integrator) runs in `p`: double always, float
+// where `subset` includes it.
+[[nodiscard]] bool runs_in(Precision p, const FloatSubset& subset, const std::string& problem,
+                           const std::string& integrator);
+
 // Before a study runs anything: throws std::invalid_argument when
 // `precisions` is empty, or includes float and an integrator has no float
-// form (naming them) or a problem's forces have no float evaluation.
+// form (naming them) or a problem's forces have no float evaluation, among
+// the cases `subset` runs in float.
 void require_precisions(const std::vector<Precision>& precisions, const std::vector<Problem>& problems,
-                        const std::vector<execution::IntegratorChoice>& integrators);
+                        const std::vector<execution::IntegratorChoice>& integrators, const FloatSubset& subset = {});
 
 // The manifest's "precisions": their names, in order.
 [[nodiscard]] nlohmann::json precisions_json(const std::vector<Precision>& precisions);
