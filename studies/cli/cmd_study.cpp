@@ -27,6 +27,8 @@ using runs::describe_references;
 using runs::drift_memory;
 using runs::DriftResult;
 using runs::DriftSettings;
+using runs::FloatSubset;
+using runs::Precision;
 using runs::run_convergence;
 using runs::run_drift;
 using runs::run_stability;
@@ -47,6 +49,19 @@ struct Options {
 
 void add_options(CLI::App& cmd, Options& o) { cmd.add_flag("--no-report", o.no_report, "Write the tables only"); }
 
+// What game engines run, beside the double study: the course's two
+// integrators, velocity Verlet and rk4 in float on an oscillator, an orbit
+// and a cloth (docs/precision.md).
+const FloatSubset kFloatCases{.problems = {"spring", "kepler-eccentric", "cloth"},
+                              .integrators = {"explicit-euler", "symplectic-euler", "velocity-verlet", "rk4"}};
+
+ConvergenceSettings convergence_settings() {
+  ConvergenceSettings s;
+  s.precisions = {Precision::double_precision, Precision::float_precision};
+  s.float_subset = kFloatCases;
+  return s;
+}
+
 std::vector<Problem> subset(const std::vector<Problem>& all, const std::vector<std::string>& names) {
   std::vector<Problem> out;
   for (const auto& p : all) {
@@ -60,7 +75,7 @@ std::vector<Problem> subset(const std::vector<Problem>& all, const std::vector<s
 // The phases' peaks added up (the convergence references are kept to the
 // end, the others freed between phases: an upper estimate).
 StudySize size(const Options&, const StudyInputs& in) {
-  MemoryEstimate memory = convergence_memory(in.problems, in.integrators, ConvergenceSettings{}, in.control.jobs);
+  MemoryEstimate memory = convergence_memory(in.problems, in.integrators, convergence_settings(), in.control.jobs);
   memory.add(drift_memory(in.problems, in.integrators, DriftSettings{}, in.control.jobs));
   memory.add(stability_memory(in.problems, in.integrators, in.control.jobs));
   memory.add(trajectories_memory(subset(in.problems, {"cloth"}), in.integrators, 3));
@@ -82,7 +97,7 @@ int run(const Options& o, StudyRun& study) {
     phases[name] = std::chrono::duration<double>(now - mark).count();
     mark = now;
   };
-  const ConvergenceResult conv = run_convergence(problems, integrators, ConvergenceSettings{}, rc);
+  const ConvergenceResult conv = run_convergence(problems, integrators, convergence_settings(), rc);
   phase_done("convergence");
   const DriftResult drift = run_drift(problems, integrators, DriftSettings{}, rc);
   phase_done("drift");
