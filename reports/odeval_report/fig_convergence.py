@@ -2,10 +2,12 @@
 guide slopes of order 1, 2 and 4 and the fitted order in the legend. Points
 the fit left out (roundoff floor, pre-asymptotic) are drawn hollow. A float case
 (the `precision` column) is its own line, in its method's style but faded,
-beside the double one."""
+beside the double one, with a star at its floor: the smallest error, where a
+finer dt measured more (convergence_fits.error_turns_up)."""
 
 from matplotlib.lines import Line2D
 
+from .float_floor import float_floors, precision_of, sci
 from .figure_common import (FigureRecord, draw_power_guides, figure_legend_below, integrators_of, log_limits,
                             method_handle, new_figure, plottable_points, problems_of, slug)
 from .style import save_figure
@@ -17,11 +19,6 @@ FLOAT_ALPHA = 0.45
 
 PANELS = [("error_position", "max position error / L", "position"),
           ("error_velocity", "max velocity error / V", "velocity")]
-
-
-def precision_of(row):
-    """The scalar a row's case stepped in; tables without the column are double's."""
-    return row.get("precision") or "double"
 
 
 def series_of(rows, integrators):
@@ -51,10 +48,13 @@ def fitted_orders(fits_table, problem):
     return {(r.get("integrator"), precision_of(r)): r for r in fits_table.rows_where(problem=problem)}
 
 
-def legend_label(name, fit):
-    """"rk4: p = 4.01 (v 3.99), theory 4": the fitted orders beside the expected one."""
+def legend_label(name, fit, floor=None):
+    """"rk4: p = 4.01 (v 3.99), theory 4": the fitted orders beside the expected one; a float case's
+    floor after them."""
     if fit is None:
         return name
+    if floor is not None and floor.turns_up:
+        return f"{legend_label(name, fit)}, floor {sci(floor.error)}"
     order = finite_number(fit.get("order"))
     order_v = finite_number(fit.get("order_velocity"))
     expected = finite_number(fit.get("expected_order"))
@@ -63,6 +63,14 @@ def legend_label(name, fit):
         return f"{name}: no fit{theory}"
     velocity = f" (v {order_v:.2f})" if order_v is not None else ""
     return f"{name}: p = {order:.2f}{velocity}{theory}"
+
+
+def draw_floors(ax, floors, styles, x_scale):
+    """A star at each float case's floor (position panel)."""
+    for name, floor in floors.items():
+        if floor.turns_up:
+            ax.plot([floor.dt / x_scale], [floor.error], linestyle="none", marker="*", markersize=15,
+                    color=styles.integrator(name)["color"], markeredgecolor="black", markeredgewidth=0.7, zorder=4)
 
 
 def draw_panel(ax, rows, series, styles, column, y_label, x_scale, x_label):
@@ -101,15 +109,23 @@ def convergence_figure(problem, table, fits_table, scales, styles, folder):
     rows = table.rows_where(problem=problem)
     series = series_of(rows, integrators_of(rows, styles.integrators))
     fits = fitted_orders(fits_table, problem)
+    floors = float_floors(fits_table).get(problem, {})
     x_scale, x_label, time_note = scales.time_axis(problem, "dt")
-    handles = [series_handle(styles, n, p, legend_label(series_name(n, p), fits.get((n, p)))) for n, p in series]
+    handles = [series_handle(styles, n, p, legend_label(series_name(n, p), fits.get((n, p)),
+                                                        floors.get(n) if p == "float" else None))
+               for n, p in series]
     handles.append(Line2D([], [], linestyle="none", marker="o", color="black", markerfacecolor="white",
                           label="hollow marker: left out of the fit"))
+    if any(f.turns_up for f in floors.values()):
+        handles.append(Line2D([], [], linestyle="none", marker="*", markersize=11, color="grey",
+                              markeredgecolor="black", label="star: float's floor (finer dt measure more)"))
     labels = [h.get_label() for h in handles]
     fig, axes = new_figure(len(PANELS), legend_labels=labels, suptitle=True)
     drawn = False
     for ax, (column, y_label, title) in zip(axes, PANELS):
         drawn |= draw_panel(ax, rows, series, styles, column, y_label, x_scale, x_label)
+        if column == "error_position":
+            draw_floors(ax, floors, styles, x_scale)
         ax.set_title(title)
     if not drawn:  # every run diverged or failed: nothing a log axis can show
         return None
@@ -120,7 +136,9 @@ def convergence_figure(problem, table, fits_table, scales, styles, folder):
     caption = ("Maximum error over the output times against dt, log-log. Grey dashed lines: slopes of order 1, 2 "
                "and 4. Legend: the order fitted over the asymptotic range (position) and the theory. ")
     if any(p != "double" for _, p in series):
-        caption += "Faded, \"(float)\": the method stepped in float, against the same double reference. "
+        caption += ("Faded, \"(float)\": the method stepped in float, against the same double reference; a star "
+                    "marks its floor, the smallest error, where finer steps measure more (rounding overtaking "
+                    "truncation). ")
     if failed:
         caption += f"{len(failed)} run(s) without an error (diverged or failed) are not drawn. "
     caption += time_note

@@ -7,6 +7,7 @@ links, no scripts."""
 import html
 import os
 
+from .float_floor import best_floor, float_floors, sci
 from .text import esc
 from .verdicts import TONE_MEANING, TONE_SYMBOL, older_tables, tone_counts
 
@@ -174,6 +175,7 @@ def glance_section(results, matrix, integrators, notes, runs, summary):
                      + "\n".join(rows) + "\n</tbody></table></div>")
     else:
         parts.append('<p class="note">No verdicts: the folder has none of convergence_fits, drift, stability.</p>')
+    parts += float_section(results, integrators)
     if summary.gates is not None:
         gates = summary.gates
         column = next((c for c in ("verdict", "status", "result", "outcome") if c in gates.columns), None)
@@ -187,6 +189,37 @@ def glance_section(results, matrix, integrators, notes, runs, summary):
         parts.append(f'<p class="note">Study wall time: {esc(wall)} s.</p>')
     parts.append("</section>")
     return "\n".join(parts)
+
+
+def float_section(results, integrators):
+    """Per problem, the best error float can reach, and each method's smallest error in float."""
+    floors = float_floors(results.get("convergence_fits"))
+    if not floors:
+        return []
+    names = sorted({n for f in floors.values() for n in f}, key=integrators.sort_key)
+    head = "<th>problem</th><th>best in float</th>" + "".join(f"<th>{breakable(n)}</th>" for n in names)
+    rows = []
+    for problem, by_integrator in floors.items():
+        best = best_floor(by_integrator)
+        cells = []
+        for n in names:
+            f = by_integrator.get(n)
+            if f is None:
+                cells.append('<td class="absent"></td>')
+                continue
+            mark = " ↑" if f.turns_up else ""
+            cells.append(f'<td title="smallest error {f.error:.3g} at dt = {f.dt:.3g}">{sci(f.error)}'
+                         f'<br><span class="note">dt {sci(f.dt)}{mark}</span></td>')
+        rows.append(f'<tr><th class="problem"><a href="#{attr(problem_id(problem))}">{esc(problem)}</a></th>'
+                    f'<td><b>{sci(best.error)}</b><br><span class="note">{esc(best.integrator)}, dt {sci(best.dt)}'
+                    f'</span></td>' + "".join(cells) + "</tr>")
+    return ['<h3 id="float">In float, as game engines step</h3>',
+            '<p class="note">The smallest position error / L each method reaches stepping in float (the problem '
+            "rounded to float, measured against the same double reference), at the dt given. ↑: a finer dt "
+            "measured more, so this is float's floor, where rounding overtakes truncation; without ↑ the floor "
+            "lies below the finest dt run.</p>",
+            f'<div class="scroll"><table class="glance float"><thead><tr>{head}</tr></thead>\n<tbody>\n'
+            + "\n".join(rows) + "\n</tbody></table></div>"]
 
 
 def verdict_cell(verdict):

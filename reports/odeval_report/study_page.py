@@ -10,6 +10,7 @@ import datetime
 import os
 import platform
 
+from .float_floor import best_floor, double_rows, float_floors, sci
 from .tables import finite_number
 from .text import md_cell
 from .verdicts import ADEQUACY_CODES, ORDER_CODES, STABILITY_CODES, TONE_SYMBOL, order_verdict
@@ -207,19 +208,38 @@ def header(results, generated_at):
     return lines + [""]
 
 
+def float_section(fits):
+    """Each problem's smallest float error per method (the float runs of the study)."""
+    floors = float_floors(fits)
+    if not floors:
+        return []
+    names = ordered(n for f in floors.values() for n in f)
+    rows = []
+    for problem, by_integrator in floors.items():
+        best = best_floor(by_integrator)
+        cells = [(f"{sci(f.error)} at {sci(f.dt)}" + (" ↑" if f.turns_up else "")) if f else ""
+                 for f in (by_integrator.get(n) for n in names)]
+        rows.append([problem, f"**{sci(best.error)}** ({best.integrator})"] + cells)
+    return ["## In float", "",
+            "The smallest position error / L each method reached stepping in float, and the dt of it; ↑: a finer "
+            "dt measured more, so it is float's floor ([precision.md](precision.md)). The float ladder goes on "
+            "halving past the problem's until the error turns upward.", "",
+            md_table(["problem", "best in float"] + names, rows), ""]
+
+
 def render_study_page(results, generated_at=None):
     generated_at = generated_at or datetime.datetime.now(datetime.timezone.utc)
     out = header(results, generated_at)
-    fits = results.get("convergence_fits")
+    fits = double_rows(results.get("convergence_fits"))
     if fits:
-        out += fits_section(fits) + references_section(fits)
-    drift = results.get("drift")
+        out += fits_section(fits) + float_section(results.get("convergence_fits")) + references_section(fits)
+    drift = double_rows(results.get("drift"))
     if drift:
         out += drift_section(drift)
-    stability = results.get("stability")
+    stability = double_rows(results.get("stability"))
     if stability:
         out += stability_section(stability)
-    workprecision = results.get("workprecision")
+    workprecision = double_rows(results.get("workprecision"))
     if workprecision:
         out += frame_time_section(workprecision, stability)
     return "\n".join(out).rstrip() + "\n"

@@ -9,6 +9,7 @@ without the code column, gives "—" and a note naming the table and the column.
 from dataclasses import dataclass
 
 from .fig_drift import common_dt
+from .float_floor import precision_of
 from .tables import finite_number
 
 TONE_SYMBOL = {"good": "✓", "bad": "✗", "neutral": "•", "absent": "—"}
@@ -160,7 +161,8 @@ def stability_verdict(row, has_code=True):
 
 
 def drift_rows_at_common_dt(drift, problem):
-    rows = drift.rows_where(problem=problem)
+    """(dt, {integrator: row}) of the problem's double runs at the dt they share."""
+    rows = [r for r in drift.rows_where(problem=problem) if precision_of(r) == "double"]
     dt = common_dt(rows)
     return dt, {r.get("integrator"): r for r in rows if r.get("dt") == dt}
 
@@ -193,7 +195,7 @@ def verdict_matrix(results, integrators):
         for r in fits.rows:
             # The matrix judges the methods as the other studies run them, in double; a float case's fit
             # (odeval convergence --precision) is in the table and the figure.
-            if (r.get("precision") or "double") != "double":
+            if precision_of(r) != "double":
                 continue
             cell = matrix.setdefault(r.get("problem"), {}).setdefault(r.get("integrator"), Cell())
             cell.order = order_verdict(r, coded)
@@ -208,6 +210,8 @@ def verdict_matrix(results, integrators):
     if stability is not None:
         coded = "verdict_code" in stability.columns
         for r in stability.rows:
+            if precision_of(r) != "double":
+                continue
             cell = matrix.setdefault(r.get("problem"), {}).setdefault(r.get("integrator"), Cell())
             cell.stability = stability_verdict(r, coded)
     matrix.pop(None, None)

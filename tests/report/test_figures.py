@@ -141,3 +141,46 @@ def test_a_float_case_is_its_own_dotted_line_with_its_own_fit(results, monkeypat
     labels = [t.get_text() for t in figures["convergence_spring"].legends[0].get_texts()]
     assert any(label.startswith("rk4: p = 4.01") for label in labels), labels
     assert any(label.startswith("rk4 (float): p = 2.50") for label in labels), labels
+
+
+def test_a_float_floor_is_a_star_in_the_figure_and_a_cell_at_a_glance(results, monkeypatch):
+    """A float case whose error turns upward (convergence_fits.error_turns_up) gets a star at
+    (dt_of_smallest_error, smallest_error) in the position panel and its floor in the legend; one that
+    does not turn gets neither. The at-a-glance page gives each problem's best float error."""
+    from dataclasses import replace
+    from odeval_report import fig_convergence, html_page
+    from odeval_report.float_floor import best_floor, float_floors
+    figures = {}
+    monkeypatch.setattr(fig_convergence, "save_figure", lambda fig, folder, stem: (figures.setdefault(stem, fig),
+                                                                                   (stem + ".png", stem + ".svg"))[1])
+    table, fits = results.get("convergence"), results.get("convergence_fits")
+    fit = {c: None for c in fits.columns}
+    fit.update(problem="spring", expected_order=4, order=3.9, precision="float")
+    columns = fits.columns + [c for c in ("precision", "smallest_error", "dt_of_smallest_error", "error_turns_up")
+                              if c not in fits.columns]
+    turning = dict(fit, integrator="rk4", smallest_error=2.5e-6, dt_of_smallest_error=0.054, error_turns_up=True)
+    falling = dict(fit, integrator="velocity-verlet", smallest_error=4e-5, dt_of_smallest_error=1e-3,
+                   error_turns_up=False)
+    fits = replace(fits, columns=columns, rows=[turning, falling])
+    floors = float_floors(fits)["spring"]
+    assert floors["rk4"].turns_up and not floors["velocity-verlet"].turns_up
+    assert best_floor(floors).integrator == "rk4"
+    rows = [r for r in table.rows if r.get("problem") == "spring" and r.get("integrator") in ("rk4", "velocity-verlet")]
+    floats = [dict(r, precision="float") for r in rows]
+    scales, styles = context(results)
+    fig_convergence.convergence_figure("spring", replace(table, rows=rows + floats), fits, scales, styles, "unused")
+    ax = figures["convergence_spring"].axes[0]
+    stars = [line for line in ax.get_lines() if line.get_marker() == "*"]
+    period = scales.time("spring") or 1.0
+    assert len(stars) == 1
+    assert stars[0].get_xdata()[0] == pytest.approx(0.054 / period) and stars[0].get_ydata()[0] == 2.5e-6
+    labels = [t.get_text() for t in figures["convergence_spring"].legends[0].get_texts()]
+    assert any(label.startswith("rk4 (float)") and label.endswith("floor 2.5e-6") for label in labels), labels
+    assert not any("velocity-verlet (float)" in label and "floor" in label for label in labels), labels
+
+    class Folder:
+        def get(self, name):
+            return fits if name == "convergence_fits" else None
+    section = "\n".join(html_page.float_section(Folder(), styles.integrators))
+    assert "In float" in section and "<b>2.5e-6</b>" in section and "dt 5.4e-2 ↑" in section
+    assert "dt 1.0e-3 ↑" not in section and "dt 1.0e-3" in section

@@ -39,9 +39,10 @@ def page(request, tmp_path_factory):
     return results, out.read_text(encoding="utf-8")
 
 
-def fits_rows(results):
+def fits_rows(results, precision="double"):
+    """convergence_fits' rows of one precision (a table without the column is double's)."""
     with open(os.path.join(results, "convergence_fits.json"), encoding="utf-8") as f:
-        return json.load(f)["rows"]
+        return [r for r in json.load(f)["rows"] if (r.get("precision") or "double") == precision]
 
 
 def matrix_cells(text, heading):
@@ -70,6 +71,25 @@ def test_every_fit_shows_the_tables_order_and_verdict(page):
             assert f"{r['order']:.2f}" in cell, (cell, r["order"])
         assert ("✓" in cell) == (r["verdict_code"] in good), (cell, r["verdict_code"])
         assert ("✗" in cell) == (r["verdict_code"] == "differs"), (cell, r["verdict_code"])
+
+
+def test_every_float_case_shows_its_smallest_error_and_its_dt(page):
+    """The float section: each float case's smallest error and its dt, ↑ where the error turned upward,
+    and the problem's best."""
+    results, text = page
+    rows = [r for r in fits_rows(results, "float") if r.get("smallest_error") is not None]
+    if not rows:
+        assert "## In float" not in text
+        return
+    cells = matrix_cells(text, "## In float")
+    for r in rows:
+        cell = cells[(r["problem"], r["integrator"])]
+        mantissa, exponent = f"{r['smallest_error']:.1e}".split("e")
+        assert cell.startswith(f"{mantissa}e{int(exponent)} at "), (cell, r["smallest_error"])
+        assert cell.endswith("↑") == bool(r["error_turns_up"]), (cell, r["error_turns_up"])
+    for problem in {r["problem"] for r in rows}:
+        best = min((r for r in rows if r["problem"] == problem), key=lambda r: r["smallest_error"])
+        assert f"({best['integrator']})" in cells[(problem, "best in float")]
 
 
 def test_header_names_the_machine_date_and_run(page):
