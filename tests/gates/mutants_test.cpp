@@ -80,10 +80,14 @@ bool has_force(const Problem& p) {
                      [](const auto& f) { return ((dynamic_cast<const F*>(f.get()) != nullptr) || ...); });
 }
 
+// The default gates `keep` selects, in double: the mutants are written in
+// double only (no float form), and each is caught by the double gates; the
+// float gates check the real methods' float forms.
 GateFile default_gates_where(const std::function<bool(const Gate&)>& keep) {
   GateFile all = default_gates();
   GateFile out{all.source, {}};
-  std::copy_if(all.gates.begin(), all.gates.end(), std::back_inserter(out.gates), keep);
+  std::copy_if(all.gates.begin(), all.gates.end(), std::back_inserter(out.gates),
+               [&](const Gate& g) { return g.precision == runs::Precision::double_precision && keep(g); });
   return out;
 }
 

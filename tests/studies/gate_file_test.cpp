@@ -255,5 +255,44 @@ TEST(GateRun, VerdictsAndJUnit) {
   EXPECT_EQ(std::get<std::string>(t.rows[1][column(t, "verdict")]), "FAIL");
 }
 
+// A gate's precision: float runs the integrator in float (its own run,
+// its own default name), a bad value lists the choices, a reference or a
+// method without a float form is refused by name.
+TEST(GateFile, PrecisionSelectsTheScalarOfTheRun) {
+  const GateFile f = parse_gates(one_gate(R"(
+    {"problem": "spring", "integrator": "velocity-verlet", "metric": "order", "min": 1.8, "max": 2.2},
+    {"problem": "spring", "integrator": "velocity-verlet", "metric": "order", "min": 1.8, "max": 2.2,
+     "precision": "float"})"),
+                                 "g.json");
+  ASSERT_EQ(f.gates.size(), 2u);
+  EXPECT_EQ(f.gates[0].precision, runs::Precision::double_precision);
+  EXPECT_EQ(f.gates[1].precision, runs::Precision::float_precision);
+  EXPECT_EQ(f.gates[1].name, "spring/velocity-verlet/float/order");
+  const GateReport r = run_gates(f, builtin_gate_environment(), {});
+  ASSERT_EQ(r.results.size(), 2u);
+  EXPECT_TRUE(r.results[0].pass) << r.results[0].measured_text;
+  EXPECT_TRUE(r.results[1].pass) << r.results[1].measured_text;
+  // Two runs, one per scalar: float's rounding moves its fitted order.
+  EXPECT_NE(*r.results[0].measured, *r.results[1].measured);
+  const Table t = r.table();
+  EXPECT_EQ(std::get<std::string>(t.rows[1][column(t, "precision")]), "float");
+  EXPECT_EQ(std::get<std::string>(t.rows[0][column(t, "precision")]), "double");
+}
+
+TEST(GateFile, PrecisionErrorsNameTheValueTheReferenceOrTheMethod) {
+  EXPECT_NE(parse_error(one_gate(R"({"problem": "spring", "integrator": "rk4", "metric": "order", "min": 3,
+      "max": 5, "precision": "half"})"))
+                .find("/gates/0/precision"),
+            std::string::npos);
+  const std::string reference = parse_error(one_gate(
+      R"({"problem": "spring", "reference": "cvode-adams", "metric": "reference_agreement", "max": 1e-9,
+          "precision": "float"})"));
+  EXPECT_NE(reference.find("/gates/0/precision: a reference is gated in double only"), std::string::npos) << reference;
+  const std::string implicit = check_error(
+      R"({"problem": "spring", "integrator": "implicit-euler", "metric": "order", "min": 0.8, "max": 1.2,
+          "precision": "float"})");
+  EXPECT_NE(implicit.find("/gates/0/precision: 'implicit-euler' has no float form"), std::string::npos) << implicit;
+}
+
 }  // namespace
 }  // namespace odeval

@@ -90,7 +90,8 @@ void reject(const Node& gate, std::string_view key, GateMetric m) {
 
 Gate read_gate(const Node& node) {
   node.expect_object({"name", "why", "problem", "integrator", "reference", "metric", "min", "max", "expect",
-                      "component", "dt", "t_end", "periods", "dt_max", "dt_max_scale", "levels", "direction"});
+                      "component", "dt", "t_end", "periods", "dt_max", "dt_max_scale", "levels", "direction",
+                      "precision"});
   Gate g;
   g.where = node.where();
   g.metric = read_metric(node.at("metric"));
@@ -104,6 +105,10 @@ Gate read_gate(const Node& node) {
     reject(node, "integrator", g.metric);
   }
   if (const auto n = node.find("why")) g.why = n->string();
+  if (const auto n = node.find("precision")) {
+    if (!keys.integrator) n->fail("a reference is gated in double only: 'precision' applies to integrators");
+    g.precision = runs::parse_precisions(n->choice({"double", "float"})).front();
+  }
 
   // Bounds: a lower bound may be zero or negative only for orders.
   const auto bound = [&](std::string_view key, bool needed) -> std::optional<Real> {
@@ -169,7 +174,9 @@ Gate read_gate(const Node& node) {
   if (const auto n = node.find("periods")) g.span.periods = n->positive();
 
   const std::string subject = keys.integrator ? g.integrator : g.reference;
-  g.name = node.has("name") ? node.at("name").string() : g.problem + "/" + subject + "/" + to_string(g.metric);
+  const std::string in_float = g.precision == runs::Precision::float_precision ? "/float" : "";
+  g.name =
+      node.has("name") ? node.at("name").string() : g.problem + "/" + subject + in_float + "/" + to_string(g.metric);
   if (g.name.empty()) node.at("name").fail_expected("a non-empty name");
   return g;
 }
@@ -259,10 +266,26 @@ void check_gates(const GateFile& file, const GateEnvironment& env) {
     require_known("problem", g.problem, env.problem_names);
     // A gate names an integrator or a reference, never both (parse_gates).
     if (!g.integrator.empty()) require_known("integrator", g.integrator, integrators);
+    if (g.precision == runs::Precision::float_precision) {
+      const auto choice = std::find_if(env.integrators.begin(), env.integrators.end(),
+                                       [&](const auto& c) { return c.name == g.integrator; });
+      if (!choice->make_float) {
+        fail("precision",
+             "'" + g.integrator + "' has no float form (only the explicit methods and xpbd exist in float)");
+      }
+    }
     if (!g.reference.empty()) require_known("reference", g.reference, references);
     auto it = problems.find(g.problem);
     if (it == problems.end()) it = problems.emplace(g.problem, env.problem(g.problem)).first;
     const Problem& p = it->second;
+    if (g.precision == runs::Precision::float_precision) {
+      if (g.metric != GateMetric::order) fail("precision", "float is gated on metric 'order' only");
+      try {
+        runs::require_precisions({g.precision}, {p}, {});
+      } catch (const std::invalid_argument& e) {
+        fail("precision", "'" + g.problem + "': " + e.what());
+      }
+    }
     switch (g.metric) {
       case GateMetric::reference_agreement:
         if (!p.exact) fail("problem", "'" + g.problem + "' has no closed form to check the reference against");

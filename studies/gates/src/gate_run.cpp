@@ -54,6 +54,7 @@ Real seconds_since(Clock::time_point start) { return std::chrono::duration<Real>
 // one key run together, sharing the reference solution.
 struct ConvergenceKey {
   std::string problem;
+  runs::Precision precision;
   Real dt_max;
   int levels;
   Real t_end;
@@ -117,6 +118,7 @@ class Plan {
       s.dt_max = key.dt_max;
       s.levels = key.levels;
       s.t_end = key.t_end;
+      s.precisions = {key.precision};
       timed(&r, [this, key = key, s, r = &r, single] {
         return run_convergence({problem(key.problem)}, choices(r->integrators), s, single);
       });
@@ -182,7 +184,7 @@ class Plan {
 
   ConvergenceKey convergence_key(const Gate& g) const {
     const ConvergenceSettings s = convergence_settings(g, problem(g.problem));
-    return {g.problem, *s.dt_max, *s.levels, *s.t_end};
+    return {g.problem, g.precision, *s.dt_max, *s.levels, *s.t_end};
   }
   DriftKey drift_key(const Gate& g) const { return {g.problem, *g.dt, drift_end(problem(g.problem), g.span)}; }
   StabilityKey stability_key(const Gate& g) const {
@@ -473,11 +475,12 @@ Table GateReport::table() const {
   Table t;
   t.name = "gates";
   t.title = "Accuracy gates";
-  t.columns = {"gate", "problem", "subject", "metric", "measured", "bound", "verdict", "detail"};
+  t.columns = {"gate", "problem", "subject", "precision", "metric", "measured", "bound", "verdict", "detail"};
   for (const auto& r : results) {
     const Gate& g = r.gate;
-    t.rows.push_back({g.name, g.problem, g.integrator.empty() ? g.reference : g.integrator, to_string(g.metric),
-                      r.measured_text, r.bound_text, r.pass ? "PASS" : "FAIL", r.detail});
+    t.rows.push_back({g.name, g.problem, g.integrator.empty() ? g.reference : g.integrator,
+                      runs::precision_name(g.precision), to_string(g.metric), r.measured_text, r.bound_text,
+                      r.pass ? "PASS" : "FAIL", r.detail});
   }
   t.notes.push_back(std::to_string(results.size() - failures()) + " of " + std::to_string(results.size()) +
                     " gates passed in " + number_text(seconds, 5) + " s.");

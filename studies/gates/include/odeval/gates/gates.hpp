@@ -11,6 +11,7 @@
 // what was found and what was expected.
 
 #include <odeval/execution/study_inputs.hpp>
+#include <odeval/runs/precision.hpp>
 
 #include <filesystem>
 #include <functional>
@@ -65,6 +66,10 @@ struct Gate {
   std::string integrator;  // the integrator gated (all metrics but reference_agreement)
   std::string reference;   // the reference solver gated (reference_agreement)
   GateMetric metric = GateMetric::order;
+  // The scalar the integrator steps in (docs/precision.md): the problem
+  // rounded to float at the start, measured against the same double
+  // reference. A reference is gated in double only.
+  runs::Precision precision = runs::Precision::double_precision;
   std::optional<Real> min;
   std::optional<Real> max;
   std::string expect;                  // drift_class: "bounded", "secular" or "exponential"
