@@ -4,6 +4,7 @@ odeval_test(studies_tests
           advice_test.cpp parallel_test.cpp problem_reference_test.cpp publication_test.cpp run_record_test.cpp
           merge_test.cpp extended_reference_test.cpp measured_reference_test.cpp stability_islands_test.cpp
           advice_stability_test.cpp cost_test.cpp verdict_codes_test.cpp convergence_precision_test.cpp
+          advice_precision_test.cpp
   LIBS odeval::studies
   LABELS unit)
 

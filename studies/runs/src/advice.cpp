@@ -84,11 +84,12 @@ std::int64_t steps_for(Real grid, Real dt) {
 class CaseAdvisor {
  public:
   // `floor`: errors below it are the reference's (or rounding), out of the fit.
-  CaseAdvisor(const Problem& p, const IntegratorChoice& choice, const AdviceSettings& s, const ProblemReference* ref,
-              Real floor, const std::stop_token& stop)
+  CaseAdvisor(const Problem& p, const IntegratorChoice& choice, Precision precision, const AdviceSettings& s,
+              const ProblemReference* ref, Real floor, const std::stop_token& stop)
       : p_(p), choice_(choice), s_(s), ref_(ref), floor_(floor), stop_(stop) {
     c_.problem = p.name;
     c_.integrator = choice.name;
+    c_.precision = precision;
     c_.span = span_end(p, s) - p.t0;
     c_.target = s.target.scaled(p);
     if (ref) c_.reference_error = s.target.is_velocity() ? ref->error.velocity : ref->error.position;
@@ -102,16 +103,27 @@ class CaseAdvisor {
     c_.stable_dt = largest_stable_dt();
     if (!c_.stable_dt) {
       c_.status = "no stable dt over the span: nothing to recommend";
+      c_.status_code = "no_stable_dt";
       return c_;
     }
     n_stable_ = steps_for(c_.grid, *c_.stable_dt);
     if (n_stable_ > n_max_) {
       c_.status = "stable only below dt = " + number_text(*c_.stable_dt, 6) + ", beyond the step limit (" +
                   std::to_string(s_.max_steps) + " steps)";
+      c_.status_code = "stable_beyond_step_limit";
       return c_;
     }
     bracket();
     fit();
+    if (rounding_floor_) {
+      // No dt meets the target: a finer one only adds rounding.
+      const AdvicePoint& b = *c_.best();
+      c_.status = std::string("not reachable in ") + precision_name(c_.precision) + "; the best is " +
+                  number_text(b.error, 6) + " at dt = " + number_text(b.dt, 6) +
+                  "; finer dt measured larger errors, float's rounding";
+      c_.status_code = "not_reachable_in_float";
+      return c_;
+    }
     std::optional<std::int64_t> n_fit;
     bool capped = false;
     if (c_.fit_dt) {
@@ -128,14 +140,17 @@ class CaseAdvisor {
       c_.status = "not met down to dt = " + number_text(c_.grid / static_cast<Real>(n_max_), 6) + " (" +
                   std::to_string(s_.max_steps) + " steps, --max-steps)" +
                   (c_.fit_dt ? "; the fit asks for dt = " + number_text(*c_.fit_dt, 6) : "");
+      c_.status_code = "not_met";
       return c_;
     }
     std::string how;
     if (!c_.fit_ok) {
       how = "no fit (" + c_.fit_why + "): bisected between the ladder's dt";
+      c_.status_code = "no_fit";
       bisect();
     } else if (!n_fit) {
       how = "the fit's dt is beyond the step limit: the finest dt that meets it";
+      c_.status_code = "fit_beyond_step_limit";
     } else if (!fit_held) {
       const AdvicePoint& v = at(*n_fit);
       const std::string error = v.diverged ? v.failure : "the error is " + number_text(v.error, 6);
@@ -143,11 +158,14 @@ class CaseAdvisor {
                          ", beyond the stability limit; at " + "the limit's dt = " + number_text(v.dt, 6) + " " +
                          error + "; bisected"
                    : "FIT DID NOT HOLD: at its dt = " + number_text(v.dt, 6) + " " + error + "; bisected";
+      c_.status_code = "fit_did_not_hold";
       bisect();
     } else if (capped) {
       how = "at the stability limit: the fit asks for dt = " + number_text(*c_.fit_dt, 6) + ", beyond it";
+      c_.status_code = "at_stability_limit";
     } else {
       how = "fit held";
+      c_.status_code = "fit_held";
     }
     const std::int64_t n = *smallest_meeting();
     c_.recommended = index_.at(n);
@@ -204,7 +222,7 @@ class CaseAdvisor {
       pt.failure = failure_text(d.diverged, d.failure, d.diverged_at);
       pt.wall_seconds = d.wall_seconds;
     } else {
-      const ConvergencePoint cp = run_convergence_point(p_, choice_, dt, *ref_, stop_);
+      const ConvergencePoint cp = run_convergence_point(p_, choice_, dt, *ref_, stop_, nullptr, c_.precision);
       pt.steps = cp.steps;
       pt.force_evaluations = cp.force_evaluations;
       pt.linear_algebra = cp.linear_algebra;
@@ -230,9 +248,10 @@ class CaseAdvisor {
   }
 
   // From the problem's own dt, coarser while the target is met (down to the
-  // stability limit), else finer until it is met (down to the step limit);
-  // then one level finer than the first dt that meets it, so that the fit
-  // has points on both sides of the target.
+  // stability limit), else finer until it is met (down to the step limit, or
+  // in float to the rounding floor: rounding_floor_reached); then one level
+  // finer than the first dt that meets it, so that the fit has points on
+  // both sides of the target.
   void bracket() {
     const Real own = s_.target.is_energy() ? p_.run.drift_dt : p_.run.dt_max;
     std::int64_t n = std::clamp(steps_for(c_.grid, own), n_stable_, n_max_);
@@ -247,9 +266,32 @@ class CaseAdvisor {
       while (!at(n).meets(c_.target) && 2 * n <= n_max_) {
         n *= 2;
         measure(n, "ladder");
+        if (rounding_floor_reached(n)) {
+          rounding_floor_ = true;
+          return;
+        }
       }
     }
     if (at(n).meets(c_.target) && 2 * n <= n_max_) measure(2 * n, "ladder");
+  }
+
+  // In float, whether the ladder has passed the error's minimum, as
+  // docs/precision.md predicts (truncation falls as h^p, rounding grows as
+  // h^(-1/2), then h^(-3/2)): its finest two dt, n and n / 2, both finer
+  // than the run with the smallest error, both measured larger errors. Two,
+  // not one: near the minimum a random walk of roundings can measure one
+  // finer dt larger by chance. In double the rule is not applied: its floor
+  // lies below what the references resolve on the catalog.
+  bool rounding_floor_reached(std::int64_t n) const {
+    if (c_.precision != Precision::float_precision || n % 2 != 0) return false;
+    const AdvicePoint* b = c_.best();
+    const auto larger = [&](std::int64_t k) {
+      const auto it = index_.find(k);
+      if (it == index_.end()) return false;
+      const AdvicePoint& pt = c_.points[it->second];
+      return !pt.diverged && pt.dt < b->dt && pt.error > b->error;
+    };
+    return b != nullptr && larger(n) && larger(n / 2);
   }
 
   // C h^p over the asymptotic range of the ladder (fit_order's rule).
@@ -314,9 +356,18 @@ class CaseAdvisor {
   std::int64_t intervals_ = 1;
   std::int64_t n_max_ = 1;
   std::int64_t n_stable_ = 1;
+  bool rounding_floor_ = false;  // rounding_floor_reached before the target was met
 };
 
 }  // namespace
+
+const AdvicePoint* AdviceCase::best() const {
+  const AdvicePoint* b = nullptr;
+  for (const AdvicePoint& pt : points) {
+    if (!pt.diverged && std::isfinite(pt.error) && (b == nullptr || pt.error < b->error)) b = &pt;
+  }
+  return b;
+}
 
 Real AdviceTarget::scaled(const Problem& p) const {
   switch (kind) {
@@ -388,6 +439,13 @@ AdviceResult run_advice(const std::vector<Problem>& problems, const std::vector<
     }
   }
   if (settings.max_steps < 1) throw std::invalid_argument("--max-steps: expected at least 1");
+  const std::vector<Precision>& precisions = settings.precisions;
+  if (energy && includes_float(precisions)) {
+    throw std::invalid_argument("--precision " + std::string(precisions.size() > 1 ? "both" : "float") +
+                                ": an energy target is measured by drift runs, which have no float form (expected a " +
+                                "position or velocity target, or --precision double)");
+  }
+  require_precisions(precisions, problems, integrators);
 
   // One reference per problem at its output times, as the convergence study's.
   std::vector<ProblemReference> refs(problems.size());
@@ -417,25 +475,32 @@ AdviceResult run_advice(const std::vector<Problem>& problems, const std::vector<
     }
   }
 
+  // Case (problem * integrators + integrator) * precisions + precision.
   struct Job {
-    std::size_t problem, integrator;
+    std::size_t problem, integrator, precision;
+    [[nodiscard]] std::size_t index(std::size_t integrators, std::size_t precisions) const {
+      return (problem * integrators + integrator) * precisions + precision;
+    }
   };
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < problems.size(); ++i) {
     if (!energy && !refs[i].ok()) continue;
     for (std::size_t j = 0; j < integrators.size(); ++j) {
-      if (in_shard(control, i * integrators.size() + j)) jobs.push_back({i, j});
+      for (std::size_t k = 0; k < precisions.size(); ++k) {
+        const Job job{i, j, k};
+        if (in_shard(control, job.index(integrators.size(), precisions.size()))) jobs.push_back(job);
+      }
     }
   }
   result.cases.resize(jobs.size());
   Progress progress("advise", jobs.size(), control.progress);
   parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
     const Job& job = jobs[n];
-    CaseAdvisor advisor(problems[job.problem], integrators[job.integrator], settings,
+    CaseAdvisor advisor(problems[job.problem], integrators[job.integrator], precisions[job.precision], settings,
                         energy ? nullptr : &refs[job.problem], energy ? kEnergyRoundingLevel : floors[job.problem],
                         control.stop);
     result.cases[n] = advisor.run();
-    result.cases[n].case_index = static_cast<std::int64_t>(job.problem * integrators.size() + job.integrator);
+    result.cases[n].case_index = static_cast<std::int64_t>(job.index(integrators.size(), precisions.size()));
     progress.advance();
   });
   if (!energy) result.references = std::move(refs);
@@ -454,19 +519,26 @@ RunCost point_cost(const AdvicePoint& pt) {
   return c;
 }
 
-// Per problem, the integrator whose recommendation costs the least work.
-std::map<std::string, std::string> cheapest(const std::vector<AdviceCase>& cases) {
-  std::map<std::string, std::pair<Real, std::string>> best;
+// Per problem and precision, the integrator whose recommendation costs the
+// least work.
+using ProblemPrecision = std::pair<std::string, Precision>;
+std::map<ProblemPrecision, std::string> cheapest(const std::vector<AdviceCase>& cases) {
+  std::map<ProblemPrecision, std::pair<Real, std::string>> best;
   for (const auto& c : cases) {
     const AdvicePoint* r = c.recommendation();
     if (!r) continue;
     const Real work = point_cost(*r).work;
-    auto [it, fresh] = best.try_emplace(c.problem, work, c.integrator);
+    auto [it, fresh] = best.try_emplace({c.problem, c.precision}, work, c.integrator);
     if (!fresh && work < it->second.first) it->second = {work, c.integrator};
   }
-  std::map<std::string, std::string> names;
-  for (const auto& [problem, b] : best) names[problem] = b.second;
+  std::map<ProblemPrecision, std::string> names;
+  for (const auto& [key, b] : best) names[key] = b.second;
   return names;
+}
+
+bool any_float(const std::vector<AdviceCase>& cases) {
+  return std::any_of(cases.begin(), cases.end(),
+                     [](const AdviceCase& c) { return c.precision == Precision::float_precision; });
 }
 
 }  // namespace
@@ -475,19 +547,22 @@ Table AdviceResult::table() const {
   Table t;
   t.name = "advice";
   t.title = "dt advice: the largest dt that meets " + target.text();
-  t.columns = {"problem", "integrator", "target", "order", "constant", "fit_dt", "stable_dt", "dt", "steps"};
+  t.columns = {"problem",  "integrator", "precision", "target", "order",
+               "constant", "fit_dt",     "stable_dt", "dt",     "steps"};
   const std::vector<std::string> cost = cost_columns();
   t.columns.insert(t.columns.end(), cost.begin(), cost.end());
-  for (const char* c :
-       {"wall_seconds", "achieved_error", "predicted_error", "cheapest", "runs", "status", "reference_error"}) {
+  for (const char* c : {"wall_seconds", "achieved_error", "predicted_error", "best_error", "dt_of_best_error",
+                        "cheapest", "runs", "status", "reference_error", "status_code"}) {
     t.columns.push_back(c);
   }
   const auto best = cheapest(cases);
   for (const auto& c : cases) {
     const AdvicePoint* r = c.recommendation();
-    const auto b = best.find(c.problem);
+    const AdvicePoint* smallest = c.best();
+    const auto b = best.find({c.problem, c.precision});
     std::vector<Cell> row = {c.problem,
                              c.integrator,
+                             precision_name(c.precision),
                              c.target,
                              c.fit_ok ? Cell{c.order} : Cell{},
                              c.fit_ok ? Cell{c.constant} : Cell{},
@@ -501,10 +576,12 @@ Table AdviceResult::table() const {
     } else {
       row.insert(row.end(), cost.size(), Cell{});
     }
-    row.insert(row.end(), {r ? Cell{r->wall_seconds} : Cell{}, r ? Cell{r->error} : Cell{},
-                           r && c.fit_ok ? Cell{c.constant * std::pow(r->dt, c.order)} : Cell{},
-                           b != best.end() && b->second == c.integrator, static_cast<std::int64_t>(c.points.size()),
-                           c.status, std::isfinite(c.reference_error) ? Cell{c.reference_error} : Cell{}});
+    row.insert(row.end(),
+               {r ? Cell{r->wall_seconds} : Cell{}, r ? Cell{r->error} : Cell{},
+                r && c.fit_ok ? Cell{c.constant * std::pow(r->dt, c.order)} : Cell{},
+                smallest ? Cell{smallest->error} : Cell{}, smallest ? Cell{smallest->dt} : Cell{},
+                b != best.end() && b->second == c.integrator, static_cast<std::int64_t>(c.points.size()), c.status,
+                std::isfinite(c.reference_error) ? Cell{c.reference_error} : Cell{}, c.status_code});
     add_row(t, c.case_index, std::move(row));
   }
   for (const auto& f : reference_failures) t.notes.push_back("Not measured: the reference failed on " + f + ".");
@@ -527,6 +604,19 @@ Table AdviceResult::table() const {
       "status: \"fit held\" when the run at the fit's dt met the target; \"at the stability limit\" when the fit's dt "
       "lies beyond it and the run at the limit met the target; \"FIT DID NOT HOLD\" or \"no fit\" when the run "
       "missed or there was no fit, and the dt was bisected between runs that met and missed the target.");
+  t.notes.push_back(
+      "status_code: the status's first part as a code, one-to-one: fit_held, at_stability_limit, fit_did_not_hold, "
+      "no_fit, fit_beyond_step_limit (the fit's dt is beyond --max-steps; the finest dt that meets the target), "
+      "not_met (no dt down to --max-steps met it), no_stable_dt, stable_beyond_step_limit, not_reachable_in_float. "
+      "best_error, dt_of_best_error: the smallest error of the case's runs that did not diverge, and its dt.");
+  if (any_float(cases)) {
+    t.notes.push_back(
+        "precision float: every run of the case steps the problem rounded to float, measured in double against the "
+        "same reference (docs/precision.md); stable_dt is double's. Float's rounding makes the error rise again "
+        "below an optimum dt: where two successive finer ladder dt both measured larger errors than the smallest "
+        "before the target was met, the target is not reachable in float (not_reachable_in_float), and "
+        "best_error at dt_of_best_error is the floor the ladder found.");
+  }
   return t;
 }
 
@@ -534,16 +624,16 @@ Table AdviceResult::points_table() const {
   Table t;
   t.name = "advice_points";
   t.title = "dt advice: every run, error against cost";
-  t.columns = {"problem", "integrator",  "dt",     "steps",  "force_evaluations", "work", "error", "target",
-               "role",    "recommended", "in_fit", "status", "wall_seconds"};
+  t.columns = {"problem", "integrator", "precision",   "dt",     "steps",  "force_evaluations", "work", "error",
+               "target",  "role",       "recommended", "in_fit", "status", "wall_seconds"};
   for (const auto& c : cases) {
     for (std::size_t k = 0; k < c.points.size(); ++k) {
       const AdvicePoint& pt = c.points[k];
       add_row(t, c.case_index,
-              {c.problem, c.integrator, pt.dt, pt.steps, static_cast<std::int64_t>(pt.force_evaluations),
-               point_cost(pt).work, pt.diverged ? Cell{} : Cell{pt.error}, c.target, pt.role,
-               c.recommended && *c.recommended == k, pt.in_fit,
-               pt.diverged ? pt.failure : (pt.meets(c.target) ? "meets" : "misses"), pt.wall_seconds});
+              {c.problem, c.integrator, precision_name(c.precision), pt.dt, pt.steps,
+               static_cast<std::int64_t>(pt.force_evaluations), point_cost(pt).work,
+               pt.diverged ? Cell{} : Cell{pt.error}, c.target, pt.role, c.recommended && *c.recommended == k,
+               pt.in_fit, pt.diverged ? pt.failure : (pt.meets(c.target) ? "meets" : "misses"), pt.wall_seconds});
     }
   }
   t.notes.push_back(

@@ -16,6 +16,15 @@
 // bisected (over n) between the largest dt seen to meet the target and the
 // smallest seen to miss it, and the table says so.
 //
+// In float (precisions) the runs are the convergence study's float runs
+// (docs/precision.md): the problem rounded to float, stepped in float and
+// measured in double against the same double reference; the stability cap
+// is double's. Float's rounding sets a floor under the error: below an
+// optimum dt the error rises again. Where the finer ladder measures two
+// successive errors both larger than the smallest so far before the target
+// is met, the search stops there and the answer is that the target is not
+// reachable in float, with the smallest error measured and its dt.
+//
 // G is the problem's output interval for position and velocity targets (the
 // errors are the maximum over the output times, as in the convergence
 // study, so every dt must land on them) and the span for an energy target
@@ -25,6 +34,7 @@
 #include <odeval/execution/study_inputs.hpp>
 #include <odeval/output/table.hpp>
 #include <odeval/references/problem_reference.hpp>
+#include <odeval/runs/precision.hpp>
 
 #include <limits>
 #include <optional>
@@ -62,6 +72,9 @@ struct AdviceSettings {
   std::optional<Real> t_end;     // span end; default: the problem's convergence (or drift) span
   std::int64_t max_steps = 1e7;  // the finest dt tried: at most this many steps over the span
   int max_bisections = 12;       // runs spent bisecting when the fit does not hold
+  // Each its own case; float for position and velocity targets only (the
+  // drift runs of an energy target have no float form).
+  std::vector<Precision> precisions{Precision::double_precision};
 };
 
 struct AdvicePoint {
@@ -85,6 +98,7 @@ struct AdviceCase {
   std::int64_t case_index = 0;
   std::string problem;
   std::string integrator;
+  Precision precision = Precision::double_precision;
   Real span = 0;
   Real target = 0;  // scaled
   // The reference's measured error in the target's metric (NaN for an
@@ -99,8 +113,12 @@ struct AdviceCase {
   std::optional<Real> fit_dt;              // where the fit meets the target, before rounding and capping
   std::optional<Real> stable_dt;           // every dt up to it stable over the span; empty: none
   std::optional<std::size_t> recommended;  // index into points
-  std::string status;
+  std::string status;                      // a sentence
+  std::string status_code;                 // its first part as a code, one-to-one (table's notes)
   [[nodiscard]] const AdvicePoint* recommendation() const { return recommended ? &points[*recommended] : nullptr; }
+  // The run with the smallest error that did not diverge (none: every run
+  // diverged, or none was made).
+  [[nodiscard]] const AdvicePoint* best() const;
 };
 
 struct AdviceResult {
@@ -113,8 +131,8 @@ struct AdviceResult {
   [[nodiscard]] bool complete() const { return reference_failures.empty(); }
 };
 
-// Throws std::invalid_argument on a bad span or a target the reference
-// cannot resolve.
+// Throws std::invalid_argument on a bad span, a target the reference cannot
+// resolve, or a precision an integrator or the target has no float form for.
 [[nodiscard]] AdviceResult run_advice(const std::vector<Problem>& problems,
                                       const std::vector<execution::IntegratorChoice>& integrators,
                                       const AdviceSettings& settings, const execution::RunControl& control);
