@@ -17,6 +17,7 @@ struct Options {
   std::string target;
   std::optional<double> t_end;  // checked with the span (run_advice)
   std::int64_t max_steps = AdviceSettings{}.max_steps;
+  std::string precision = "double";
 };
 
 void add_options(CLI::App& cmd, Options& o) {
@@ -28,12 +29,14 @@ void add_options(CLI::App& cmd, Options& o) {
                  "End of the span (default: the problem's convergence span; for energy, its drift span)");
   cmd.add_option("--max-steps", o.max_steps, "The finest dt tried takes at most this many steps over the span")
       ->capture_default_str();
+  add_precision_option(cmd, o.precision);
 }
 
 AdviceSettings settings(const Options& o) {
   AdviceSettings s{.target = parse_advice_target(o.target), .t_end = o.t_end};
   if (o.max_steps < 1) throw UsageError("--max-steps: expected at least 1, got " + std::to_string(o.max_steps));
   s.max_steps = o.max_steps;
+  s.precisions = runs::parse_precisions(o.precision);
   return s;
 }
 
@@ -41,6 +44,7 @@ int run(const AdviceSettings& s, StudyRun& study) {
   const AdviceResult r = run_advice(study.problems(), study.integrators(), s, study.control());
   const Table advice = r.table(), points = r.points_table();
   study.manifest["advice_target"] = s.target.text();
+  study.manifest["precisions"] = runs::precisions_json(s.precisions);
   study.publish({&advice, &points}, advice, r.references);
   return r.complete() ? 0 : kExitIncomplete;
 }

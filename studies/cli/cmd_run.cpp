@@ -1,6 +1,7 @@
 // odeval run: one trajectory as CSV, from an integrator or a reference.
 #include "common.hpp"
 
+#include <odeval/core/scalar_cast.hpp>
 #include <odeval/execution/interrupt.hpp>
 #include <odeval/problems/trajectory_csv.hpp>
 #include <odeval/references/problem_reference.hpp>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <iostream>
 #include <sstream>
+#include <type_traits>
 
 namespace odeval::cli {
 
@@ -20,9 +22,39 @@ using references::ReferenceRequest;
 using references::solve_problem_reference;
 using runs::integration_memory;
 using runs::MemoryEstimate;
+using runs::Precision;
 using runs::reference_memory;
 
 namespace {
+
+// The integrator's trajectory in scalar S from the problem rounded to S
+// (scalar_cast; none for double), each written state converted to double and
+// its energy evaluated in double, as the studies measure a float run
+// (docs/precision.md).
+template <class S>
+IntegrationOutcome integrate_rows(const Problem& p, const BasicParticleSystem<S>& system,
+                                  BasicIntegrator<S>& integrator, double dt, std::int64_t steps, long every,
+                                  const std::stop_token& stop, std::string& csv) {
+  BasicState<S> s = [&]() -> BasicState<S> {
+    if constexpr (std::is_same_v<S, Real>) {
+      return p.initial;
+    } else {
+      return scalar_cast<S>(p.initial);
+    }
+  }();
+  State here(p.initial.size());
+  return integrate_interruptibly(stop, system, integrator, s, p.t0, dt, steps,
+                                 [&](std::int64_t k, Real t, const BasicState<S>& st) {
+                                   if (k % every != 0) return true;
+                                   if constexpr (std::is_same_v<S, Real>) {
+                                     append_trajectory_csv_row(csv, t, st, p.system.energy(st, t));
+                                   } else {
+                                     here.data() = st.data().template cast<Real>();
+                                     append_trajectory_csv_row(csv, t, here, p.system.energy(here, t));
+                                   }
+                                   return true;
+                                 });
+}
 
 struct RunArgs {
   Selection selection;
@@ -32,6 +64,7 @@ struct RunArgs {
   std::optional<double> t_end;  // none: the problem's span
   std::string out;
   long every = 1;
+  std::string precision = "double";
 };
 
 bool is_reference(const std::string& name) {
@@ -51,6 +84,11 @@ int run(const RunArgs& a, const std::stop_token& stop) {
   }
   require_positive("--dt", a.dt);
   if (a.every < 1) throw UsageError("--every: expected an integer >= 1, got " + std::to_string(a.every));
+  const std::vector<Precision> precisions = runs::parse_precisions(a.precision);
+  if (precisions.size() != 1) {
+    throw UsageError("--precision both: run writes one trajectory; expected double or float (run it once with each)");
+  }
+  const bool in_float = precisions.front() == Precision::float_precision;
   const Problem p = a.selection.load_problems().front();
   const double t_end = a.t_end.value_or(p.run.t_end);
   require_positive("--t-end", t_end - p.t0);
@@ -58,6 +96,10 @@ int run(const RunArgs& a, const std::stop_token& stop) {
   const std::int64_t steps = plan.steps;
   if (steps < 1) throw UsageError("--dt: " + std::to_string(a.dt) + " is longer than the time span");
   const bool reference = !a.integrator.empty() && is_reference(a.integrator);
+  if (reference && in_float) {
+    throw UsageError("--precision float: " + a.integrator +
+                     " is a reference, computed in double or long double; expected an integrator");
+  }
   {
     // Every written row is kept as CSV text until the end (and a reference
     // keeps its states at every output time as well).
@@ -105,15 +147,16 @@ int run(const RunArgs& a, const std::stop_token& stop) {
                          reference_names());
       }
     }
-    auto integrator = choice.make();
-    State s = p.initial;
-    const auto outcome = integrate_interruptibly(stop, p.system, *integrator, s, p.t0, a.dt, steps,
-                                                 [&](std::int64_t k, Real t, const State& st) {
-                                                   if (k % a.every == 0) {
-                                                     append_trajectory_csv_row(csv, t, st, p.system.energy(st, t));
-                                                   }
-                                                   return true;
-                                                 });
+    IntegrationOutcome outcome;
+    if (in_float) {
+      runs::require_precisions(precisions, {p}, {choice});
+      const BasicParticleSystem<float> system = scalar_cast<float>(p.system);
+      auto integrator = choice.make_float();
+      outcome = integrate_rows<float>(p, system, *integrator, a.dt, steps, a.every, stop, csv);
+    } else {
+      auto integrator = choice.make();
+      outcome = integrate_rows<Real>(p, p.system, *integrator, a.dt, steps, a.every, stop, csv);
+    }
     if (!outcome.failure.empty()) {
       std::cerr << "odeval run: " << outcome.failure << "; the trajectory stops at t = " << outcome.time << "\n";
     } else if (outcome.diverged) {
@@ -142,6 +185,11 @@ void add_run(CLI::App& app, Invocation& inv) {
   cmd->add_option("--t-end", args->t_end, "End time (default: the problem's span)");
   cmd->add_option("--out,-o", args->out, "CSV file (default: stdout)");
   cmd->add_option("--every", args->every, "Write every K-th step")->capture_default_str();
+  cmd->add_option("--precision", args->precision,
+                  "Scalar the integrator steps in: double, or float (the explicit methods and xpbd; the problem "
+                  "rounded to float, each written state converted to double); both is refused: one trajectory")
+      ->check(CLI::IsMember({"double", "float", "both"}))
+      ->capture_default_str();
   cmd->callback([&inv, args] {
     inv.interrupted_outcome = "no trajectory written";
     inv.action = [&inv, args] { return run(*args, inv.stop); };
