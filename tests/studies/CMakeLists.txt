@@ -277,6 +277,15 @@ add_test(NAME cli.run_plugin
 set_tests_properties(cli.run_plugin PROPERTIES LABELS cli
                      PASS_REGULAR_EXPRESSION "\n1,0,0,0,0,0,0,10.499085530642397,0,0,-0.03621255335705126,0,0,")
 
+# Velocity Verlet's run in float: the state rounded to float (10.3 becomes
+# 10.300000190734863), stepped in float, written in double. The figures at
+# t = 1 are those of an independent float32 simulation (numpy) of the
+# method's equations, digit for digit; double gives 10.499085530642397.
+add_test(NAME cli.run_float
+         COMMAND $<TARGET_FILE:odeval> run -p spring -i velocity-verlet --dt 0.1 --t-end 1 --every 10 --precision float)
+set_tests_properties(cli.run_float PROPERTIES LABELS cli
+                     PASS_REGULAR_EXPRESSION "\n1,0,0,0,0,0,0,10.499085426330566,0,0,-0.03621251881122589,0,0,")
+
 # A plugin's failures in a study are rows, not crashes: a failed step names
 # its status and message, a NaN state is a divergence.
 add_test(NAME cli.plugin_failures_are_rows
