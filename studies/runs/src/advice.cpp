@@ -280,8 +280,10 @@ class CaseAdvisor {
   // h^(-1/2), then h^(-3/2)): its finest two dt, n and n / 2, both finer
   // than the run with the smallest error, both measured larger errors. Two,
   // not one: near the minimum a random walk of roundings can measure one
-  // finer dt larger by chance. In double the rule is not applied: its floor
-  // lies below what the references resolve on the catalog.
+  // finer dt larger by chance. Not applied in double, whose floor is 2^-29
+  // times smaller in the walk (velocity Verlet on the spring: about 3e-12 L
+  // at dt = 1.4e-6); a double target below it ends as not met at
+  // --max-steps.
   bool rounding_floor_reached(std::int64_t n) const {
     if (c_.precision != Precision::float_precision || n % 2 != 0) return false;
     const AdvicePoint* b = c_.best();
