@@ -300,12 +300,18 @@ set_tests_properties(cli.plugin_failures_are_rows PROPERTIES LABELS cli TIMEOUT 
 add_test(NAME cli.advise.run COMMAND $<TARGET_FILE:odeval> advise -p spring -p cloth --size 4 -i symplectic-euler
          -i velocity-verlet -i rk4 --target position=1e-3 -q --no-cache --out ${_out}/advise)
 set_tests_properties(cli.advise.run PROPERTIES LABELS cli FIXTURES_SETUP advise_results
-  PASS_REGULAR_EXPRESSION "[|] spring [|] rk4 [|] 0.001 [|][^\n]*[|] true [|] [0-9]+ [|] fit held")
+  PASS_REGULAR_EXPRESSION "[|] spring [|] rk4 [|] double [|] 0.001 [|][^\n]*[|] true [|] [0-9]+ [|] fit held")
 # ... and on a plugin, which it advises like a built-in method.
 add_test(NAME cli.advise.plugin COMMAND $<TARGET_FILE:odeval> advise -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog>
          --target position=1e-3 -q --no-cache --out ${_out}/advise_plugin)
 set_tests_properties(cli.advise.plugin PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "[|] spring [|] leapfrog [|] 0.001 [|][^\n]*[|] fit held")
+  PASS_REGULAR_EXPRESSION "[|] spring [|] leapfrog [|] double [|] 0.001 [|][^\n]*[|] fit held")
+# ... and in float, below float's floor on the spring: not reachable, with the
+# smallest error the ladder found (docs/studies.md, near 2.7e-5 at 3.4e-3).
+add_test(NAME cli.advise.float COMMAND $<TARGET_FILE:odeval> advise -p spring -i velocity-verlet
+         --target position=1e-6 --precision float -q --no-cache --out ${_out}/advise_float)
+set_tests_properties(cli.advise.float PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "[|] spring [|] velocity-verlet [|] float [|] 1e-06 [|][^\n]*[|] not reachable in float; the best is [^\n]*[|] not_reachable_in_float [|]")
 if(ODEVAL_PYTHON)
   add_test(NAME cli.advise.report COMMAND $<TARGET_FILE:odeval> report ${_out}/advise)
   set_tests_properties(cli.advise.report PROPERTIES LABELS cli FIXTURES_REQUIRED advise_results
