@@ -56,7 +56,7 @@ odeval_cli_failure(convergence_float_implicit 2 "--precision: no float form of i
 odeval_cli_failure(convergence_both_plugin 2 "--precision: no float form of leapfrog " convergence -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog> --precision both --no-cache --out ${_out}/convergence_both_plugin)
 odeval_cli_failure(advise_float_implicit 2 "--precision: no float form of implicit-euler [(]only the explicit methods and xpbd exist in float" advise -p spring -i rk4 -i implicit-euler --target position=1e-3 --precision float --no-cache --out ${_out}/advise_float_implicit)
 odeval_cli_failure(advise_float_energy 2 "--precision both: an energy target is measured by drift runs, which have no float form" advise -p spring -i rk4 --target energy=1e-3 --precision both --out ${_out}/advise_float_energy)
-odeval_cli_failure(run_precision_both 2 "--precision both: run writes one trajectory; expected double or float" run -p spring -i rk4 --dt 0.1 --precision both --out ${_out}/run_precision_both/t.csv)
+odeval_cli_failure(run_precision_both 2 "--precision both: run writes one trajectory. expected double or float" run -p spring -i rk4 --dt 0.1 --precision both --out ${_out}/run_precision_both/t.csv)
 odeval_cli_failure(run_float_implicit 2 "--precision: no float form of implicit-euler" run -p spring -i implicit-euler --dt 0.1 --precision float --out ${_out}/run_float_implicit/t.csv)
 odeval_cli_failure(run_float_reference 2 "--precision float: closed-form is a reference" run -p spring -i closed-form --dt 0.1 --precision float --out ${_out}/run_float_reference/t.csv)
 odeval_cli_failure(drift_zero_dt 2 "--dt: expected a finite value > 0, got 0$" drift -p spring --dt 0 --no-cache --out ${_out}/drift_zero_dt)
