@@ -4,6 +4,7 @@ odeval_test(studies_tests
           advice_test.cpp parallel_test.cpp problem_reference_test.cpp publication_test.cpp run_record_test.cpp
           merge_test.cpp extended_reference_test.cpp measured_reference_test.cpp stability_islands_test.cpp
           advice_stability_test.cpp cost_test.cpp verdict_codes_test.cpp convergence_precision_test.cpp
+          advice_precision_test.cpp
   LIBS odeval::studies
   LABELS unit)
 
@@ -53,6 +54,11 @@ odeval_cli_failure(convergence_zero_t_end 2 "--t-end: expected a time after t0" 
 odeval_cli_failure(convergence_bad_precision 2 "--precision: single not in [{]double, ?float, ?both[}]" convergence -p spring --precision single --no-cache --out ${_out}/convergence_bad_precision)
 odeval_cli_failure(convergence_float_implicit 2 "--precision: no float form of implicit-euler [(]only the explicit methods and xpbd exist in float" convergence -p spring -i rk4 -i implicit-euler --precision float --no-cache --out ${_out}/convergence_float_implicit)
 odeval_cli_failure(convergence_both_plugin 2 "--precision: no float form of leapfrog " convergence -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog> --precision both --no-cache --out ${_out}/convergence_both_plugin)
+odeval_cli_failure(advise_float_implicit 2 "--precision: no float form of implicit-euler [(]only the explicit methods and xpbd exist in float" advise -p spring -i rk4 -i implicit-euler --target position=1e-3 --precision float --no-cache --out ${_out}/advise_float_implicit)
+odeval_cli_failure(advise_float_energy 2 "--precision both: an energy target is measured by drift runs, which have no float form" advise -p spring -i rk4 --target energy=1e-3 --precision both --out ${_out}/advise_float_energy)
+odeval_cli_failure(run_precision_both 2 "--precision both: run writes one trajectory. expected double or float" run -p spring -i rk4 --dt 0.1 --precision both --out ${_out}/run_precision_both/t.csv)
+odeval_cli_failure(run_float_implicit 2 "--precision: no float form of implicit-euler" run -p spring -i implicit-euler --dt 0.1 --precision float --out ${_out}/run_float_implicit/t.csv)
+odeval_cli_failure(run_float_reference 2 "--precision float: closed-form is a reference" run -p spring -i closed-form --dt 0.1 --precision float --out ${_out}/run_float_reference/t.csv)
 odeval_cli_failure(drift_zero_dt 2 "--dt: expected a finite value > 0, got 0$" drift -p spring --dt 0 --no-cache --out ${_out}/drift_zero_dt)
 odeval_cli_failure(drift_zero_periods 2 "--periods: expected a finite value > 0" drift -p spring --periods 0 --no-cache --out ${_out}/drift_zero_periods)
 odeval_cli_failure(drift_zero_t_end 2 "--t-end: expected a finite value > 0" drift -p spring --t-end 0 --no-cache --out ${_out}/drift_zero_t_end)
@@ -271,6 +277,15 @@ add_test(NAME cli.run_plugin
 set_tests_properties(cli.run_plugin PROPERTIES LABELS cli
                      PASS_REGULAR_EXPRESSION "\n1,0,0,0,0,0,0,10.499085530642397,0,0,-0.03621255335705126,0,0,")
 
+# Velocity Verlet's run in float: the state rounded to float (10.3 becomes
+# 10.300000190734863), stepped in float, written in double. The figures at
+# t = 1 are those of an independent float32 simulation (numpy) of the
+# method's equations, digit for digit; double gives 10.499085530642397.
+add_test(NAME cli.run_float
+         COMMAND $<TARGET_FILE:odeval> run -p spring -i velocity-verlet --dt 0.1 --t-end 1 --every 10 --precision float)
+set_tests_properties(cli.run_float PROPERTIES LABELS cli
+                     PASS_REGULAR_EXPRESSION "\n1,0,0,0,0,0,0,10.499085426330566,0,0,-0.03621251881122589,0,0,")
+
 # A plugin's failures in a study are rows, not crashes: a failed step names
 # its status and message, a NaN state is a divergence.
 add_test(NAME cli.plugin_failures_are_rows
@@ -285,12 +300,18 @@ set_tests_properties(cli.plugin_failures_are_rows PROPERTIES LABELS cli TIMEOUT 
 add_test(NAME cli.advise.run COMMAND $<TARGET_FILE:odeval> advise -p spring -p cloth --size 4 -i symplectic-euler
          -i velocity-verlet -i rk4 --target position=1e-3 -q --no-cache --out ${_out}/advise)
 set_tests_properties(cli.advise.run PROPERTIES LABELS cli FIXTURES_SETUP advise_results
-  PASS_REGULAR_EXPRESSION "[|] spring [|] rk4 [|] 0.001 [|][^\n]*[|] true [|] [0-9]+ [|] fit held")
+  PASS_REGULAR_EXPRESSION "[|] spring [|] rk4 [|] double [|] 0.001 [|][^\n]*[|] true [|] [0-9]+ [|] fit held")
 # ... and on a plugin, which it advises like a built-in method.
 add_test(NAME cli.advise.plugin COMMAND $<TARGET_FILE:odeval> advise -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog>
          --target position=1e-3 -q --no-cache --out ${_out}/advise_plugin)
 set_tests_properties(cli.advise.plugin PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "[|] spring [|] leapfrog [|] 0.001 [|][^\n]*[|] fit held")
+  PASS_REGULAR_EXPRESSION "[|] spring [|] leapfrog [|] double [|] 0.001 [|][^\n]*[|] fit held")
+# ... and in float, below float's floor on the spring: not reachable, with the
+# smallest error the ladder found (docs/studies.md, near 2.7e-5 at 3.4e-3).
+add_test(NAME cli.advise.float COMMAND $<TARGET_FILE:odeval> advise -p spring -i velocity-verlet
+         --target position=1e-6 --precision float -q --no-cache --out ${_out}/advise_float)
+set_tests_properties(cli.advise.float PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "[|] spring [|] velocity-verlet [|] float [|] 1e-06 [|][^\n]*[|] not reachable in float; the best is [^\n]*[|] not_reachable_in_float [|]")
 if(ODEVAL_PYTHON)
   add_test(NAME cli.advise.report COMMAND $<TARGET_FILE:odeval> report ${_out}/advise)
   set_tests_properties(cli.advise.report PROPERTIES LABELS cli FIXTURES_REQUIRED advise_results
