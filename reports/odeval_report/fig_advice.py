@@ -1,11 +1,13 @@
 """dt advice: every run of the advisor as error against cost (force
-evaluations), one line per integrator, the recommended dt ringed and the
-target as a horizontal line; one figure per problem."""
+evaluations), one line per integrator and precision (float faded, as in the
+convergence figure), the recommended dt ringed and the target as a
+horizontal line; one figure per problem."""
 
 from matplotlib.lines import Line2D
 
-from .figure_common import (FigureRecord, figure_legend_below, integrators_of, log_limits, method_handle,
-                            new_figure, problems_of, slug)
+from .fig_convergence import series_alpha, series_handle, series_name, series_of
+from .figure_common import FigureRecord, figure_legend_below, integrators_of, log_limits, new_figure, problems_of, slug
+from .float_floor import precision_of
 from .style import save_figure
 from .tables import positive_number
 
@@ -21,29 +23,31 @@ def y_label(target_text):
 
 def advice_figure(problem, points_table, advice_table, styles, folder):
     rows = points_table.rows_where(problem=problem)
-    integrators = integrators_of(rows, styles.integrators)
+    series = series_of(rows, integrators_of(rows, styles.integrators))
     target_text = (advice_table.manifest if advice_table is not None else points_table.manifest).get(
         "advice_target") or ""
-    handles = [method_handle(styles.integrator(name), label=name) for name in integrators]
+    handles = [series_handle(styles, n, p, series_name(n, p)) for n, p in series]
     labels = [h.get_label() for h in handles]
     fig, (ax,) = new_figure(1, width_per_panel=7.5, height=4.8, legend_labels=labels + ["", ""])
     xs, ys, targets = [], [], set()
-    for name in integrators:
+    for name, precision in series:
         style = styles.integrator(name)
+        ours = [r for r in rows if r.get("integrator") == name and precision_of(r) == precision]
         mine = sorted(((positive_number(r.get("force_evaluations")), positive_number(r.get("error")), r)
-                       for r in rows if r.get("integrator") == name), key=lambda p: p[0] or 0)
+                       for r in ours), key=lambda p: p[0] or 0)
         mine = [(x, y, r) for x, y, r in mine if x is not None and y is not None]
         if not mine:
             continue
         ax.plot([p[0] for p in mine], [p[1] for p in mine], color=style["color"], linestyle=style["linestyle"],
-                marker=style["marker"], markeredgecolor="black", markeredgewidth=0.4, markersize=5)
+                marker=style["marker"], markeredgecolor="black", markeredgewidth=0.4, markersize=5,
+                alpha=series_alpha(precision))
         for x, y, r in mine:
             if r.get("recommended") is True:
                 ax.plot([x], [y], marker="o", markersize=14, markerfacecolor="none", markeredgecolor="black",
                         markeredgewidth=1.6, linestyle="none", zorder=5)
         xs += [p[0] for p in mine]
         ys += [p[1] for p in mine]
-        targets |= {positive_number(r.get("target")) for r in rows if r.get("integrator") == name}
+        targets |= {positive_number(r.get("target")) for r in ours}
     targets.discard(None)
     if not xs:
         return None
