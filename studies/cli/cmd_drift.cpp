@@ -18,6 +18,7 @@ struct Options {
   std::optional<double> t_end;
   std::string reference;
   std::optional<double> reference_tolerance;
+  std::string precision = "double";
 };
 
 void add_options(CLI::App& cmd, Options& o) {
@@ -29,6 +30,7 @@ void add_options(CLI::App& cmd, Options& o) {
                  "problem)");
   cmd.add_option("--reference-tolerance", o.reference_tolerance,
                  "rtol = atol (x L, V) of a numerical reference (default: the reference's own)");
+  add_precision_option(cmd, o.precision);
 }
 
 DriftSettings settings(const Options& o) {
@@ -37,6 +39,7 @@ DriftSettings settings(const Options& o) {
   if (o.t_end) require_positive("--t-end", *o.t_end);
   DriftSettings s{.dts = o.dts, .periods = o.periods, .t_end = o.t_end, .reference = o.reference};
   if (o.reference_tolerance) s.reference_tolerance = *o.reference_tolerance;
+  s.precisions = runs::parse_precisions(o.precision);
   return s;
 }
 
@@ -46,6 +49,7 @@ StudySize size(const DriftSettings& s, const StudyInputs& in) {
 
 int run(const DriftSettings& s, StudyRun& study) {
   const DriftResult r = run_drift(study.problems(), study.integrators(), s, study.control());
+  study.manifest["precisions"] = runs::precisions_json(s.precisions);
   const Table summary = r.summary_table(), series = r.series_table();
   study.publish({&summary, &series}, summary, r.references);
   return r.complete() ? 0 : kExitIncomplete;

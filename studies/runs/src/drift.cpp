@@ -2,6 +2,7 @@
 #include <odeval/core/integrator_catalog.hpp>
 #include <odeval/core/integrators/xpbd.hpp>
 #include <odeval/core/number_text.hpp>
+#include <odeval/core/scalar_cast.hpp>
 
 #include <odeval/execution/interrupt.hpp>
 #include <odeval/execution/parallel.hpp>
@@ -21,6 +22,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <tuple>
+#include <type_traits>
 #include <variant>
 
 namespace odeval::runs {
@@ -132,16 +134,37 @@ const char* to_string(DriftClass c) {
   return "?";
 }
 
-// Energy errors below this (in energy scales) are rounding: the floor of the
-// order fits too.
-constexpr Real kRoundingLevel = 1e-11;
+Real rounding_sensitivity(const Problem& p, const State& s, Real t) {
+  Matrix3X f(3, s.size());
+  p.system.total_force(t, s.x(), s.v(), f);
+  Real sum = 0;
+  for (Index i = 0; i < s.size(); ++i) {
+    if (p.system.pinned(i)) continue;
+    sum += (s.x().col(i).cwiseProduct(f.col(i))).cwiseAbs().sum() + p.system.masses()[i] * s.v().col(i).squaredNorm();
+  }
+  return sum / p.scales.energy;
+}
+
+Real drift_rounding_level(Precision precision, std::int64_t steps, Real sensitivity) {
+  // In double the fixed level stays, so that a double case's class and trend
+  // do not depend on its G: the formula with double's u = 2^-53 is below it
+  // on the catalog's drift runs but spring-pair (1.7e-11) and
+  // spring-stiff-chain (up to 4.5e-10), where every sample's error is above
+  // the formula's level too but implicit-midpoint's on the chain (docs/drift.md).
+  if (precision == Precision::double_precision) return kDoubleRoundingLevel;
+  // ulp(q) <= 2 u |q|: the walk's standard deviation is at most
+  // u sqrt(n) G / sqrt(3), and 3 u sqrt(n) G is 5.2 of them, which the walk's
+  // maximum over a run passes with probability below 1e-6.
+  const Real u = precision_epsilon(precision) / 2;
+  return std::max(kDoubleRoundingLevel, 3 * u * std::sqrt(static_cast<Real>(steps)) * sensitivity);
+}
 // The least |r| span of an exponential class: below it e^{r t} - 1 is within
 // 14% of r t over the whole span, and the growth is better told as secular
 // (rk4's geometric loss on the oscillator, |r| span ~ 3e-4 over 300 periods).
 constexpr Real kExponentialSpan = 0.25;
 
 EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real>& error,
-                              const std::vector<Real>& log_ratio, Real e0) {
+                              const std::vector<Real>& log_ratio, Real e0, Real rounding_level) {
   EnvelopeFit fit;
   constexpr int kWindows = 8;
   if (t.size() < 2 * kWindows) return fit;
@@ -168,7 +191,7 @@ EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real
   fit.exponent = p;
   // An error that never leaves the rounding level is a random walk of
   // rounding errors (growing as t^(1/2)), not the method's drift.
-  if (*std::max_element(env.begin(), env.end()) < kRoundingLevel) {
+  if (*std::max_element(env.begin(), env.end()) < rounding_level) {
     fit.kind = DriftClass::bounded;
     return fit;
   }
@@ -199,7 +222,7 @@ EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real
     static_cast<void>(rss_envelope);
     Real rss_power_samples = 0, rss_geometric = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
-      if (!(error[i] > kRoundingLevel)) continue;
+      if (!(error[i] > rounding_level)) continue;
       const Real le_i = std::log(error[i]);
       const Real dp = le_i - (a_power + p * std::log(t[i]));
       const Real dg = le_i - std::log(std::max(e0 * std::abs(std::expm1(a + r * t[i])), Real{1e-300}));
@@ -296,11 +319,11 @@ std::optional<DriftClass> expected_drift_class(const Problem& p, const Integrato
   return std::nullopt;
 }
 
-const char* energy_trend(const std::vector<DriftSample>& samples) {
+const char* energy_trend(const std::vector<DriftSample>& samples, Real rounding_level) {
   bool below = true, above = true, beyond_rounding = false;
   for (const auto& smp : samples) {
     // Within the rounding level the sign is noise.
-    if (std::abs(smp.energy_change) < kRoundingLevel) continue;
+    if (std::abs(smp.energy_change) < rounding_level) continue;
     beyond_rounding = true;
     below = below && smp.energy_change < 0;
     above = above && smp.energy_change > 0;
@@ -337,32 +360,49 @@ struct SampledRun {
   std::uint64_t force_evaluations = 0;
   LinearAlgebraWork linear_algebra;  // an implicit method's (integrator.hpp)
   Real wall_seconds = 0;
+  Real rounding_sensitivity = 0;  // the largest over the initial state and the samples
 };
 
-// Runs `steps` steps of dt from the problem's initial state and samples the
-// energy (budget-corrected) at the steps `at`, with the position error
-// against `ref` (one state per sample) where given.
-SampledRun sample_run(const Problem& p, const IntegratorChoice& choice, Real dt, std::int64_t steps,
-                      const std::vector<std::int64_t>& at, const ProblemReference* ref, const std::stop_token& stop) {
+// Runs `steps` steps of dt from the problem's initial state, in `system`'s
+// scalar S, and samples the energy (budget-corrected) at the steps `at`,
+// with the position error against `ref` (one state per sample) where given.
+// Everything is measured in double: a float state is converted (exactly)
+// at every step, and its energy evaluated with the problem's double system.
+template <class S>
+SampledRun sample_run(const Problem& p, const BasicParticleSystem<S>& system, BasicIntegrator<S>& integrator, Real dt,
+                      std::int64_t steps, const std::vector<std::int64_t>& at, const ProblemReference* ref,
+                      const std::stop_token& stop) {
   SampledRun run;
   const bool budget = !p.conserves_energy;
-  auto integrator = choice.make();
-  State state = p.initial;
-  const Real e0 = p.system.energy(state, p.t0);
+  BasicState<S> state = scalar_cast<S>(p.initial);
+  const Real e0 = p.system.energy(p.initial, p.t0);
   // log((E + W) / E0) is defined where E0 is clear of the rounding level.
-  const bool ratio = std::abs(e0) > kRoundingLevel * p.scales.energy;
+  const bool ratio = std::abs(e0) > kDoubleRoundingLevel * p.scales.energy;
   // Dissipated work by composite Simpson over pairs of steps: fourth order,
   // at least the order of every method measured.
   Real work = 0;
-  Real power_a = budget ? p.system.dissipated_power(state, p.t0) : 0;
+  Real power_a = budget ? p.system.dissipated_power(p.initial, p.t0) : 0;
   Real power_b = 0;
   std::size_t next = 0;
   run.max_momentum_drift = p.conserves_momentum ? 0 : kNaN;
   run.max_angular_momentum_drift = p.conserves_angular_momentum ? 0 : kNaN;
+  State converted(p.initial.size());
+  const auto in_double = [&](const BasicState<S>& st) -> const State& {
+    if constexpr (std::is_same_v<S, Real>) {
+      return st;
+    } else {
+      converted.data() = st.data().template cast<Real>();
+      return converted;
+    }
+  };
   const auto start = std::chrono::steady_clock::now();
   run.outcome = integrate_interruptibly(
-      stop, p.system, *integrator, state, p.t0, dt, steps, [&](std::int64_t k, Real t, const State& st) {
-        if (k == 0) return true;
+      stop, system, integrator, state, p.t0, dt, steps, [&](std::int64_t k, Real t, const BasicState<S>& raw) {
+        const State& st = in_double(raw);
+        if (k == 0) {
+          run.rounding_sensitivity = rounding_sensitivity(p, st, t);
+          return true;
+        }
         // Every step, not only at samples: a blow-up is reported at the step
         // it happens.
         if (excursion(p, st) > kBlowUpExcursion) {
@@ -389,7 +429,7 @@ SampledRun sample_run(const Problem& p, const IntegratorChoice& choice, Real dt,
         // An energy decayed to the rounding level (backward Euler's, after
         // a few hundred periods) has no ratio left to take the log of.
         const Real quotient = (e + work) / e0;
-        const bool resolved = ratio && quotient > 0 && std::abs(e + work) > kRoundingLevel * p.scales.energy;
+        const bool resolved = ratio && quotient > 0 && std::abs(e + work) > kDoubleRoundingLevel * p.scales.energy;
         DriftSample smp{t, std::abs(change), kNaN, change, resolved ? std::log(quotient) : kNaN};
         if (ref && ref->ok()) {
           const State& exact = ref->states[next - 1];
@@ -411,6 +451,7 @@ SampledRun sample_run(const Problem& p, const IntegratorChoice& choice, Real dt,
           return false;
         }
         run.samples.push_back(smp);
+        run.rounding_sensitivity = std::max(run.rounding_sensitivity, rounding_sensitivity(p, st, t));
         run.last_good_step = k;
         if (p.conserves_momentum) run.max_momentum_drift = std::max(run.max_momentum_drift, momentum_drift(p, st));
         if (p.conserves_angular_momentum) {
@@ -419,12 +460,40 @@ SampledRun sample_run(const Problem& p, const IntegratorChoice& choice, Real dt,
         return true;
       });
   run.wall_seconds = std::chrono::duration<Real>(std::chrono::steady_clock::now() - start).count();
-  run.force_evaluations = integrator->force_evaluations();
-  run.linear_algebra = integrator->linear_algebra();
+  run.force_evaluations = integrator.force_evaluations();
+  run.linear_algebra = integrator.linear_algebra();
   return run;
 }
 
-EnvelopeFit classify_samples(const Problem& p, const std::vector<DriftSample>& samples) {
+// The run of sample_run in `precision`: a float run's system rounded to
+// float once, its integrator the choice's float form.
+SampledRun sample_run(const Problem& p, const IntegratorChoice& choice, Precision precision, Real dt,
+                      std::int64_t steps, const std::vector<std::int64_t>& at, const ProblemReference* ref,
+                      const std::stop_token& stop) {
+  if (precision == Precision::float_precision) {
+    const BasicParticleSystem<float> system = scalar_cast<float>(p.system);
+    auto integrator = choice.make_float();
+    return sample_run<float>(p, system, *integrator, dt, steps, at, ref, stop);
+  }
+  auto integrator = choice.make();
+  return sample_run<Real>(p, p.system, *integrator, dt, steps, at, ref, stop);
+}
+
+// The level a run's samples are judged at, and log((E + W) / E0) left out
+// where E0 or E + W is within it (as the run left it out at the double
+// level, which a float level is never below).
+Real judge_at_level(const Problem& p, Precision precision, std::int64_t steps, Real sensitivity,
+                    std::vector<DriftSample>& samples) {
+  const Real level = drift_rounding_level(precision, steps, sensitivity);
+  if (precision == Precision::double_precision) return level;
+  const Real e0 = p.system.energy(p.initial, p.t0) / p.scales.energy;
+  for (auto& smp : samples) {
+    if (!(std::abs(e0) > level && std::abs(e0 + smp.energy_change) > level)) smp.log_energy_ratio = kNaN;
+  }
+  return level;
+}
+
+EnvelopeFit classify_samples(const Problem& p, const std::vector<DriftSample>& samples, Real rounding_level) {
   std::vector<Real> t, e, y;
   for (const auto& smp : samples) {
     t.push_back(smp.t - p.t0);
@@ -432,14 +501,15 @@ EnvelopeFit classify_samples(const Problem& p, const std::vector<DriftSample>& s
     y.push_back(smp.log_energy_ratio);
   }
   const Real e0 = std::abs(p.system.energy(p.initial, p.t0)) / p.scales.energy;
-  return classify_envelope(t, e, y, e0);
+  return classify_envelope(t, e, y, e0, rounding_level);
 }
 
-DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, const DriftSettings& s,
-                   const ProblemReference* ref, const std::stop_token& stop) {
+DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Precision precision, Real dt,
+                   const DriftSettings& s, const ProblemReference* ref, const std::stop_token& stop) {
   DriftCase c;
   c.problem = p.name;
   c.integrator = choice.name;
+  c.precision = precision;
   c.dt = dt;
   const StepPlan plan = plan_steps(p.t0, p.t0 + span_of(p, s), dt);
   c.t_end = plan.end;
@@ -447,8 +517,10 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
   c.budget = !p.conserves_energy;
   c.theoretical_rate = theoretical_energy_rate(p, choice.name, dt);
   c.expected_class = expected_drift_class(p, choice.make()->traits(), c.theoretical_rate, plan.end - p.t0);
-  SampledRun run = sample_run(p, choice, dt, plan.steps, sample_steps(plan.steps, s.samples), ref, stop);
+  SampledRun run = sample_run(p, choice, precision, dt, plan.steps, sample_steps(plan.steps, s.samples), ref, stop);
   c.samples = std::move(run.samples);
+  c.rounding_sensitivity = run.rounding_sensitivity;
+  c.rounding_level = judge_at_level(p, precision, run.outcome.steps, c.rounding_sensitivity, c.samples);
   c.max_momentum_drift = run.max_momentum_drift;
   c.max_angular_momentum_drift = run.max_angular_momentum_drift;
   c.wall_seconds = run.wall_seconds;
@@ -467,14 +539,16 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
     // steps before it are run again, sampled as densely as a whole run.
     // The same steps from the same state: the same states, bit for bit.
     if (run.last_good_step >= 32) {
-      const SampledRun before =
-          sample_run(p, choice, dt, run.last_good_step, sample_steps(run.last_good_step, s.samples), nullptr, stop);
+      SampledRun before = sample_run(p, choice, precision, dt, run.last_good_step,
+                                     sample_steps(run.last_good_step, s.samples), nullptr, stop);
       c.wall_seconds += before.wall_seconds;
+      const Real level =
+          judge_at_level(p, precision, before.outcome.steps, before.rounding_sensitivity, before.samples);
       // A growth that was still bounded on the steps before the divergence
       // (explicit Euler's eccentric orbit: a few jumps at pericentre) says
       // only that those steps were too few to show its law: not reported.
       if (before.samples.size() >= 16) {
-        const EnvelopeFit growth = classify_samples(p, before.samples);
+        const EnvelopeFit growth = classify_samples(p, before.samples, level);
         if (growth.kind != DriftClass::bounded) c.growth_before_divergence = growth;
       }
     }
@@ -490,7 +564,7 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
     c.reference_error = ref->error.position;
     c.position_error_unresolved = !(c.max_position_error >= 100 * ref->error.position);
   }
-  if (!c.diverged) c.fit = classify_samples(p, c.samples);
+  if (!c.diverged) c.fit = classify_samples(p, c.samples, c.rounding_level);
   return c;
 }
 
@@ -499,10 +573,12 @@ DriftCase run_case(const Problem& p, const IntegratorChoice& choice, Real dt, co
 DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<IntegratorChoice>& integrators,
                       const DriftSettings& settings, const RunControl& control) {
   struct Job {
-    std::size_t problem, integrator;
+    std::size_t problem, integrator, precision;
     Real dt;
     std::int64_t index;
   };
+  const std::vector<Precision>& precisions = settings.precisions;
+  require_precisions(precisions, problems, integrators);
   std::vector<Job> jobs;
   std::size_t index = 0;
   for (std::size_t i = 0; i < problems.size(); ++i) {
@@ -516,8 +592,10 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
       if (dt > span)
         throw std::invalid_argument("--dt: " + number_text(dt, 6) + " is longer than the span " + number_text(span, 6));
       for (std::size_t j = 0; j < integrators.size(); ++j) {
-        if (in_shard(control, index)) jobs.push_back({i, j, dt, static_cast<std::int64_t>(index)});
-        ++index;
+        for (std::size_t k = 0; k < precisions.size(); ++k) {
+          if (in_shard(control, index)) jobs.push_back({i, j, k, dt, static_cast<std::int64_t>(index)});
+          ++index;
+        }
       }
     }
   }
@@ -557,7 +635,8 @@ DriftResult run_drift(const std::vector<Problem>& problems, const std::vector<In
   parallel_for_after(keys.size(), jobs.size(), control.jobs, control.stop, solve, reference_of, [&](std::size_t n) {
     const Job& job = jobs[n];
     const ProblemReference* ref = measured(job.problem) ? &refs.at({job.problem, job.dt}) : nullptr;
-    result.cases[n] = run_case(problems[job.problem], integrators[job.integrator], job.dt, settings, ref, control.stop);
+    result.cases[n] = run_case(problems[job.problem], integrators[job.integrator], precisions[job.precision], job.dt,
+                               settings, ref, control.stop);
     result.cases[n].case_index = job.index;
     progress.advance();
   });
@@ -578,6 +657,7 @@ Table DriftResult::summary_table() const {
   t.title = "Energy drift over long runs";
   t.columns = {"problem",
                "integrator",
+               "precision",
                "dt",
                "t_end",
                "measure",
@@ -618,6 +698,7 @@ Table DriftResult::summary_table() const {
     add_row(t, c.case_index,
             {c.problem,
              c.integrator,
+             precision_name(c.precision),
              c.dt,
              c.t_end,
              c.budget ? "budget |E+W-E0|/Es" : "|E-E0|/Es",
@@ -631,7 +712,7 @@ Table DriftResult::summary_table() const {
              d ? Cell{} : Cell{c.max_angular_momentum_drift},
              status,
              c.wall_seconds,
-             d ? Cell{} : Cell{std::string(energy_trend(c.samples))},
+             d ? Cell{} : Cell{std::string(energy_trend(c.samples, c.rounding_level))},
              std::isfinite(c.reference_error) ? Cell{c.reference_error} : Cell{},
              c.theoretical_rate ? Cell{*c.theoretical_rate} : Cell{},
              std::string(!c.failure.empty() ? "failed"
@@ -671,6 +752,15 @@ Table DriftResult::summary_table() const {
       "span >= 0.25 (explicit Euler's growth, backward Euler's decay), secular below it (rk4); elsewhere on "
       "conservative problems bounded for the symplectic methods and secular for rk4; empty where theory says "
       "nothing (with damping, drag or a drive the budget E + W is measured, of which it does not speak).");
+  if (std::any_of(cases.begin(), cases.end(),
+                  [](const DriftCase& c) { return c.precision == Precision::float_precision; })) {
+    t.notes.push_back(
+        "precision float: the problem's system and initial state rounded to float, stepped in float, the energy and "
+        "positions taken in double from the converted state against the same double references (docs/precision.md). "
+        "Its rounding level, for the class and the energy trend, is 3 u sqrt(n) G E_s (u = 2^-24, n the steps, G the "
+        "largest sum over the free particles' coordinates of |x f| + m v^2, over E_s, at the initial state and the "
+        "samples): over 5 standard deviations of the energy's rounding walk (docs/drift.md).");
+  }
   return t;
 }
 
@@ -678,10 +768,12 @@ Table DriftResult::series_table() const {
   Table t;
   t.name = "drift_series";
   t.title = "Energy and position error against time";
-  t.columns = {"problem", "integrator", "dt", "t", "rel_energy_error", "position_error", "energy_change"};
+  t.columns = {"problem", "integrator", "precision", "dt", "t", "rel_energy_error", "position_error", "energy_change"};
   for (const auto& c : cases) {
     for (const auto& s : c.samples)
-      add_row(t, c.case_index, {c.problem, c.integrator, c.dt, s.t, s.energy_error, s.position_error, s.energy_change});
+      add_row(t, c.case_index,
+              {c.problem, c.integrator, precision_name(c.precision), c.dt, s.t, s.energy_error, s.position_error,
+               s.energy_change});
   }
   return t;
 }

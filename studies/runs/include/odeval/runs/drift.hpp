@@ -9,6 +9,7 @@
 #include <odeval/execution/study_inputs.hpp>
 #include <odeval/output/table.hpp>
 #include <odeval/references/problem_reference.hpp>
+#include <odeval/runs/precision.hpp>
 
 #include <limits>
 #include <optional>
@@ -29,7 +30,29 @@ struct DriftSettings {
   // measured (reference_error.hpp), and a position error within 100 times
   // it is flagged in the status.
   Real reference_tolerance = 0;
+  // Each (problem, dt, integrator, precision) is its own case; a float case
+  // rounds the system and initial state to float once and steps in float,
+  // its energies and positions taken in double from the converted state
+  // (docs/precision.md).
+  std::vector<Precision> precisions{Precision::double_precision};
 };
+
+// Energy errors below this (in energy scales) are rounding in a double run.
+inline constexpr Real kDoubleRoundingLevel = 1e-11;
+
+// The energy's sensitivity to rounding at state `s` (docs/precision.md): the
+// sum over the free particles' coordinates q of |q dE/dq|, i.e.
+// |x_c f_c| + m v_c^2, over the energy scale. Rounding every coordinate by
+// u of itself moves the energy by at most u times it.
+[[nodiscard]] Real rounding_sensitivity(const Problem& p, const State& s, Real t);
+
+// The rounding level of a run's energy error, in energy scales
+// (docs/drift.md): in double the fixed kDoubleRoundingLevel; in float
+// 3 u sqrt(n) G (u = 2^-24, n the run's steps, G the largest
+// rounding_sensitivity over the run), at least 5.2 standard deviations of
+// the energy's rounding walk, and never below the double level (the
+// energies are evaluated in double).
+[[nodiscard]] Real drift_rounding_level(Precision precision, std::int64_t steps, Real sensitivity);
 
 enum class DriftClass { bounded, secular, exponential, diverged };
 [[nodiscard]] const char* to_string(DriftClass c);
@@ -59,9 +82,11 @@ struct DriftSample {
 // The sign of the energy change over a run: "loss" when every sample lies
 // below E0 (backward Euler damps every oscillation, rk4 slightly), "gain"
 // when every one lies above, "mixed" otherwise, "rounding" when the change
-// never leaves the rounding level (1e-11 of the energy scale). The class says
-// how the error grows; the trend says which way.
-[[nodiscard]] const char* energy_trend(const std::vector<DriftSample>& samples);
+// never leaves the rounding level (`rounding_level` of the energy scale:
+// drift_rounding_level). The class says how the error grows; the trend says
+// which way.
+[[nodiscard]] const char* energy_trend(const std::vector<DriftSample>& samples,
+                                       Real rounding_level = kDoubleRoundingLevel);
 
 struct EnvelopeFit {
   DriftClass kind = DriftClass::bounded;
@@ -74,9 +99,9 @@ struct EnvelopeFit {
 // Classifies an energy-error series (t > 0 increasing, finite), docs/drift.md.
 // The envelope is the maximum over 8 equal windows of the span; the first
 // window (the transient from E(0)) is left out of the power-law fit.
-//   - bounded: the error never leaves the rounding level (1e-11 of the
-//     energy scale: there its growth is the random walk of rounding, t^(1/2),
-//     not drift), or none of the rules below holds and the envelope's
+//   - bounded: the error never leaves the rounding level (`rounding_level`
+//     of the energy scale, drift_rounding_level: there its growth is the
+//     random walk of rounding, t^(1/2), not drift), or none of the rules below holds and the envelope's
 //     power-law exponent is below 0.3;
 //   - exponential: with `log_ratio` (log((E + W) / E0) at every sample, NaN
 //     where undefined) and `e0` (|E0| / E_s): a line r t + a fitted to the
@@ -88,7 +113,8 @@ struct EnvelopeFit {
 //     law and grow by e^3;
 //   - secular otherwise: power law t^p, p the exponent.
 [[nodiscard]] EnvelopeFit classify_envelope(const std::vector<Real>& t, const std::vector<Real>& error,
-                                            const std::vector<Real>& log_ratio = {}, Real e0 = 0);
+                                            const std::vector<Real>& log_ratio = {}, Real e0 = 0,
+                                            Real rounding_level = kDoubleRoundingLevel);
 
 // The rate of log(E / E0) that theory gives, where it is known: the
 // integrators whose one-step map multiplies a harmonic oscillator's energy
@@ -118,6 +144,7 @@ struct DriftCase {
   std::int64_t case_index = 0;  // in the unsharded run
   std::string problem;
   std::string integrator;
+  Precision precision = Precision::double_precision;
   Real dt = 0;
   Real t_end = 0;       // t0 + n dt, where the last step ends
   Real t_end_miss = 0;  // t_end minus the requested end (0 when dt divides the span)
@@ -129,6 +156,11 @@ struct DriftCase {
   Real max_momentum_drift = 0;          // NaN where the problem does not conserve it
   Real max_angular_momentum_drift = 0;  // likewise
   EnvelopeFit fit;
+  // The largest rounding_sensitivity over the initial state and the samples,
+  // and the level the class and the trend were judged at
+  // (drift_rounding_level of the case's precision and steps).
+  Real rounding_sensitivity = 0;
+  Real rounding_level = kDoubleRoundingLevel;
   std::optional<Real> theoretical_rate;      // theoretical_energy_rate, where known
   std::optional<DriftClass> expected_class;  // expected_drift_class, where theory says one
   // For a diverged run: how the error grew until then, classified on a
@@ -160,7 +192,8 @@ struct DriftResult {
   [[nodiscard]] bool complete() const;
 };
 
-// Throws std::invalid_argument on a bad dt or span.
+// Throws std::invalid_argument on a bad dt or span, or on a float case that
+// has no float form (require_precisions).
 [[nodiscard]] DriftResult run_drift(const std::vector<Problem>& problems,
                                     const std::vector<execution::IntegratorChoice>& integrators,
                                     const DriftSettings& settings, const execution::RunControl& control);
