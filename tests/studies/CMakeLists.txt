@@ -4,6 +4,7 @@ odeval_test(studies_tests
           advice_test.cpp parallel_test.cpp problem_reference_test.cpp publication_test.cpp run_record_test.cpp
           merge_test.cpp extended_reference_test.cpp measured_reference_test.cpp stability_islands_test.cpp
           advice_stability_test.cpp cost_test.cpp verdict_codes_test.cpp convergence_precision_test.cpp
+          drift_precision_test.cpp
   LIBS odeval::studies
   LABELS unit)
 
@@ -56,6 +57,8 @@ odeval_cli_failure(convergence_both_plugin 2 "--precision: no float form of leap
 odeval_cli_failure(drift_zero_dt 2 "--dt: expected a finite value > 0, got 0$" drift -p spring --dt 0 --no-cache --out ${_out}/drift_zero_dt)
 odeval_cli_failure(drift_zero_periods 2 "--periods: expected a finite value > 0" drift -p spring --periods 0 --no-cache --out ${_out}/drift_zero_periods)
 odeval_cli_failure(drift_zero_t_end 2 "--t-end: expected a finite value > 0" drift -p spring --t-end 0 --no-cache --out ${_out}/drift_zero_t_end)
+odeval_cli_failure(drift_bad_precision 2 "--precision: single not in [{]double, ?float, ?both[}]" drift -p spring --precision single --no-cache --out ${_out}/drift_bad_precision)
+odeval_cli_failure(drift_float_implicit 2 "--precision: no float form of implicit-euler [(]only the explicit methods and xpbd exist in float" drift -p spring -i rk4 -i implicit-euler --precision float --no-cache --out ${_out}/drift_float_implicit)
 odeval_cli_failure(stability_zero_periods 2 "--periods: expected a finite value > 0" stability -p spring --periods 0 --out ${_out}/stability_zero_periods)
 odeval_cli_failure(advise_zero_t_end 2 "--t-end: expected a time after t0" advise -p spring -i rk4 --target position=1e-3 --t-end 0 --no-cache --out ${_out}/advise_zero_t_end)
 odeval_cli_failure(run_zero_t_end 2 "--t-end: expected a finite value > 0" run -p spring -i rk4 --dt 0.1 --t-end 0 --out ${_out}/run_zero_t_end/t.csv)
@@ -142,10 +145,13 @@ add_test(NAME cli.reproducible.convergence_float COMMAND ${_reproducible} ${_out
          --no-cache)
 add_test(NAME cli.reproducible.drift COMMAND ${_reproducible} ${_out}/reproducible_drift
          $<TARGET_FILE:odeval> drift ${_small_problems} --no-cache)
+add_test(NAME cli.reproducible.drift_float COMMAND ${_reproducible} ${_out}/reproducible_drift_float
+         $<TARGET_FILE:odeval> drift ${_small_problems} -i symplectic-euler -i rk4 -i xpbd --precision both
+         --no-cache)
 add_test(NAME cli.reproducible.stability COMMAND ${_reproducible} ${_out}/reproducible_stability
          $<TARGET_FILE:odeval> stability ${_small_problems})
 set_tests_properties(cli.reproducible.convergence cli.reproducible.convergence_float cli.reproducible.drift
-                     cli.reproducible.stability PROPERTIES
+                     cli.reproducible.drift_float cli.reproducible.stability PROPERTIES
                      LABELS cli TIMEOUT 300 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 
 # A reference that fails (two bodies falling into each other: no solver passes
