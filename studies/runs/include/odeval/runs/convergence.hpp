@@ -31,7 +31,7 @@ struct ConvergenceSettings {
   // case (in float only those float_subset includes); float needs the
   // integrator's make_float.
   std::vector<Precision> precisions{Precision::double_precision};
-  FloatSubset float_subset;
+  FloatSubset float_subset{};
   // A float case's halving ladder (not an explicit --dt list) goes on past
   // its finest dt, halving, until the error turns upward, at most this many
   // more dt.
