@@ -42,11 +42,12 @@ add_custom_target(benchmark-table
   USES_TERMINAL
   COMMENT "Running the benchmarks (a few minutes) and printing the table")
 
-# Smoke test: every family once on its smallest case, to keep the code from
-# rotting. It asserts nothing about timing.
+# Smoke test: every family once on its smallest case (in double and, where
+# it has float rows, in float), to keep the code from rotting. It asserts
+# nothing about timing.
 if(ODEVAL_BUILD_TESTS)
   add_test(NAME bench.smoke
-           COMMAND odeval_benchmarks "--benchmark_filter=/(cloth16|cloth16-undamped|cloth16-grid|rope|nbody3)$|^cvode/"
+           COMMAND odeval_benchmarks "--benchmark_filter=/(cloth16|cloth16-undamped|cloth16-grid|cloth16-float|cloth16-grid-float|rope|nbody3)$|^cvode/"
                    --benchmark_min_time=0.001)
   set_tests_properties(bench.smoke PROPERTIES LABELS bench TIMEOUT 10)
 endif()

@@ -3,6 +3,7 @@
 #include <odeval/core/forces/gravitation.hpp>
 #include <odeval/core/forces/grid_springs.hpp>
 #include <odeval/core/forces/springs.hpp>
+#include <odeval/core/scalar_cast.hpp>
 #include <odeval/problems/catalog.hpp>
 
 #include <charconv>
@@ -25,6 +26,14 @@ constexpr std::string_view kBaselineSuffix = "-sse2";
 // On the grid cases this is also the stencil kernel's agreement with the
 // edge loop (another order of summation).
 constexpr double kPlainCopyTolerance = 1e-13;
+constexpr std::string_view kFloatSuffix = "-float";
+// The float case against its double case at the probe state, relative to the
+// largest acceleration. Rounding a coordinate (up to the cloth's side L) to
+// float moves it by up to 6e-8 L, a spring's length by about 2e-7 L, against
+// the probe's stretches of about 1e-3 L (and 1e-3 / 255 L spacing on the
+// largest cloth: the direction by 5e-5): about 1e-4 of a spring's force. A
+// wrong spring, sign or parameter is O(1).
+constexpr double kFloatCopyTolerance = 1e-2;
 
 int trailing_number(std::string_view text, std::string_view prefix) {
   int value = 0;
@@ -77,6 +86,19 @@ ParticleSystem with_kernel(const ParticleSystem& system, const State& initial, G
                       std::make_shared<GridSprings>(grid.nx(), grid.ny(), grid.families(), initial.x(), kernel));
 }
 
+// Where the springs are stretched and moving: the initial cloth is at rest at
+// its rest lengths, where every spring force is zero.
+State probe_state(const BenchCase& c) {
+  State probe = c.initial;
+  for (Index i = 0; i < probe.size(); ++i) {
+    const Real phase = static_cast<Real>(i);
+    probe.x().col(i) += Real{1e-3} * Vec3(std::sin(phase), std::cos(2 * phase), std::sin(3 * phase));
+    probe.v().col(i) = Vec3(std::cos(phase), std::sin(2 * phase), std::cos(3 * phase));
+  }
+  c.system.hold_pinned(probe);
+  return probe;
+}
+
 BenchCase spring_case(std::string_view name) {
   const bool undamped = name.ends_with(kUndampedSuffix);
   std::string_view base = undamped ? name.substr(0, name.size() - kUndampedSuffix.size()) : name;
@@ -99,16 +121,7 @@ BenchCase spring_case(std::string_view name) {
   if (undamped) system = without_damping(system, problem.initial);
   BenchCase c{std::string(name), std::move(system), problem.initial, problem.run.drift_dt, std::nullopt};
   c.plain = plain_copy(c.system);
-  // Compare where the springs are stretched and moving: the initial cloth is
-  // at rest at its rest lengths, where every spring force is zero.
-  State probe = c.initial;
-  for (Index i = 0; i < probe.size(); ++i) {
-    const Real phase = static_cast<Real>(i);
-    probe.x().col(i) += Real{1e-3} * Vec3(std::sin(phase), std::cos(2 * phase), std::sin(3 * phase));
-    probe.v().col(i) = Vec3(std::cos(phase), std::sin(2 * phase), std::cos(3 * phase));
-  }
-  c.system.hold_pinned(probe);
-  const double discrepancy = plain_copy_discrepancy(c.system, *c.plain, probe);
+  const double discrepancy = plain_copy_discrepancy(c.system, *c.plain, probe_state(c));
   if (!(discrepancy <= kPlainCopyTolerance)) {
     throw std::invalid_argument("benchmark case '" + c.name +
                                 "': the plain copy's accelerations differ from the core's by " +
@@ -142,6 +155,28 @@ BenchCase nbody_case(std::string_view name) {
 
 }  // namespace
 
+FloatBenchCase make_float_case(std::string_view name, const BenchCase& double_case) {
+  if (!name.ends_with(kFloatSuffix) || !double_case.plain) {
+    throw std::invalid_argument("benchmark case '" + std::string(name) + "': expected a spring case and " +
+                                std::string(kFloatSuffix));
+  }
+  FloatBenchCase c{std::string(name), scalar_cast<float>(double_case.system), scalar_cast<float>(double_case.initial),
+                   static_cast<float>(double_case.dt)};
+  const State probe = probe_state(double_case);
+  const BasicState<float> probe_float = scalar_cast<float>(probe);
+  Matrix3X a(3, probe.size());
+  double_case.system.accelerations(0, probe.x(), probe.v(), a);
+  Shapes<float>::Matrix3X a_float(3, probe.size());
+  c.system.accelerations(0, probe_float.x(), probe_float.v(), a_float);
+  const double scale = a.cwiseAbs().maxCoeff();
+  const double discrepancy = (a - a_float.cast<double>()).cwiseAbs().maxCoeff() / (scale > 0 ? scale : 1.0);
+  if (!(discrepancy <= kFloatCopyTolerance)) {
+    throw std::invalid_argument("benchmark case '" + c.name + "': the float accelerations differ from the double " +
+                                "ones by " + std::to_string(discrepancy) + " of the largest");
+  }
+  return c;
+}
+
 BenchCase make_case(std::string_view name) {
   if (name.starts_with("nbody")) return nbody_case(name);
   if (name.starts_with("cloth") || name.starts_with("rope")) return spring_case(name);
@@ -151,6 +186,20 @@ BenchCase make_case(std::string_view name) {
 const BenchCase& CaseLibrary::get(std::string_view name) {
   auto it = cases_.find(name);
   if (it == cases_.end()) it = cases_.emplace(std::string(name), std::make_unique<BenchCase>(make_case(name))).first;
+  return *it->second;
+}
+
+const FloatBenchCase& CaseLibrary::get_float(std::string_view name) {
+  auto it = float_cases_.find(name);
+  if (it == float_cases_.end()) {
+    if (!name.ends_with(kFloatSuffix)) {
+      throw std::invalid_argument("benchmark case '" + std::string(name) + "': expected a name ending in " +
+                                  std::string(kFloatSuffix));
+    }
+    const BenchCase& double_case = get(name.substr(0, name.size() - kFloatSuffix.size()));
+    it = float_cases_.emplace(std::string(name), std::make_unique<FloatBenchCase>(make_float_case(name, double_case)))
+             .first;
+  }
   return *it->second;
 }
 

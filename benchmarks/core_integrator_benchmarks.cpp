@@ -1,5 +1,6 @@
 // The core integrators, driven as the studies drive them: one virtual
-// step() per iteration on the core ParticleSystem.
+// step() per iteration on the core ParticleSystem; symplectic Euler also in
+// float on the cloths (a "-float" case), with the same code.
 
 #include "measurement.hpp"
 #include "registration.hpp"
@@ -33,9 +34,17 @@ constexpr std::array<std::string_view, 3> kUndampedIntegrators = {"symplectic-eu
 // The explicit methods on the cloths' own GridSprings (the stencil kernel);
 // the cases above keep the generic edge-list force.
 constexpr std::array<std::string_view, 3> kGridCases = {"cloth16-grid", "cloth64-grid", "cloth256-grid"};
+// Float beside double: one step of the cheapest method, whose cost is the
+// force evaluation and one pass over the state. cloth16 for bench.smoke.
+constexpr std::array<std::string_view, 6> kFloatCases = {"cloth16-float",  "cloth16-grid-float", "cloth64-float",
+                                                         "cloth256-float", "cloth64-grid-float", "cloth256-grid-float"};
+constexpr std::array<std::string_view, 1> kFloatIntegrators = {"symplectic-euler"};
 
-void step_core_integrator(benchmark::State& state, const BenchCase& c, std::unique_ptr<Integrator> integrator) {
-  State s = c.initial;
+// Case: BenchCase or FloatBenchCase; the integrator in the case's scalar.
+template <class Case, class Method>
+void step_core_integrator(benchmark::State& state, const Case& c, std::unique_ptr<Method> integrator) {
+  using S = typename Method::Scalar;
+  auto s = c.initial;
   std::int64_t since_restart = 0;
   try {
     for (auto _ : state) {
@@ -44,7 +53,7 @@ void step_core_integrator(benchmark::State& state, const BenchCase& c, std::uniq
         integrator->reset();
         since_restart = 0;
       }
-      integrator->step(c.system, s, static_cast<Real>(since_restart) * c.dt, c.dt);
+      integrator->step(c.system, s, static_cast<S>(since_restart) * c.dt, c.dt);
       ++since_restart;
       benchmark::DoNotOptimize(s.data().data());
     }
@@ -75,6 +84,13 @@ void register_fresh_matrix(CaseLibrary& cases, std::string_view integrator, std:
                 });
 }
 
+void register_float_integrator(CaseLibrary& cases, std::string_view integrator, std::string_view case_name) {
+  register_float_case(cases, "core/" + std::string(integrator), case_name,
+                      [integrator](benchmark::State& state, const FloatBenchCase& c) {
+                        step_core_integrator(state, c, resolve_integrator(integrator).make_float());
+                      });
+}
+
 }  // namespace
 
 void register_core_integrator_benchmarks(CaseLibrary& cases) {
@@ -91,6 +107,9 @@ void register_core_integrator_benchmarks(CaseLibrary& cases) {
   }
   for (const auto c : kUndampedCases) {
     for (const auto i : kUndampedIntegrators) register_integrator(cases, i, c);
+  }
+  for (const auto c : kFloatCases) {
+    for (const auto i : kFloatIntegrators) register_float_integrator(cases, i, c);
   }
 }
 

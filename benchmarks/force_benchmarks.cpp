@@ -1,6 +1,8 @@
 // The bare acceleration evaluation: the core's ParticleSystem::accelerations
 // on every case, and the plain-array copy of the same force on the spring
-// cases. What a step costs beyond these is the integrator's own work.
+// cases. What a step costs beyond these is the integrator's own work. The
+// core's rows run in double and, on the cloths, in float too (a "-float"
+// case: the same system by scalar_cast<float>), with the same code.
 
 #include "measurement.hpp"
 #include "registration.hpp"
@@ -30,8 +32,17 @@ constexpr std::array<std::string_view, 7> kGridCases = {
 constexpr std::array<std::string_view, 6> kSpringCases = {"cloth64",       "cloth256",          "cloth64-grid",
                                                           "cloth256-grid", "cloth64-grid-sse2", "cloth256-grid-sse2"};
 
-void evaluate_core_force(benchmark::State& state, const BenchCase& c) {
-  Matrix3X a(3, c.system.size());
+// Float beside double, edge list and stencil kernel (AVX2 and, -sse2, the
+// baseline), at the sizes the kernel's target names; cloth16 for bench.smoke.
+constexpr std::array<std::string_view, 8> kFloatCases = {
+    "cloth16-float",      "cloth16-grid-float",  "cloth64-float",           "cloth256-float",
+    "cloth64-grid-float", "cloth256-grid-float", "cloth64-grid-sse2-float", "cloth256-grid-sse2-float"};
+
+// Case: BenchCase or FloatBenchCase.
+template <class Case>
+void evaluate_core_force(benchmark::State& state, const Case& c) {
+  using S = typename decltype(c.system)::Scalar;
+  typename Shapes<S>::Matrix3X a(3, c.system.size());
   for (auto _ : state) {
     c.system.accelerations(0, c.initial.x(), c.initial.v(), a);
     benchmark::DoNotOptimize(a.data());
@@ -43,10 +54,12 @@ void evaluate_core_force(benchmark::State& state, const BenchCase& c) {
 // The spring force alone (the system's first force) into a zeroed buffer:
 // the edge loop against the stencil kernel without the gravity, the sum of
 // the forces and the division by the masses that both cases share.
-void evaluate_core_springs(benchmark::State& state, const BenchCase& c) {
-  const Force& springs = *c.system.forces().at(0);
-  Matrix3X f(3, c.system.size());
-  const ForceInput in{0, c.initial.x(), c.initial.v(), c.system.masses()};
+template <class Case>
+void evaluate_core_springs(benchmark::State& state, const Case& c) {
+  using S = typename decltype(c.system)::Scalar;
+  const BasicForce<S>& springs = *c.system.forces().at(0);
+  typename Shapes<S>::Matrix3X f(3, c.system.size());
+  const BasicForceInput<S> in{0, c.initial.x(), c.initial.v(), c.system.masses()};
   for (auto _ : state) {
     f.setZero();
     springs.accumulate(in, f);
@@ -74,13 +87,21 @@ void evaluate_plain_force(benchmark::State& state, const BenchCase& c) {
 
 void register_force_benchmarks(CaseLibrary& cases) {
   for (const auto case_name : kCases) {
-    register_case(cases, "force/core", case_name, evaluate_core_force);
+    register_case(cases, "force/core", case_name, evaluate_core_force<BenchCase>);
     if (case_name.starts_with("nbody")) continue;
     register_case(cases, "force/raw", case_name,
                   case_name.ends_with("-undamped") ? evaluate_plain_force<false> : evaluate_plain_force<true>);
   }
-  for (const auto case_name : kGridCases) register_case(cases, "force/core", case_name, evaluate_core_force);
-  for (const auto case_name : kSpringCases) register_case(cases, "force/springs", case_name, evaluate_core_springs);
+  for (const auto case_name : kGridCases) {
+    register_case(cases, "force/core", case_name, evaluate_core_force<BenchCase>);
+  }
+  for (const auto case_name : kSpringCases) {
+    register_case(cases, "force/springs", case_name, evaluate_core_springs<BenchCase>);
+  }
+  for (const auto case_name : kFloatCases) {
+    register_float_case(cases, "force/core", case_name, evaluate_core_force<FloatBenchCase>);
+    register_float_case(cases, "force/springs", case_name, evaluate_core_springs<FloatBenchCase>);
+  }
 }
 
 }  // namespace odeval::bench
