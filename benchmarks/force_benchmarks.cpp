@@ -38,6 +38,13 @@ constexpr std::array<std::string_view, 8> kFloatCases = {
     "cloth16-float",      "cloth16-grid-float",  "cloth64-float",           "cloth256-float",
     "cloth64-grid-float", "cloth256-grid-float", "cloth64-grid-sse2-float", "cloth256-grid-sse2-float"};
 
+// The stencil kernel's rows of springs at two more lengths, in both scalars:
+// cloth65's rows of 64 and 65 springs (no tail of 8 lanes on three families
+// of four, where cloth64's 63 leave one of 7) and cloth128's of 127 and 128
+// (one tile, twice cloth64's row), for the cost per row beside the cost per spring.
+constexpr std::array<std::string_view, 2> kRowLengthCases = {"cloth65-grid", "cloth128-grid"};
+constexpr std::array<std::string_view, 2> kRowLengthFloatCases = {"cloth65-grid-float", "cloth128-grid-float"};
+
 // Case: BenchCase or FloatBenchCase.
 template <class Case>
 void evaluate_core_force(benchmark::State& state, const Case& c) {
@@ -97,6 +104,12 @@ void register_force_benchmarks(CaseLibrary& cases) {
   }
   for (const auto case_name : kSpringCases) {
     register_case(cases, "force/springs", case_name, evaluate_core_springs<BenchCase>);
+  }
+  for (const auto case_name : kRowLengthCases) {
+    register_case(cases, "force/springs", case_name, evaluate_core_springs<BenchCase>);
+  }
+  for (const auto case_name : kRowLengthFloatCases) {
+    register_float_case(cases, "force/springs", case_name, evaluate_core_springs<FloatBenchCase>);
   }
   for (const auto case_name : kFloatCases) {
     register_float_case(cases, "force/core", case_name, evaluate_core_force<FloatBenchCase>);

@@ -12,11 +12,17 @@ same per force evaluation. Standard library only.
     benchmarks/table.py --json results.json      # re-print a saved run
     benchmarks/table.py BINARY --page docs/performance.md   # replace the page's measured tables
     benchmarks/table.py BINARY --filter 'xpbd|^raw/symplectic-euler/cloth(64|256)$' --xpbd-page docs/performance.md
+    benchmarks/table.py BINARY --filter "$(benchmarks/table.py --float-filter)" --float-page docs/performance.md
 
 The xpbd rows also get a table of their own: nanoseconds per particle and
 constraint sweep (one sweep visits every spring once, as the raw loop's force
 pass does once a particle-step), its ratio to the raw loop's particle-step and
 to the same setting with the springs in the case's own order.
+
+The float rows ("<case>-float": the same system in single precision) get a
+table of their own too: each beside its double row of the same run, the ratio
+float / double per particle-step, and whether it meets the target that
+FLOAT_TARGETS states for its spring kernel.
 """
 
 import argparse
@@ -40,6 +46,7 @@ CASE_ORDER = [
     "cloth64-grid-undamped", "cloth256-grid-undamped",
     "nbody3", "nbody100", "nbody1000",
 ]
+CASE_ORDER += [case + "-float" for case in CASE_ORDER if case.startswith("cloth") and "undamped" not in case]
 FAMILY_ORDER = ["raw", "force", "core", "odeint", "gsl", "cvode"]
 CORE_ORDER = [
     "explicit-euler", "symplectic-euler", "symplectic-euler-x", "velocity-verlet", "rk4", "forest-ruth",
@@ -57,6 +64,14 @@ XPBD_ORDER_LABELS = {"": "as built", "+springs-by-family": "by family", "+spring
                      "+springs-shuffled": "shuffled"}
 CORE_ORDER += [setting + order for order in XPBD_ORDERS for setting in XPBD_SETTINGS]
 
+# The float table: what is measured, (family, method) of its rows; the spring kernels, a case's suffix; and the
+# target float / double per particle-step of each kernel (docs/performance.md, "Float and double", derives them).
+FLOAT_MEASURES = [("spring force alone", "force", "springs"), ("acceleration evaluation", "force", "core"),
+                  ("symplectic Euler step", "core", "symplectic-euler")]
+FLOAT_KERNELS = [("edge list", ""), ("stencil, AVX2", "-grid"), ("stencil, SSE2", "-grid-sse2")]
+FLOAT_SIZES = ["cloth64", "cloth256"]
+FLOAT_TARGETS = {"": 0.8, "-grid": 0.6, "-grid-sse2": 0.6}
+
 
 def parse_args():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -73,16 +88,24 @@ def parse_args():
     parser.add_argument("--page", type=Path,
                         help="replace the part of this Markdown page between the markers "
                              f"'{PAGE_BEGIN}' and '{PAGE_END}' with the table, and the part between "
-                             f"'{XPBD_BEGIN}' and '{XPBD_END}' (if the page has them) with the xpbd table, "
-                             "instead of printing them")
+                             f"'{XPBD_BEGIN}' and '{XPBD_END}' (if the page has them) with the xpbd table, and "
+                             f"the part between '{FLOAT_BEGIN}' and '{FLOAT_END}' (if the page has them) with the "
+                             "float table, instead of printing them")
+    parser.add_argument("--float-page", type=Path,
+                        help=f"replace only the part of this page between '{FLOAT_BEGIN}' and '{FLOAT_END}' with the "
+                             "float table (for a run filtered to the float rows and their double rows)")
+    parser.add_argument("--float-filter", action="store_true",
+                        help="print the --benchmark_filter regex of the float table's rows and exit")
     parser.add_argument("--xpbd-page", type=Path,
                         help=f"replace only the part of this page between '{XPBD_BEGIN}' and '{XPBD_END}' with the "
                              "xpbd table (for a run filtered to the xpbd rows and their raw loops)")
     args = parser.parse_args()
+    if args.float_filter:
+        return args
     if (args.binary is None) == (args.json is None):
         parser.error("give either the benchmark binary or --json FILE")
-    if args.page and args.xpbd_page:
-        parser.error("give --page or --xpbd-page, not both")
+    if sum(bool(page) for page in (args.page, args.xpbd_page, args.float_page)) > 1:
+        parser.error("give one of --page, --xpbd-page and --float-page")
     return args
 
 
@@ -90,6 +113,8 @@ PAGE_BEGIN = "<!-- benchmarks/table.py: begin -->"
 PAGE_END = "<!-- benchmarks/table.py: end -->"
 XPBD_BEGIN = "<!-- benchmarks/table.py xpbd: begin -->"
 XPBD_END = "<!-- benchmarks/table.py xpbd: end -->"
+FLOAT_BEGIN = "<!-- benchmarks/table.py float: begin -->"
+FLOAT_END = "<!-- benchmarks/table.py float: end -->"
 
 
 def has_markers(text, begin, end):
@@ -150,14 +175,17 @@ def cpu_model():
     return platform.processor() or "unknown CPU"
 
 
-def medians(report):
-    """{(family, method, case): counters} from the median aggregates; failed runs as a list."""
+def medians(report, aggregate="median"):
+    """{(family, method, case): counters} from the median aggregates (or another: "cv", the coefficient of
+    variation over the repetitions); failed runs as a list."""
     results, failures = {}, []
     for b in report["benchmarks"]:
         if b.get("error_occurred"):
             failures.append(f"{b['name']}: {b.get('error_message', 'error')}")
             continue
-        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != aggregate:
+            continue
+        if b.get("run_type") != "aggregate" and aggregate != "median":
             continue
         # A benchmark with a fixed iteration count carries it in its name (CVODE's).
         run_name = re.sub(r"/iterations:[0-9]+$", "", b["run_name"])
@@ -168,7 +196,7 @@ def medians(report):
 
 def baseline_key(case):
     # A grid case (the stencil kernel) against the raw edge loop of the same cloth.
-    case = case.replace("-grid", "").replace("-sse2", "")
+    case = case.replace("-grid", "").replace("-sse2", "").replace("-float", "")
     if case.endswith("-undamped"):
         return ("raw", "symplectic-euler-elastic", case)
     return ("raw", "symplectic-euler", case)
@@ -319,6 +347,45 @@ def print_xpbd_table(report):
     print()
 
 
+def float_filter():
+    """The --benchmark_filter of the float table's rows and their double rows."""
+    kernels = "|".join(suffix for _, suffix in FLOAT_KERNELS if suffix)
+    sizes = "|".join(size.removeprefix("cloth") for size in FLOAT_SIZES)
+    methods = "|".join(f"{family}/{method}" for _, family, method in FLOAT_MEASURES)
+    return f"^({methods})/cloth({sizes})({kernels})?(-float)?$"
+
+
+def print_float_table(report):
+    """Float beside double: per particle-step, the ratio, and the target of the row's spring kernel."""
+    results, _ = medians(report)
+    spread, _ = medians(report, "cv")
+    rows = []
+    for size in FLOAT_SIZES:
+        for kernel, suffix in FLOAT_KERNELS:
+            for measure, family, method in FLOAT_MEASURES:
+                double = results.get((family, method, size + suffix))
+                single = results.get((family, method, size + suffix + "-float"))
+                if double and single:
+                    rows.append((size, kernel, suffix, measure, family, method, double, single))
+    if not rows:
+        return
+    print_header(report)
+    print("Medians of the repetitions, ns per particle-step (one force evaluation, or one step); float / double: "
+          "the ratio of the two medians of the same run; spread: the larger coefficient of variation of the two "
+          "rows over the repetitions; target: the most float / double may be for the row's spring kernel.")
+    print()
+    print("| case | springs | measured | double | float | float / double | spread | target | met |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for size, kernel, suffix, measure, family, method, double, single in rows:
+        r = single["particle_step"] / double["particle_step"]
+        cvs = [spread.get((family, method, case)) for case in (size + suffix, size + suffix + "-float")]
+        cv = f"{100 * max(c['particle_step'] for c in cvs):.1f}%" if all(cvs) else "-"
+        target = FLOAT_TARGETS[suffix]
+        print(f"| {size} | {kernel} | {measure} | {ns(double['particle_step'])} | {ns(single['particle_step'])} | "
+              f"{r:.2f} | {cv} | {target:.2f} | {'yes' if r <= target else 'no'} |")
+    print()
+
+
 def captured(print_function, report):
     table = io.StringIO()
     with contextlib.redirect_stdout(table):
@@ -328,13 +395,25 @@ def captured(print_function, report):
 
 def main():
     args = parse_args()
-    page = args.page or args.xpbd_page
+    if args.float_filter:
+        print(float_filter())
+        return
+    page = args.page or args.xpbd_page or args.float_page
     if page and not page.is_file():
-        sys.exit(f"table.py: error: {'--page' if args.page else '--xpbd-page'} {page}: no such file")
+        option = "--page" if args.page else "--xpbd-page" if args.xpbd_page else "--float-page"
+        sys.exit(f"table.py: error: {option} {page}: no such file")
     report = json.loads(args.json.read_text()) if args.json else run_benchmarks(args)
     if not page:
         print_table(report)
         print_xpbd_table(report)
+        print_float_table(report)
+        return
+    single = captured(print_float_table, report)
+    if args.float_page:
+        if not single:
+            sys.exit("table.py: error: --float-page: the run has no float rows beside their double rows")
+        replace_in_page(page, [(FLOAT_BEGIN, FLOAT_END, single)])
+        print(f"table.py: replaced the float table in {page}")
         return
     xpbd = captured(print_xpbd_table, report)
     if args.xpbd_page:
@@ -346,6 +425,8 @@ def main():
     blocks = [(PAGE_BEGIN, PAGE_END, captured(print_table, report))]
     if xpbd and has_markers(page.read_text(encoding="utf-8"), XPBD_BEGIN, XPBD_END):
         blocks.append((XPBD_BEGIN, XPBD_END, xpbd))
+    if single and has_markers(page.read_text(encoding="utf-8"), FLOAT_BEGIN, FLOAT_END):
+        blocks.append((FLOAT_BEGIN, FLOAT_END, single))
     replace_in_page(page, blocks)
     print(f"table.py: replaced the measured table{'s' if len(blocks) > 1 else ''} in {page}")
 
