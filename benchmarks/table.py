@@ -44,7 +44,7 @@ CASE_ORDER = [
     "cloth16-undamped", "cloth64-undamped", "cloth256-undamped",
     "cloth16-grid", "cloth64-grid", "cloth256-grid", "cloth64-grid-sse2", "cloth256-grid-sse2",
     "cloth64-grid-undamped", "cloth256-grid-undamped",
-    "nbody3", "nbody100", "nbody1000",
+    "nbody3", "nbody100", "nbody1000", "cloth65-grid", "cloth128-grid",
 ]
 CASE_ORDER += [case + "-float" for case in CASE_ORDER if case.startswith("cloth") and "undamped" not in case]
 FAMILY_ORDER = ["raw", "force", "core", "odeint", "gsl", "cvode"]
@@ -70,6 +70,8 @@ FLOAT_MEASURES = [("spring force alone", "force", "springs"), ("acceleration eva
                   ("symplectic Euler step", "core", "symplectic-euler")]
 FLOAT_KERNELS = [("edge list", ""), ("stencil, AVX2", "-grid"), ("stencil, SSE2", "-grid-sse2")]
 FLOAT_SIZES = ["cloth64", "cloth256"]
+# The stencil kernel's spring force at other row lengths (benchmarks/force_benchmarks.cpp, kRowLengthCases).
+FLOAT_ROW_LENGTH_SIZES = ["cloth65", "cloth128"]
 FLOAT_TARGETS = {"": 0.8, "-grid": 0.6, "-grid-sse2": 0.6}
 
 
@@ -352,7 +354,8 @@ def float_filter():
     kernels = "|".join(suffix for _, suffix in FLOAT_KERNELS if suffix)
     sizes = "|".join(size.removeprefix("cloth") for size in FLOAT_SIZES)
     methods = "|".join(f"{family}/{method}" for _, family, method in FLOAT_MEASURES)
-    return f"^({methods})/cloth({sizes})({kernels})?(-float)?$"
+    rows = "|".join(size.removeprefix("cloth") for size in FLOAT_ROW_LENGTH_SIZES)
+    return f"^({methods})/cloth({sizes})({kernels})?(-float)?$|^force/springs/cloth({rows})-grid(-float)?$"
 
 
 def print_float_table(report):
@@ -360,13 +363,15 @@ def print_float_table(report):
     results, _ = medians(report)
     spread, _ = medians(report, "cv")
     rows = []
-    for size in FLOAT_SIZES:
-        for kernel, suffix in FLOAT_KERNELS:
-            for measure, family, method in FLOAT_MEASURES:
-                double = results.get((family, method, size + suffix))
-                single = results.get((family, method, size + suffix + "-float"))
-                if double and single:
-                    rows.append((size, kernel, suffix, measure, family, method, double, single))
+    combinations = [(size, kernel, suffix, measure, family, method) for size in FLOAT_SIZES
+                    for kernel, suffix in FLOAT_KERNELS for measure, family, method in FLOAT_MEASURES]
+    combinations += [(size, FLOAT_KERNELS[1][0], FLOAT_KERNELS[1][1], *FLOAT_MEASURES[0])
+                     for size in FLOAT_ROW_LENGTH_SIZES]
+    for size, kernel, suffix, measure, family, method in combinations:
+        double = results.get((family, method, size + suffix))
+        single = results.get((family, method, size + suffix + "-float"))
+        if double and single:
+            rows.append((size, kernel, suffix, measure, family, method, double, single))
     if not rows:
         return
     print_header(report)
