@@ -16,17 +16,21 @@ namespace {
 struct Options {
   std::optional<double> periods;
   bool implicit_frame_time_only = false;
+  std::string precision = "double";
 };
 
 void add_options(CLI::App& cmd, Options& o) {
   cmd.add_option("--periods", o.periods, "Span in periods (default: the problem's drift span)");
   cmd.add_flag("--implicit-frame-time-only", o.implicit_frame_time_only,
                "On stiff problems, run implicit methods at the frame time 1/60 s only (no bisection)");
+  add_precision_option(cmd, o.precision);
 }
 
 StabilitySettings settings(const Options& o) {
   if (o.periods) require_positive("--periods", *o.periods);
-  return {.periods = o.periods, .bisect_implicit_on_stiff = !o.implicit_frame_time_only};
+  return {.periods = o.periods,
+          .bisect_implicit_on_stiff = !o.implicit_frame_time_only,
+          .precisions = runs::parse_precisions(o.precision)};
 }
 
 StudySize size(const StabilitySettings&, const StudyInputs& in) {
@@ -35,6 +39,7 @@ StudySize size(const StabilitySettings&, const StudyInputs& in) {
 
 int run(const StabilitySettings& s, StudyRun& study) {
   const StabilityResult r = run_stability(study.problems(), study.integrators(), s, study.control());
+  study.manifest["precisions"] = runs::precisions_json(s.precisions);
   const Table t = r.table();
   study.publish({&t}, t);
   return 0;

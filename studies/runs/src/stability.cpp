@@ -8,8 +8,13 @@
 #include <odeval/runs/linear_step_map.hpp>
 #include <odeval/runs/stability.hpp>
 
+#include <odeval/core/scalar_cast.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <type_traits>
 
 namespace odeval::runs {
 
@@ -69,18 +74,54 @@ std::optional<Real> oscillator_stability_limit(const std::string& integrator) {
   return std::nullopt;
 }
 
-bool stable_at(const Problem& p, const IntegratorChoice& choice, Real dt, Real span, Real factor,
-               const std::stop_token& stop) {
-  auto integrator = choice.make();
-  State s = p.initial;
+namespace {
+
+// A run in scalar S: stable while every state, in double, stays within
+// `factor` of the initial scale (stability.hpp), and finite.
+template <class S>
+bool stable_in(const Problem& p, const BasicParticleSystem<S>& system, BasicIntegrator<S>& integrator, Real dt,
+               Real span, Real factor, const std::stop_token& stop) {
   const auto steps = static_cast<std::int64_t>(std::ceil(span / dt));
   bool ok = true;
-  const auto out = integrate_interruptibly(stop, p.system, *integrator, s, p.t0, dt, steps,
-                                           [&](std::int64_t, Real, const State& st) {
-                                             if (excursion(p, st) > factor) ok = false;
-                                             return ok;
-                                           });
-  return ok && !out.diverged;
+  if constexpr (std::is_same_v<S, Real>) {
+    State s = p.initial;
+    const auto out =
+        integrate_interruptibly(stop, system, integrator, s, p.t0, dt, steps, [&](std::int64_t, Real, const State& st) {
+          if (excursion(p, st) > factor) ok = false;
+          return ok;
+        });
+    return ok && !out.diverged;
+  } else {
+    BasicState<S> s = scalar_cast<S>(p.initial);
+    State here(p.initial.size());
+    const auto out = integrate_interruptibly(stop, system, integrator, s, p.t0, dt, steps,
+                                             [&](std::int64_t, Real, const BasicState<S>& st) {
+                                               here.data() = st.data().template cast<Real>();
+                                               if (excursion(p, here) > factor) ok = false;
+                                               return ok;
+                                             });
+    return ok && !out.diverged;
+  }
+}
+
+std::unique_ptr<BasicIntegrator<float>> make_float(const IntegratorChoice& choice) {
+  if (!choice.make_float) {
+    throw std::invalid_argument("--precision float: " + choice.name +
+                                " has no float form (only the explicit methods and xpbd exist in float)");
+  }
+  return choice.make_float();
+}
+
+}  // namespace
+
+bool stable_at(const Problem& p, const IntegratorChoice& choice, Real dt, Real span, Real factor,
+               const std::stop_token& stop, Precision precision) {
+  if (precision == Precision::float_precision) {
+    auto integrator = make_float(choice);
+    return stable_in<float>(p, scalar_cast<float>(p.system), *integrator, dt, span, factor, stop);
+  }
+  auto integrator = choice.make();
+  return stable_in<Real>(p, p.system, *integrator, dt, span, factor, stop);
 }
 
 namespace {
@@ -224,14 +265,22 @@ void contiguous_limit(StabilityCase& c, Real top, Real floor, const StabilitySet
 }
 
 StabilityCase run_case(const Problem& p, const IntegratorChoice& choice, const StabilitySettings& s,
-                       std::optional<Real> computed_w, const std::stop_token& stop) {
+                       std::optional<Real> computed_w, Precision precision, const std::stop_token& stop) {
   StabilityCase c;
   c.problem = p.name;
   c.integrator = choice.name;
+  c.precision = precision;
   c.span = s.periods ? *s.periods * p.scales.time : p.run.drift_t_end - p.t0;
   const Real T = p.scales.time;
+  // A float case's system is rounded to float once, for all its runs.
+  std::optional<BasicParticleSystem<float>> float_system;
+  if (precision == Precision::float_precision) float_system = scalar_cast<float>(p.system);
   auto stable = [&](Real dt) {
     ++c.runs;
+    if (float_system) {
+      auto integrator = make_float(choice);
+      return stable_in<float>(p, *float_system, *integrator, dt, c.span, s.factor, stop);
+    }
     return stable_at(p, choice, dt, c.span, s.factor, stop);
   };
   const bool stiff = p.stiffness == Stiffness::stiff;
@@ -349,16 +398,24 @@ std::optional<LinearLimit> linear_stability_limit(const Problem& p, const Integr
 
 StabilityResult run_stability(const std::vector<Problem>& problems, const std::vector<IntegratorChoice>& integrators,
                               const StabilitySettings& settings, const RunControl& control) {
-  std::vector<std::pair<std::size_t, std::size_t>> jobs;
+  const std::vector<Precision>& precisions = settings.precisions;
+  require_precisions(precisions, problems, integrators);
+  struct Job {
+    std::size_t problem, integrator, precision;
+  };
+  std::vector<Job> jobs;
+  const std::size_t per_problem = integrators.size() * precisions.size();
   for (std::size_t i = 0; i < problems.size(); ++i) {
     for (std::size_t j = 0; j < integrators.size(); ++j) {
-      if (in_shard(control, i * integrators.size() + j)) jobs.emplace_back(i, j);
+      for (std::size_t k = 0; k < precisions.size(); ++k) {
+        if (in_shard(control, i * per_problem + j * precisions.size() + k)) jobs.push_back({i, j, k});
+      }
     }
   }
   std::vector<std::optional<Real>> frequencies(problems.size());
   for (std::size_t i = 0; i < problems.size(); ++i) {
     throw_if_interrupted(control.stop);
-    const bool needed = std::any_of(jobs.begin(), jobs.end(), [i](const auto& job) { return job.first == i; });
+    const bool needed = std::any_of(jobs.begin(), jobs.end(), [i](const Job& job) { return job.problem == i; });
     if (needed) frequencies[i] = computed_frequency(problems[i]);
   }
   StabilityResult result;
@@ -366,9 +423,11 @@ StabilityResult run_stability(const std::vector<Problem>& problems, const std::v
   result.cases.resize(jobs.size());
   Progress progress("stability", jobs.size(), control.progress);
   parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
-    result.cases[n] = run_case(problems[jobs[n].first], integrators[jobs[n].second], settings,
-                               frequencies[jobs[n].first], control.stop);
-    result.cases[n].case_index = static_cast<std::int64_t>(jobs[n].first * integrators.size() + jobs[n].second);
+    const Job& job = jobs[n];
+    result.cases[n] = run_case(problems[job.problem], integrators[job.integrator], settings, frequencies[job.problem],
+                               precisions[job.precision], control.stop);
+    result.cases[n].case_index =
+        static_cast<std::int64_t>(job.problem * per_problem + job.integrator * precisions.size() + job.precision);
     progress.advance();
   });
   return result;
@@ -391,12 +450,13 @@ Table StabilityResult::table() const {
   t.name = "stability";
   t.title = "Stability: largest dt below which every dt is stable";
   // New columns go at the end: reports/odeval_report reads these by name,
-  // and older tables must stay readable.
-  t.columns = {"problem",   "integrator",  "span",        "largest_stable_dt",    "theoretical_dt",
-               "ratio",     "theory_note", "runs",        "stable_at_frame_time", "islands",
-               "linear_dt", "resolution",  "verdict_code"};
+  // and older tables must stay readable. precision, which names the case
+  // with problem and integrator, stands beside them.
+  t.columns = {"problem",        "integrator", "precision",   "span",        "largest_stable_dt",
+               "theoretical_dt", "ratio",      "theory_note", "runs",        "stable_at_frame_time",
+               "islands",        "linear_dt",  "resolution",  "verdict_code"};
   for (const auto& c : cases) {
-    std::vector<Cell> row = {c.problem, c.integrator, c.span};
+    std::vector<Cell> row = {c.problem, c.integrator, precision_name(c.precision), c.span};
     if (c.largest_stable_dt) {
       row.emplace_back(*c.largest_stable_dt);
     } else {
@@ -446,6 +506,15 @@ Table StabilityResult::table() const {
       "formula; unstable: \"none\"; not_bisected; no_limit_found: every dt up to the span stable, so "
       "largest_stable_dt is where the search stopped (the first doubling at or past the span, bisected against "
       "the one below), not a limit (the implicit methods and xpbd on the springs).");
+  if (std::any_of(cases.begin(), cases.end(),
+                  [](const StabilityCase& c) { return c.precision == Precision::float_precision; })) {
+    t.notes.push_back(
+        "precision: each (problem, integrator, precision) is its own case. In float the runs step in float (the "
+        "system and initial state rounded to float once) and are judged in double by the same bound; "
+        "theoretical_dt and linear_dt are the method's, the same in either precision. Rounding moves a limit by "
+        "far less than the bisection resolves, except where the growth per step is itself of the order of float's "
+        "rounding (docs/stability.md).");
+  }
   return t;
 }
 

@@ -47,6 +47,7 @@
 
 #include <odeval/execution/study_inputs.hpp>
 #include <odeval/output/table.hpp>
+#include <odeval/runs/precision.hpp>
 
 #include <optional>
 #include <stop_token>
@@ -71,6 +72,12 @@ struct StabilitySettings {
   // false: every dt below the bisection's is checked by runs, also where
   // the one-step map of the linearisation exists.
   bool use_linear_map = true;
+  // The scalars the runs step in, each its own case (docs/stability.md): a
+  // float run rounds the system and initial state to float once and is
+  // judged, converted back to double, by the same bound. The theory (the
+  // formulas and the one-step map) is the method's, the same in any
+  // precision.
+  std::vector<Precision> precisions = {Precision::double_precision};
 };
 
 // The limit of h w on the undamped oscillator (docs/stability.md), or
@@ -81,9 +88,12 @@ struct StabilitySettings {
 inline constexpr Real kFrameTime = Real{1} / 60;
 
 struct StabilityCase {
-  std::int64_t case_index = 0;  // problem * integrators + integrator, in the unsharded run
+  // (problem * integrators + integrator) * precisions + precision, in the
+  // unsharded run.
+  std::int64_t case_index = 0;
   std::string problem;
   std::string integrator;
+  Precision precision = Precision::double_precision;
   Real span = 0;
   // Every dt in (0, largest_stable_dt] stable (to the resolution); empty:
   // none (or not bisected).
@@ -142,10 +152,16 @@ inline constexpr Real kSpectralTolerance = 1e-9;
                                                                 const execution::IntegratorChoice& integrator,
                                                                 Real floor, Real ceiling);
 
-// A triggered `stop` ends the run with Interrupted.
+// A triggered `stop` ends the run with Interrupted. In float the run steps
+// in float (the integrator's float form; std::invalid_argument when it has
+// none) and its states are judged in double.
 [[nodiscard]] bool stable_at(const Problem& p, const execution::IntegratorChoice& integrator, Real dt, Real span,
-                             Real factor, const std::stop_token& stop = {});
+                             Real factor, const std::stop_token& stop = {},
+                             Precision precision = Precision::double_precision);
 
+// Throws std::invalid_argument, before any run, when settings.precisions
+// includes float and an integrator or a problem's forces have no float form
+// (require_precisions).
 [[nodiscard]] StabilityResult run_stability(const std::vector<Problem>& problems,
                                             const std::vector<execution::IntegratorChoice>& integrators,
                                             const StabilitySettings& settings, const execution::RunControl& control);
