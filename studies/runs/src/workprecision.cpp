@@ -5,6 +5,7 @@
 #include <odeval/runs/cost.hpp>
 #include <odeval/runs/workprecision.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace odeval::runs {
@@ -28,7 +29,8 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   Table& t = result.table;
   t.name = "workprecision";
   t.title = "Work-precision: error against cost";
-  t.columns = {"problem", "method", "kind", "dt", "tolerance"};
+  // precision beside method: a float case's points are rows of their own.
+  t.columns = {"problem", "method", "precision", "kind", "dt", "tolerance"};
   for (auto& c : cost_columns()) t.columns.push_back(c);
   for (const char* c : {"error_position", "wall_seconds", "status", "reference_error"}) t.columns.push_back(c);
   const std::size_t blank_cost = cost_columns().size();
@@ -36,7 +38,7 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   const auto judged_by = [](const ReferenceError& e) { return e.measured() ? Cell{e.position} : Cell{}; };
   for (const auto& c : convergence.cases) {
     for (const auto& pt : c.points) {
-      std::vector<Cell> row = {c.problem, c.integrator, "integrator", pt.dt, {}};
+      std::vector<Cell> row = {c.problem, c.integrator, precision_name(c.precision), "integrator", pt.dt, {}};
       const std::vector<Cell> cost = cost_cells(integrator_cost(pt.force_evaluations, pt.linear_algebra));
       row.insert(row.end(), cost.begin(), cost.end());
       row.insert(row.end(), {pt.diverged ? Cell{} : Cell{pt.error_position}, pt.wall_seconds,
@@ -78,7 +80,9 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
     const Job& job = jobs[n];
     const Problem& p = problems[job.problem];
     const ProblemReference& truth = *convergence.references[job.problem];
-    std::vector<Cell> row = {p.name, job.reference, "reference", {}, job.tolerance};
+    // The references are solved in double.
+    std::vector<Cell> row = {p.name, job.reference, precision_name(Precision::double_precision), "reference",
+                             {},     job.tolerance};
     if (!truth.ok()) {
       failed[n] = true;
       const ReferenceFailure why(truth.name, "reference-failed", 0, truth.failure);
@@ -118,6 +122,13 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
       "(difference-quotient Jacobian evaluations, if any, excluded); a reference's wall_seconds is its solve's, as "
       "measured when it was solved (a cached reference keeps it). On stiff problems only CVODE BDF is "
       "swept: the explicit references would take steps below the explicit integrators' stability limit.");
+  if (std::any_of(convergence.cases.begin(), convergence.cases.end(),
+                  [](const ConvergenceCase& c) { return c.precision == Precision::float_precision; })) {
+    t.notes.push_back(
+        "precision: the scalar a row's runs stepped in. An integrator's float rows are its float convergence points "
+        "(the same dt, so the same work; the error is the float run's against the same double reference, "
+        "docs/precision.md). The references are solved in double: their rows say double.");
+  }
   t.notes.push_back(
       "Cost (docs/metrics.md): jacobian_evaluations, factorisations and linear_solves are the implicit methods' "
       "(odeval's implicit integrators, CVODE BDF, GSL msbdf); jacobian_cost, factorisation_cost and solve_cost what "
