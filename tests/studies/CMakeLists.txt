@@ -4,6 +4,7 @@ odeval_test(studies_tests
           advice_test.cpp parallel_test.cpp problem_reference_test.cpp publication_test.cpp run_record_test.cpp
           merge_test.cpp extended_reference_test.cpp measured_reference_test.cpp stability_islands_test.cpp
           advice_stability_test.cpp cost_test.cpp verdict_codes_test.cpp convergence_precision_test.cpp
+          stability_precision_test.cpp
   LIBS odeval::studies
   LABELS unit)
 
@@ -53,6 +54,9 @@ odeval_cli_failure(convergence_zero_t_end 2 "--t-end: expected a time after t0" 
 odeval_cli_failure(convergence_bad_precision 2 "--precision: single not in [{]double, ?float, ?both[}]" convergence -p spring --precision single --no-cache --out ${_out}/convergence_bad_precision)
 odeval_cli_failure(convergence_float_implicit 2 "--precision: no float form of implicit-euler [(]only the explicit methods and xpbd exist in float" convergence -p spring -i rk4 -i implicit-euler --precision float --no-cache --out ${_out}/convergence_float_implicit)
 odeval_cli_failure(convergence_both_plugin 2 "--precision: no float form of leapfrog " convergence -p spring --plugin $<TARGET_FILE:test_plugin_leapfrog> --precision both --no-cache --out ${_out}/convergence_both_plugin)
+odeval_cli_failure(stability_bad_precision 2 "--precision: single not in [{]double, ?float, ?both[}]" stability -p spring --precision single --out ${_out}/stability_bad_precision)
+odeval_cli_failure(stability_float_implicit 2 "--precision: no float form of implicit-euler [(]only the explicit methods and xpbd exist in float" stability -p spring -i rk4 -i implicit-euler --precision float --out ${_out}/stability_float_implicit)
+odeval_cli_failure(workprecision_both_implicit 2 "--precision: no float form of implicit-midpoint [(]only the explicit methods and xpbd exist in float" workprecision -p spring -i rk4 -i implicit-midpoint --precision both --no-cache --out ${_out}/workprecision_both_implicit)
 odeval_cli_failure(drift_zero_dt 2 "--dt: expected a finite value > 0, got 0$" drift -p spring --dt 0 --no-cache --out ${_out}/drift_zero_dt)
 odeval_cli_failure(drift_zero_periods 2 "--periods: expected a finite value > 0" drift -p spring --periods 0 --no-cache --out ${_out}/drift_zero_periods)
 odeval_cli_failure(drift_zero_t_end 2 "--t-end: expected a finite value > 0" drift -p spring --t-end 0 --no-cache --out ${_out}/drift_zero_t_end)
@@ -116,7 +120,7 @@ add_test(NAME cli.stability_implicit_frame_time_only
          COMMAND $<TARGET_FILE:odeval> stability -p spring-stiff-chain -i implicit-euler --implicit-frame-time-only
                  --format csv -q --out ${_out}/stability_implicit_frame_time_only)
 set_tests_properties(cli.stability_implicit_frame_time_only PROPERTIES LABELS cli
-                     PASS_REGULAR_EXPRESSION "implicit-euler,[^,]*,not bisected,,,unconditionally stable [(]A-stable[)],1,true")
+                     PASS_REGULAR_EXPRESSION "implicit-euler,double,[^,]*,not bisected,,,unconditionally stable [(]A-stable[)],1,true")
 
 # The reference cache: the second of two identical runs with one --cache-dir
 # solves no reference and writes the same tables.
@@ -144,8 +148,10 @@ add_test(NAME cli.reproducible.drift COMMAND ${_reproducible} ${_out}/reproducib
          $<TARGET_FILE:odeval> drift ${_small_problems} --no-cache)
 add_test(NAME cli.reproducible.stability COMMAND ${_reproducible} ${_out}/reproducible_stability
          $<TARGET_FILE:odeval> stability ${_small_problems})
+add_test(NAME cli.reproducible.stability_float COMMAND ${_reproducible} ${_out}/reproducible_stability_float
+         $<TARGET_FILE:odeval> stability ${_small_problems} -i symplectic-euler -i rk4 -i xpbd --precision both)
 set_tests_properties(cli.reproducible.convergence cli.reproducible.convergence_float cli.reproducible.drift
-                     cli.reproducible.stability PROPERTIES
+                     cli.reproducible.stability cli.reproducible.stability_float PROPERTIES
                      LABELS cli TIMEOUT 300 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 
 # A reference that fails (two bodies falling into each other: no solver passes

@@ -102,10 +102,12 @@ TEST(StiffStability, TheFrameTimeColumnComesLastAndOnlyForStiffProblems) {
   const auto r = run_stability({make_problem("spring"), make_problem("spring-stiff-chain")},
                                {builtin_integrator("symplectic-euler")}, {}, RunControl{1});
   const Table t = r.table();
-  // The report reads the first columns by name; new ones are appended.
+  // The report reads the first columns by name; new ones are appended
+  // (precision, which names the case with problem and integrator, aside).
   const std::vector<std::string> expected = {
-      "problem", "integrator",           "span",    "largest_stable_dt", "theoretical_dt", "ratio",       "theory_note",
-      "runs",    "stable_at_frame_time", "islands", "linear_dt",         "resolution",     "verdict_code"};
+      "problem",        "integrator", "precision",   "span",        "largest_stable_dt",
+      "theoretical_dt", "ratio",      "theory_note", "runs",        "stable_at_frame_time",
+      "islands",        "linear_dt",  "resolution",  "verdict_code"};
   EXPECT_EQ(t.columns, expected);
   ASSERT_EQ(t.rows.size(), 2u);
   const std::size_t frame = column(t, "stable_at_frame_time");
