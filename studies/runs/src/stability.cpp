@@ -511,9 +511,10 @@ Table StabilityResult::table() const {
     t.notes.push_back(
         "precision: each (problem, integrator, precision) is its own case. In float the runs step in float (the "
         "system and initial state rounded to float once) and are judged in double by the same bound; "
-        "theoretical_dt and linear_dt are the method's, the same in either precision. Rounding moves a limit by "
-        "far less than the bisection resolves, except where the growth per step is itself of the order of float's "
-        "rounding (docs/stability.md).");
+        "theoretical_dt and linear_dt are the method's, the same in either precision. On a linear problem float's "
+        "rounding moves a limit by far less than the bisection resolves; it can move it where the growth per step "
+        "is itself of the order of the rounding, and on a nonlinear network, whose runs near the edge follow "
+        "another trajectory in float (docs/stability.md#in-float).");
   }
   return t;
 }
