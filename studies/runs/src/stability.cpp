@@ -1,5 +1,6 @@
 #include <odeval/core/number_text.hpp>
 
+#include <odeval/core/scalar_cast.hpp>
 #include <odeval/execution/interrupt.hpp>
 #include <odeval/execution/parallel.hpp>
 #include <odeval/execution/progress.hpp>
@@ -7,8 +8,6 @@
 #include <odeval/references/metrics.hpp>
 #include <odeval/runs/linear_step_map.hpp>
 #include <odeval/runs/stability.hpp>
-
-#include <odeval/core/scalar_cast.hpp>
 
 #include <algorithm>
 #include <cmath>
