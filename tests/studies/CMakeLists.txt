@@ -4,7 +4,7 @@ odeval_test(studies_tests
           advice_test.cpp parallel_test.cpp problem_reference_test.cpp publication_test.cpp run_record_test.cpp
           merge_test.cpp extended_reference_test.cpp measured_reference_test.cpp stability_islands_test.cpp
           advice_stability_test.cpp cost_test.cpp verdict_codes_test.cpp convergence_precision_test.cpp
-          advice_precision_test.cpp drift_precision_test.cpp
+          advice_precision_test.cpp drift_precision_test.cpp stability_precision_test.cpp
   LIBS odeval::studies
   LABELS unit)
 
@@ -59,6 +59,9 @@ odeval_cli_failure(advise_float_energy 2 "--precision both: an energy target is 
 odeval_cli_failure(run_precision_both 2 "--precision both: run writes one trajectory. expected double or float" run -p spring -i rk4 --dt 0.1 --precision both --out ${_out}/run_precision_both/t.csv)
 odeval_cli_failure(run_float_implicit 2 "--precision: no float form of implicit-euler" run -p spring -i implicit-euler --dt 0.1 --precision float --out ${_out}/run_float_implicit/t.csv)
 odeval_cli_failure(run_float_reference 2 "--precision float: closed-form is a reference" run -p spring -i closed-form --dt 0.1 --precision float --out ${_out}/run_float_reference/t.csv)
+odeval_cli_failure(stability_bad_precision 2 "--precision: single not in [{]double, ?float, ?both[}]" stability -p spring --precision single --out ${_out}/stability_bad_precision)
+odeval_cli_failure(stability_float_implicit 2 "--precision: no float form of implicit-euler [(]only the explicit methods and xpbd exist in float" stability -p spring -i rk4 -i implicit-euler --precision float --out ${_out}/stability_float_implicit)
+odeval_cli_failure(workprecision_both_implicit 2 "--precision: no float form of implicit-midpoint [(]only the explicit methods and xpbd exist in float" workprecision -p spring -i rk4 -i implicit-midpoint --precision both --no-cache --out ${_out}/workprecision_both_implicit)
 odeval_cli_failure(drift_zero_dt 2 "--dt: expected a finite value > 0, got 0$" drift -p spring --dt 0 --no-cache --out ${_out}/drift_zero_dt)
 odeval_cli_failure(drift_zero_periods 2 "--periods: expected a finite value > 0" drift -p spring --periods 0 --no-cache --out ${_out}/drift_zero_periods)
 odeval_cli_failure(drift_zero_t_end 2 "--t-end: expected a finite value > 0" drift -p spring --t-end 0 --no-cache --out ${_out}/drift_zero_t_end)
@@ -124,7 +127,7 @@ add_test(NAME cli.stability_implicit_frame_time_only
          COMMAND $<TARGET_FILE:odeval> stability -p spring-stiff-chain -i implicit-euler --implicit-frame-time-only
                  --format csv -q --out ${_out}/stability_implicit_frame_time_only)
 set_tests_properties(cli.stability_implicit_frame_time_only PROPERTIES LABELS cli
-                     PASS_REGULAR_EXPRESSION "implicit-euler,[^,]*,not bisected,,,unconditionally stable [(]A-stable[)],1,true")
+                     PASS_REGULAR_EXPRESSION "implicit-euler,double,[^,]*,not bisected,,,unconditionally stable [(]A-stable[)],1,true")
 
 # The reference cache: the second of two identical runs with one --cache-dir
 # solves no reference and writes the same tables.
@@ -155,8 +158,10 @@ add_test(NAME cli.reproducible.drift_float COMMAND ${_reproducible} ${_out}/repr
          --no-cache)
 add_test(NAME cli.reproducible.stability COMMAND ${_reproducible} ${_out}/reproducible_stability
          $<TARGET_FILE:odeval> stability ${_small_problems})
+add_test(NAME cli.reproducible.stability_float COMMAND ${_reproducible} ${_out}/reproducible_stability_float
+         $<TARGET_FILE:odeval> stability ${_small_problems} -i symplectic-euler -i rk4 -i xpbd --precision both)
 set_tests_properties(cli.reproducible.convergence cli.reproducible.convergence_float cli.reproducible.drift
-                     cli.reproducible.drift_float cli.reproducible.stability PROPERTIES
+                     cli.reproducible.drift_float cli.reproducible.stability cli.reproducible.stability_float PROPERTIES
                      LABELS cli TIMEOUT 300 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 
 # A reference that fails (two bodies falling into each other: no solver passes
