@@ -191,10 +191,11 @@ TEST(AdvicePrecision, DoubleRowsDoNotDependOnWhetherFloatAlsoRan) {
   EXPECT_EQ(rows_of(both.table(), "float").size(), alone.cases.size());
   // Double only: the case indices of the run without precisions.
   for (std::size_t c = 0; c < alone.cases.size(); ++c) EXPECT_EQ(alone.cases[c].case_index, std::int64_t(c));
-  // With both, each float case follows its double one.
+  // With both, the double cases keep those indices and the float cases follow.
   for (std::size_t c = 0; c < both.cases.size(); ++c) {
     EXPECT_EQ(both.cases[c].case_index, std::int64_t(c));
-    EXPECT_EQ(both.cases[c].precision, c % 2 == 0 ? Precision::double_precision : Precision::float_precision);
+    EXPECT_EQ(both.cases[c].precision,
+              c < alone.cases.size() ? Precision::double_precision : Precision::float_precision);
   }
 }
 

@@ -477,20 +477,22 @@ AdviceResult run_advice(const std::vector<Problem>& problems, const std::vector<
     }
   }
 
-  // Case (problem * integrators + integrator) * precisions + precision.
+  // Case (precision * problems + problem) * integrators + integrator: the
+  // precision outermost, so a double case keeps the index it has in a run
+  // of double alone, and the float cases follow.
   struct Job {
     std::size_t problem, integrator, precision;
-    [[nodiscard]] std::size_t index(std::size_t integrators, std::size_t precisions) const {
-      return (problem * integrators + integrator) * precisions + precision;
+    [[nodiscard]] std::size_t index(std::size_t problems, std::size_t integrators) const {
+      return (precision * problems + problem) * integrators + integrator;
     }
   };
   std::vector<Job> jobs;
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    if (!energy && !refs[i].ok()) continue;
-    for (std::size_t j = 0; j < integrators.size(); ++j) {
-      for (std::size_t k = 0; k < precisions.size(); ++k) {
+  for (std::size_t k = 0; k < precisions.size(); ++k) {
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      if (!energy && !refs[i].ok()) continue;
+      for (std::size_t j = 0; j < integrators.size(); ++j) {
         const Job job{i, j, k};
-        if (in_shard(control, job.index(integrators.size(), precisions.size()))) jobs.push_back(job);
+        if (in_shard(control, job.index(problems.size(), integrators.size()))) jobs.push_back(job);
       }
     }
   }
@@ -502,7 +504,7 @@ AdviceResult run_advice(const std::vector<Problem>& problems, const std::vector<
                         energy ? nullptr : &refs[job.problem], energy ? kEnergyRoundingLevel : floors[job.problem],
                         control.stop);
     result.cases[n] = advisor.run();
-    result.cases[n].case_index = static_cast<std::int64_t>(job.index(integrators.size(), precisions.size()));
+    result.cases[n].case_index = static_cast<std::int64_t>(job.index(problems.size(), integrators.size()));
     progress.advance();
   });
   if (!energy) result.references = std::move(refs);
