@@ -279,7 +279,6 @@ void check_gates(const GateFile& file, const GateEnvironment& env) {
     if (it == problems.end()) it = problems.emplace(g.problem, env.problem(g.problem)).first;
     const Problem& p = it->second;
     if (g.precision == runs::Precision::float_precision) {
-      if (g.metric != GateMetric::order) fail("precision", "float is gated on metric 'order' only");
       try {
         runs::require_precisions({g.precision}, {p}, {});
       } catch (const std::invalid_argument& e) {

@@ -62,12 +62,14 @@ struct ConvergenceKey {
 };
 struct DriftKey {
   std::string problem;
+  runs::Precision precision;
   Real dt;
   Real t_end;
   auto operator<=>(const DriftKey&) const = default;
 };
 struct StabilityKey {
   std::string problem;
+  runs::Precision precision;
   Real periods;
   auto operator<=>(const StabilityKey&) const = default;
 };
@@ -125,6 +127,7 @@ class Plan {
     }
     for (auto& [key, r] : drift_) {
       DriftSettings s;
+      s.precisions = {key.precision};
       s.dts = {key.dt};
       s.t_end = key.t_end;
       s.position_error = r.position_error;
@@ -134,6 +137,7 @@ class Plan {
     }
     for (auto& [key, r] : stability_) {
       StabilitySettings s;
+      s.precisions = {key.precision};
       s.periods = key.periods;
       timed(&r, [this, key = key, s, r = &r, single] {
         return run_stability({problem(key.problem)}, choices(r->integrators), s, single);
@@ -186,10 +190,12 @@ class Plan {
     const ConvergenceSettings s = convergence_settings(g, problem(g.problem));
     return {g.problem, g.precision, *s.dt_max, *s.levels, *s.t_end};
   }
-  DriftKey drift_key(const Gate& g) const { return {g.problem, *g.dt, drift_end(problem(g.problem), g.span)}; }
+  DriftKey drift_key(const Gate& g) const {
+    return {g.problem, g.precision, *g.dt, drift_end(problem(g.problem), g.span)};
+  }
   StabilityKey stability_key(const Gate& g) const {
     const Problem& p = problem(g.problem);
-    return {g.problem, g.span.periods.value_or((drift_end(p, g.span) - p.t0) / p.scales.time)};
+    return {g.problem, g.precision, g.span.periods.value_or((drift_end(p, g.span) - p.t0) / p.scales.time)};
   }
   ReferenceKey reference_key(const Gate& g) const {
     const Problem& p = problem(g.problem);
