@@ -9,6 +9,7 @@ from collections import Counter
 
 from .figure_common import (FigureRecord, draw_power_guides, figure_legend_below, integrators_of, log_limits,
                             marker_spacing, method_handle, new_figure, plottable_points, problems_of, slug)
+from .float_floor import double_rows
 from .style import save_figure
 from .tables import finite_number
 
@@ -232,8 +233,9 @@ def problems(results):
 
 
 def draw(problem, results, scales, styles, folder):
-    series = results.get("drift_series")
-    records = [energy_figure(problem, series, results.get("drift"), scales, styles, folder),
+    # The double runs: a float case's class is on the first page and in the tables.
+    series, drift = double_rows(results.get("drift_series")), double_rows(results.get("drift"))
+    records = [energy_figure(problem, series, drift, scales, styles, folder),
                position_figure(problem, series, scales, styles, folder),
-               dissipation_figure(problem, series, results.get("drift"), scales, styles, folder)]
+               dissipation_figure(problem, series, drift, scales, styles, folder)]
     return [r for r in records if r]

@@ -7,6 +7,7 @@ are said in words."""
 from matplotlib.lines import Line2D
 
 from .figure_common import FigureRecord, figure_legend_below, integrators_of, new_figure, problems_of, slug
+from .float_floor import double_rows
 from .style import save_figure
 from .tables import positive_number
 
@@ -109,5 +110,6 @@ def problems(results):
 
 
 def draw(problem, results, scales, styles, folder):
-    record = stability_figure(problem, results.get("stability"), scales, styles, folder)
+    # The double runs (a float run's limit is in the stability table).
+    record = stability_figure(problem, double_rows(results.get("stability")), scales, styles, folder)
     return [record] if record else []

@@ -6,6 +6,7 @@ column; a table without it is drawn against its force evaluations)."""
 
 from .figure_common import (FigureRecord, figure_legend_below, log_limits, method_handle, new_figure, problems_of,
                             slug)
+from .float_floor import double_rows
 from .style import save_figure
 from .tables import positive_number
 
@@ -95,5 +96,6 @@ def problems(results):
 
 
 def draw(problem, results, scales, styles, folder):
-    record = workprecision_figure(problem, results.get("workprecision"), styles, folder)
+    # The double runs: a float case's smallest error is in the convergence figure and on the first page.
+    record = workprecision_figure(problem, double_rows(results.get("workprecision")), styles, folder)
     return [record] if record else []

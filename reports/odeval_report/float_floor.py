@@ -51,3 +51,14 @@ def sci(value):
     """2.7e-5: two significant digits, the exponent unpadded (the cells are narrow)."""
     mantissa, exponent = f"{value:.1e}".split("e")
     return f"{mantissa}e{int(exponent)}"
+
+
+def float_drift_classes(drift):
+    """{problem: {integrator: class}} of the float drift runs (at each problem's one drift dt)."""
+    classes = {}
+    if drift is None:
+        return classes
+    for r in drift.rows:
+        if precision_of(r) == "float" and r.get("class") is not None:
+            classes.setdefault(r.get("problem"), {})[r.get("integrator")] = r.get("class")
+    return classes

@@ -7,7 +7,7 @@ links, no scripts."""
 import html
 import os
 
-from .float_floor import best_floor, float_floors, sci
+from .float_floor import best_floor, float_drift_classes, float_floors, sci
 from .text import esc
 from .verdicts import TONE_MEANING, TONE_SYMBOL, older_tables, tone_counts
 
@@ -196,6 +196,7 @@ def float_section(results, integrators):
     floors = float_floors(results.get("convergence_fits"))
     if not floors:
         return []
+    drift = float_drift_classes(results.get("drift"))
     names = sorted({n for f in floors.values() for n in f}, key=integrators.sort_key)
     head = "<th>problem</th><th>best in float</th>" + "".join(f"<th>{breakable(n)}</th>" for n in names)
     rows = []
@@ -208,8 +209,10 @@ def float_section(results, integrators):
                 cells.append('<td class="absent"></td>')
                 continue
             mark = " ↑" if f.turns_up else ""
+            energy = drift.get(problem, {}).get(n)
+            energy = f'<br><span class="note">E {esc(energy)}</span>' if energy else ""
             cells.append(f'<td title="smallest error {f.error:.3g} at dt = {f.dt:.3g}">{sci(f.error)}'
-                         f'<br><span class="note">dt {sci(f.dt)}{mark}</span></td>')
+                         f'<br><span class="note">dt {sci(f.dt)}{mark}</span>{energy}</td>')
         rows.append(f'<tr><th class="problem"><a href="#{attr(problem_id(problem))}">{esc(problem)}</a></th>'
                     f'<td><b>{sci(best.error)}</b><br><span class="note">{esc(best.integrator)}, dt {sci(best.dt)}'
                     f'</span></td>' + "".join(cells) + "</tr>")
@@ -217,7 +220,8 @@ def float_section(results, integrators):
             '<p class="note">The smallest position error / L each method reaches stepping in float (the problem '
             "rounded to float, measured against the same double reference), at the dt given. ↑: a finer dt "
             "measured more, so this is float's floor, where rounding overtakes truncation; without ↑ the floor "
-            "lies below the finest dt run.</p>",
+            "lies below the finest dt run. E: the energy drift's class in float, at the drift study's dt, judged "
+            "at float's rounding level.</p>",
             f'<div class="scroll"><table class="glance float"><thead><tr>{head}</tr></thead>\n<tbody>\n'
             + "\n".join(rows) + "\n</tbody></table></div>"]
 

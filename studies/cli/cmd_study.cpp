@@ -62,6 +62,13 @@ ConvergenceSettings convergence_settings() {
   return s;
 }
 
+DriftSettings drift_settings() {
+  DriftSettings s;
+  s.precisions = {Precision::double_precision, Precision::float_precision};
+  s.float_subset = kFloatCases;
+  return s;
+}
+
 std::vector<Problem> subset(const std::vector<Problem>& all, const std::vector<std::string>& names) {
   std::vector<Problem> out;
   for (const auto& p : all) {
@@ -76,7 +83,7 @@ std::vector<Problem> subset(const std::vector<Problem>& all, const std::vector<s
 // end, the others freed between phases: an upper estimate).
 StudySize size(const Options&, const StudyInputs& in) {
   MemoryEstimate memory = convergence_memory(in.problems, in.integrators, convergence_settings(), in.control.jobs);
-  memory.add(drift_memory(in.problems, in.integrators, DriftSettings{}, in.control.jobs));
+  memory.add(drift_memory(in.problems, in.integrators, drift_settings(), in.control.jobs));
   memory.add(stability_memory(in.problems, in.integrators, in.control.jobs));
   memory.add(trajectories_memory(subset(in.problems, {"cloth"}), in.integrators, 3));
   return {.estimate = memory};
@@ -99,7 +106,7 @@ int run(const Options& o, StudyRun& study) {
   };
   const ConvergenceResult conv = run_convergence(problems, integrators, convergence_settings(), rc);
   phase_done("convergence");
-  const DriftResult drift = run_drift(problems, integrators, DriftSettings{}, rc);
+  const DriftResult drift = run_drift(problems, integrators, drift_settings(), rc);
   phase_done("drift");
   // Stability and work-precision on the problems where they say most. On
   // the stiff problems the implicit methods run at the frame time only (their

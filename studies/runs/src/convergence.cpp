@@ -306,6 +306,7 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   }
   result.cases.resize(jobs.size());
   result.total_cases = static_cast<std::int64_t>(precisions.size() * per_precision);
+  result.cases_per_precision = static_cast<std::int64_t>(per_precision);
   Progress progress("convergence", jobs.size(), control.progress);
   // One reference per problem, shared by every integrator and dt; a case
   // starts as soon as its own problem's reference is there.

@@ -36,16 +36,20 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
   const std::size_t blank_cost = cost_columns().size();
   // The error of the reference every row is judged against (measured).
   const auto judged_by = [](const ReferenceError& e) { return e.measured() ? Cell{e.position} : Cell{}; };
-  for (const auto& c : convergence.cases) {
-    for (const auto& pt : c.points) {
-      std::vector<Cell> row = {c.problem, c.integrator, precision_name(c.precision), "integrator", pt.dt, {}};
-      const std::vector<Cell> cost = cost_cells(integrator_cost(pt.force_evaluations, pt.linear_algebra));
-      row.insert(row.end(), cost.begin(), cost.end());
-      row.insert(row.end(), {pt.diverged ? Cell{} : Cell{pt.error_position}, pt.wall_seconds,
-                             pt.diverged ? "diverged" : "ok", judged_by(c.reference->error)});
-      add_row(t, c.case_index, std::move(row));
+  // An integrator's rows: its convergence points.
+  const auto add_integrator_rows = [&](Precision precision, std::int64_t offset) {
+    for (const auto& c : convergence.cases) {
+      if (c.precision != precision) continue;
+      for (const auto& pt : c.points) {
+        std::vector<Cell> row = {c.problem, c.integrator, precision_name(c.precision), "integrator", pt.dt, {}};
+        const std::vector<Cell> cost = cost_cells(integrator_cost(pt.force_evaluations, pt.linear_algebra));
+        row.insert(row.end(), cost.begin(), cost.end());
+        row.insert(row.end(), {pt.diverged ? Cell{} : Cell{pt.error_position}, pt.wall_seconds,
+                               pt.diverged ? "diverged" : "ok", judged_by(c.reference->error)});
+        add_row(t, c.case_index + offset, std::move(row));
+      }
     }
-  }
+  };
   struct Job {
     std::size_t problem;
     std::string reference;
@@ -66,13 +70,15 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
     const bool stiff = problems[i].stiffness == Stiffness::stiff;
     for (const auto& r : stiff ? settings.stiff_references : settings.references) {
       for (Real tol : settings.tolerances) {
-        // Numbered after the convergence cases, whose rows come first.
+        // Numbered after the double convergence cases, whose rows come
+        // first; the float cases' rows follow them.
         if (in_shard(control, index))
-          jobs.push_back({i, r, tol, convergence.total_cases + static_cast<std::int64_t>(index)});
+          jobs.push_back({i, r, tol, convergence.cases_per_precision + static_cast<std::int64_t>(index)});
         ++index;
       }
     }
   }
+  add_integrator_rows(Precision::double_precision, 0);
   std::vector<std::vector<Cell>> rows(jobs.size());
   std::vector<bool> failed(jobs.size(), false);
   Progress progress("workprecision", jobs.size(), control.progress);
@@ -115,6 +121,7 @@ WorkPrecisionResult run_workprecision(const std::vector<Problem>& problems, cons
     add_row(t, jobs[n].index, std::move(rows[n]));
     if (failed[n]) result.complete = false;
   }
+  add_integrator_rows(Precision::float_precision, static_cast<std::int64_t>(index));
   t.notes.push_back(
       "Integrators: the convergence ladder. References: rtol = atol (scaled by L and V) = tolerance; "
       "errors against the problem's convergence reference, whose own measured error is reference_error; "

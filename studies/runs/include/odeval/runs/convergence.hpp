@@ -92,6 +92,9 @@ struct ConvergenceResult {
   // One per problem, in problem order, shared with the cases.
   std::vector<std::shared_ptr<const references::ProblemReference>> references;
   std::int64_t total_cases = 0;  // in the unsharded run
+  // Problems x integrators: the double cases' indices are below it, a float
+  // case's from it (in the unsharded run).
+  std::int64_t cases_per_precision = 0;
   [[nodiscard]] output::Table points_table() const;
   [[nodiscard]] output::Table fits_table() const;
   [[nodiscard]] bool complete() const;  // no reference failed
