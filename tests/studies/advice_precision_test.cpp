@@ -199,7 +199,7 @@ TEST(AdvicePrecision, DoubleRowsDoNotDependOnWhetherFloatAlsoRan) {
   }
 }
 
-TEST(AdvicePrecision, FloatIsRefusedForAMethodWithoutAFloatFormAndForAnEnergyTarget) {
+TEST(AdvicePrecision, FloatIsRefusedForAMethodWithoutAFloatForm) {
   AdviceSettings s;
   s.target = parse_advice_target("position=1e-3");
   s.precisions = {Precision::float_precision};
@@ -210,12 +210,39 @@ TEST(AdvicePrecision, FloatIsRefusedForAMethodWithoutAFloatFormAndForAnEnergyTar
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("no float form of implicit-euler"), std::string::npos) << e.what();
   }
-  s.target = parse_advice_target("energy=1e-3");
-  try {
-    (void)run_advice({make_problem("spring")}, {builtin_integrator("rk4")}, s, RunControl{1});
-    ADD_FAILURE() << "an energy target in float was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--precision float: an energy target"), std::string::npos) << e.what();
+}
+
+// An energy target in float is answered by drift runs in float. Symplectic
+// Euler on the spring: its exact invariant bounds |E - E0| / E_s by
+// (h w / 2) / (1 - h w / 2) (0.0526 at h w = 0.1), and float's rounding walk
+// of the energy over the span is about 1e-4 of E_s (docs/precision.md), so a
+// target of 0.03 is met near h w = 0.06 in float as in double, by runs whose
+// errors differ in their rounding.
+TEST(AdvicePrecision, AnEnergyTargetInFloatIsMetByFloatDriftRuns) {
+  AdviceSettings s;
+  s.target = parse_advice_target("energy=3e-2");
+  s.precisions = {Precision::double_precision, Precision::float_precision};
+  const AdviceResult r =
+      run_advice({make_problem("spring")}, {builtin_integrator("symplectic-euler")}, s, RunControl{2});
+  ASSERT_EQ(r.cases.size(), 2u);
+  const auto& d = r.cases[0];
+  const auto& f = r.cases[1];
+  ASSERT_EQ(f.precision, Precision::float_precision);
+  ASSERT_FALSE(f.points.empty());
+  bool differs = false;
+  for (std::size_t k = 0; k < std::min(d.points.size(), f.points.size()); ++k) {
+    if (d.points[k].dt == f.points[k].dt && d.points[k].error != f.points[k].error) differs = true;
+  }
+  EXPECT_TRUE(differs) << "the float case must have stepped in float";
+  const Table t = r.table();
+  const std::size_t dt = column(t, "dt"), code = column(t, "status_code");
+  for (const auto& row : t.rows) {
+    ASSERT_TRUE(std::holds_alternative<Real>(row[dt])) << std::get<std::string>(row[code]);
+    const Real h = std::get<Real>(row[dt]);
+    // The bound (h / 2) / (1 - h / 2) meets 0.03 at h = 0.0583; the largest
+    // error over the sampled span is a little below the bound.
+    EXPECT_GT(h, 0.03);
+    EXPECT_LT(h, 0.0583 * 1.5);
   }
 }
 

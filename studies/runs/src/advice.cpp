@@ -183,6 +183,7 @@ class CaseAdvisor {
   std::optional<Real> largest_stable_dt() const {
     StabilitySettings ss;
     ss.periods = c_.span / p_.scales.time;
+    ss.precisions = {c_.precision};  // a float case's cap is its float runs' limit
     RunControl one;
     one.stop = stop_;
     const StabilityCase c = run_stability({p_}, {choice_}, ss, one).cases.at(0);
@@ -211,6 +212,7 @@ class CaseAdvisor {
       ds.dts = {dt};
       ds.t_end = p_.t0 + c_.span;
       ds.position_error = false;
+      ds.precisions = {c_.precision};
       RunControl one;
       one.stop = stop_;
       const DriftCase d = run_drift({p_}, {choice_}, ds, one).cases.at(0);
@@ -221,6 +223,17 @@ class CaseAdvisor {
       pt.error = d.diverged ? kNaN : d.max_energy_error;
       pt.failure = failure_text(d.diverged, d.failure, d.diverged_at);
       pt.wall_seconds = d.wall_seconds;
+      // An energy error within 100 times the rounding level is rounding; in
+      // float (whose level is 2^29 times double's) only where the same run
+      // in double differs from it by more than a tenth, as a convergence
+      // point's (run_convergence_point).
+      const Real level = rounding_level(pt.steps, coordinate_magnitude(p_), precision_epsilon(c_.precision));
+      pt.rounding = !pt.diverged && pt.error < 100 * level;
+      if (pt.rounding && c_.precision == Precision::float_precision) {
+        ds.precisions = {Precision::double_precision};
+        const DriftCase twin = run_drift({p_}, {choice_}, ds, one).cases.at(0);
+        pt.rounding = twin.diverged || std::abs(pt.error - twin.max_energy_error) > pt.error / 10;
+      }
     } else {
       const ConvergencePoint cp = run_convergence_point(p_, choice_, dt, *ref_, stop_, nullptr, c_.precision);
       pt.steps = cp.steps;
@@ -300,14 +313,11 @@ class CaseAdvisor {
   void fit() {
     std::vector<LadderPoint> ladder;
     std::vector<std::size_t> which;
-    const Real magnitude = coordinate_magnitude(p_);
     for (auto it = index_.begin(); it != index_.end(); ++it) {  // coarse to fine
       const AdvicePoint& pt = c_.points[it->second];
-      // Position and velocity points: the convergence study's finding
-      // (run_convergence_point); an energy error within 100 times the
-      // rounding level is taken as rounding.
-      const bool rounding = s_.target.is_energy() ? pt.error < 100 * rounding_level(pt.steps, magnitude) : pt.rounding;
-      ladder.push_back({pt.dt, pt.error, !pt.diverged, rounding});
+      // The point's own finding: run_convergence_point's, or the energy
+      // run's (above).
+      ladder.push_back({pt.dt, pt.error, !pt.diverged, pt.rounding});
       which.push_back(it->second);
     }
     OrderFitRule rule;
@@ -442,11 +452,6 @@ AdviceResult run_advice(const std::vector<Problem>& problems, const std::vector<
   }
   if (settings.max_steps < 1) throw std::invalid_argument("--max-steps: expected at least 1");
   const std::vector<Precision>& precisions = settings.precisions;
-  if (energy && includes_float(precisions)) {
-    throw std::invalid_argument("--precision " + std::string(precisions.size() > 1 ? "both" : "float") +
-                                ": an energy target is measured by drift runs, which have no float form (expected a " +
-                                "position or velocity target, or --precision double)");
-  }
   require_precisions(precisions, problems, integrators);
 
   // One reference per problem at its output times, as the convergence study's.

@@ -89,7 +89,7 @@ struct AdvicePoint {
   std::string failure;  // "diverged at t = ..." or a failed step's message
   std::string role;     // "ladder", "verify", "bisect"
   bool in_fit = false;
-  bool rounding = false;  // double's rounding limits the error (run_convergence_point)
+  bool rounding = false;  // its scalar's rounding limits the error (run_convergence_point; energy: advice.cpp)
   Real wall_seconds = 0;
   [[nodiscard]] bool meets(Real target) const { return !diverged && error <= target; }
 };
