@@ -20,7 +20,6 @@
 
 namespace odeval::runs {
 
-using execution::in_shard;
 using execution::IntegratorChoice;
 using execution::parallel_for;
 using execution::Progress;
@@ -482,34 +481,20 @@ AdviceResult run_advice(const std::vector<Problem>& problems, const std::vector<
     }
   }
 
-  // Case (precision * problems + problem) * integrators + integrator: the
-  // precision outermost, so a double case keeps the index it has in a run
-  // of double alone, and the float cases follow.
-  struct Job {
-    std::size_t problem, integrator, precision;
-    [[nodiscard]] std::size_t index(std::size_t problems, std::size_t integrators) const {
-      return (precision * problems + problem) * integrators + integrator;
-    }
-  };
-  std::vector<Job> jobs;
-  for (std::size_t k = 0; k < precisions.size(); ++k) {
-    for (std::size_t i = 0; i < problems.size(); ++i) {
-      if (!energy && !refs[i].ok()) continue;
-      for (std::size_t j = 0; j < integrators.size(); ++j) {
-        const Job job{i, j, k};
-        if (in_shard(control, job.index(problems.size(), integrators.size()))) jobs.push_back(job);
-      }
-    }
+  // A problem whose reference failed has no cases (its numbers unused).
+  std::vector<CaseSlot> jobs;
+  for (const CaseSlot& c : study_cases(problems, integrators, precisions, {}, control)) {
+    if (energy || refs[c.problem].ok()) jobs.push_back(c);
   }
   result.cases.resize(jobs.size());
   Progress progress("advise", jobs.size(), control.progress);
   parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
-    const Job& job = jobs[n];
+    const CaseSlot& job = jobs[n];
     CaseAdvisor advisor(problems[job.problem], integrators[job.integrator], precisions[job.precision], settings,
                         energy ? nullptr : &refs[job.problem], energy ? kEnergyRoundingLevel : floors[job.problem],
                         control.stop);
     result.cases[n] = advisor.run();
-    result.cases[n].case_index = static_cast<std::int64_t>(job.index(problems.size(), integrators.size()));
+    result.cases[n].case_index = job.index;
     progress.advance();
   });
   if (!energy) result.references = std::move(refs);

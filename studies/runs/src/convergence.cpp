@@ -17,7 +17,6 @@
 
 namespace odeval::runs {
 
-using execution::in_shard;
 using execution::integrate_interruptibly;
 using execution::IntegratorChoice;
 using execution::parallel_for_after;
@@ -286,24 +285,8 @@ ConvergenceResult run_convergence(const std::vector<Problem>& problems,
   const std::vector<Precision>& precisions = settings.precisions;
   require_precisions(precisions, problems, integrators, settings.float_subset);
 
-  struct Job {
-    std::size_t problem, integrator, precision;
-    std::int64_t index;
-  };
-  // The precision outermost: a double case has the index it has in a run
-  // of double alone, so asking for float too leaves the double rows as they
-  // were, and the float rows follow them.
-  std::vector<Job> jobs;
+  const std::vector<CaseSlot> jobs = study_cases(problems, integrators, precisions, settings.float_subset, control);
   const std::size_t per_precision = problems.size() * integrators.size();
-  for (std::size_t k = 0; k < precisions.size(); ++k) {
-    for (std::size_t i = 0; i < problems.size(); ++i) {
-      for (std::size_t j = 0; j < integrators.size(); ++j) {
-        if (!runs_in(precisions[k], settings.float_subset, problems[i].name, integrators[j].name)) continue;
-        const auto index = static_cast<std::int64_t>(k * per_precision + i * integrators.size() + j);
-        if (in_shard(control, index)) jobs.push_back({i, j, k, index});
-      }
-    }
-  }
   result.cases.resize(jobs.size());
   result.total_cases = static_cast<std::int64_t>(precisions.size() * per_precision);
   result.cases_per_precision = static_cast<std::int64_t>(per_precision);

@@ -59,6 +59,24 @@ void require_precisions(const std::vector<Precision>& precisions, const std::vec
   }
 }
 
+std::vector<CaseSlot> study_cases(const std::vector<Problem>& problems,
+                                  const std::vector<execution::IntegratorChoice>& integrators,
+                                  const std::vector<Precision>& precisions, const FloatSubset& subset,
+                                  const execution::RunControl& control) {
+  std::vector<CaseSlot> cases;
+  const std::size_t per_precision = problems.size() * integrators.size();
+  for (std::size_t k = 0; k < precisions.size(); ++k) {
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      for (std::size_t j = 0; j < integrators.size(); ++j) {
+        if (!runs_in(precisions[k], subset, problems[i].name, integrators[j].name)) continue;
+        const auto index = static_cast<std::int64_t>(k * per_precision + i * integrators.size() + j);
+        if (execution::in_shard(control, static_cast<std::size_t>(index))) cases.push_back({i, j, k, index});
+      }
+    }
+  }
+  return cases;
+}
+
 nlohmann::json precisions_json(const std::vector<Precision>& precisions) {
   nlohmann::json names = nlohmann::json::array();
   for (Precision p : precisions) names.push_back(precision_name(p));

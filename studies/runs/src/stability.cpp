@@ -17,7 +17,6 @@
 
 namespace odeval::runs {
 
-using execution::in_shard;
 using execution::integrate_interruptibly;
 using execution::IntegratorChoice;
 using execution::parallel_for;
@@ -399,27 +398,11 @@ StabilityResult run_stability(const std::vector<Problem>& problems, const std::v
                               const StabilitySettings& settings, const RunControl& control) {
   const std::vector<Precision>& precisions = settings.precisions;
   require_precisions(precisions, problems, integrators, settings.float_subset);
-  struct Job {
-    std::size_t problem, integrator, precision;
-    std::int64_t index;
-  };
-  // The precision outermost: a double case keeps the index it has in a run
-  // of double alone, and the float cases follow.
-  std::vector<Job> jobs;
-  const std::size_t per_precision = problems.size() * integrators.size();
-  for (std::size_t k = 0; k < precisions.size(); ++k) {
-    for (std::size_t i = 0; i < problems.size(); ++i) {
-      for (std::size_t j = 0; j < integrators.size(); ++j) {
-        if (!runs_in(precisions[k], settings.float_subset, problems[i].name, integrators[j].name)) continue;
-        const auto index = static_cast<std::int64_t>(k * per_precision + i * integrators.size() + j);
-        if (in_shard(control, index)) jobs.push_back({i, j, k, index});
-      }
-    }
-  }
+  const std::vector<CaseSlot> jobs = study_cases(problems, integrators, precisions, settings.float_subset, control);
   std::vector<std::optional<Real>> frequencies(problems.size());
   for (std::size_t i = 0; i < problems.size(); ++i) {
     throw_if_interrupted(control.stop);
-    const bool needed = std::any_of(jobs.begin(), jobs.end(), [i](const Job& job) { return job.problem == i; });
+    const bool needed = std::any_of(jobs.begin(), jobs.end(), [i](const CaseSlot& job) { return job.problem == i; });
     if (needed) frequencies[i] = computed_frequency(problems[i]);
   }
   StabilityResult result;
@@ -427,7 +410,7 @@ StabilityResult run_stability(const std::vector<Problem>& problems, const std::v
   result.cases.resize(jobs.size());
   Progress progress("stability", jobs.size(), control.progress);
   parallel_for(jobs.size(), control.jobs, control.stop, [&](std::size_t n) {
-    const Job& job = jobs[n];
+    const CaseSlot& job = jobs[n];
     result.cases[n] = run_case(problems[job.problem], integrators[job.integrator], settings, frequencies[job.problem],
                                precisions[job.precision], control.stop);
     result.cases[n].case_index = job.index;

@@ -41,6 +41,22 @@ struct FloatSubset {
 [[nodiscard]] bool runs_in(Precision p, const FloatSubset& subset, const std::string& problem,
                            const std::string& integrator);
 
+// One case of a study over problems x integrators x precisions.
+struct CaseSlot {
+  std::size_t problem, integrator, precision;  // indices into the study's lists
+  std::int64_t index;                          // its case number in the unsharded run
+};
+
+// The cases a study runs, in `control`'s shard: double always, float where
+// `subset` includes the case, numbered (precision * problems + problem) *
+// integrators + integrator. The precision outermost: a double case has the
+// number it has in a run of double alone, so asking for float too leaves the
+// double rows as they were, and the float rows follow them.
+[[nodiscard]] std::vector<CaseSlot> study_cases(const std::vector<Problem>& problems,
+                                                const std::vector<execution::IntegratorChoice>& integrators,
+                                                const std::vector<Precision>& precisions, const FloatSubset& subset,
+                                                const execution::RunControl& control);
+
 // Before a study runs anything: throws std::invalid_argument when
 // `precisions` is empty, or includes float and an integrator has no float
 // form (naming them) or a problem's forces have no float evaluation, among
