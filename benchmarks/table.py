@@ -413,28 +413,26 @@ def main():
         print_xpbd_table(report)
         print_float_table(report)
         return
-    single = captured(print_float_table, report)
-    if args.float_page:
-        if not single:
-            sys.exit("table.py: error: --float-page: the run has no float rows beside their double rows")
-        replace_in_page(page, [(FLOAT_BEGIN, FLOAT_END, single)])
-        print(f"table.py: replaced the float table in {page}")
-        return
-    xpbd = captured(print_xpbd_table, report)
-    if args.xpbd_page:
-        if not xpbd:
-            sys.exit("table.py: error: --xpbd-page: the run has no xpbd rows")
-        replace_in_page(page, [(XPBD_BEGIN, XPBD_END, xpbd)])
-        print(f"table.py: replaced the xpbd table in {page}")
-        return
+    # The page's optional sections: (option given, its markers, its table, what the option needs).
+    sections = [(args.float_page, FLOAT_BEGIN, FLOAT_END, captured(print_float_table, report), "float",
+                 "--float-page: the run has no float rows beside their double rows"),
+                (args.xpbd_page, XPBD_BEGIN, XPBD_END, captured(print_xpbd_table, report), "xpbd",
+                 "--xpbd-page: the run has no xpbd rows")]
+    for asked, begin, end, table, name, missing in sections:
+        if asked:
+            if not table:
+                sys.exit(f"table.py: error: {missing}")
+            replace_in_page(page, [(begin, end, table)])
+            print(f"table.py: replaced the {name} table in {page}")
+            return
     blocks = [(PAGE_BEGIN, PAGE_END, captured(print_table, report))]
-    if xpbd and has_markers(page.read_text(encoding="utf-8"), XPBD_BEGIN, XPBD_END):
-        blocks.append((XPBD_BEGIN, XPBD_END, xpbd))
-    if single and has_markers(page.read_text(encoding="utf-8"), FLOAT_BEGIN, FLOAT_END):
-        blocks.append((FLOAT_BEGIN, FLOAT_END, single))
+    text = page.read_text(encoding="utf-8")
+    # The main table first, then the xpbd and float sections where the page has their markers.
+    for _, begin, end, table, _, _ in reversed(sections):
+        if table and has_markers(text, begin, end):
+            blocks.append((begin, end, table))
     replace_in_page(page, blocks)
     print(f"table.py: replaced the measured table{'s' if len(blocks) > 1 else ''} in {page}")
-
 
 if __name__ == "__main__":
     main()

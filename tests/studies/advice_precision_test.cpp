@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/precision_rows.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -20,6 +22,8 @@
 #include <vector>
 
 namespace odeval {
+
+using testing::rows_of;
 
 using execution::builtin_integrator;
 using execution::RunControl;
@@ -80,19 +84,6 @@ AdviceResult advise(const std::string& integrator, const std::string& target, st
   s.target = parse_advice_target(target);
   s.precisions = std::move(precisions);
   return run_advice({make_problem("spring")}, {builtin_integrator(integrator)}, s, RunControl{1});
-}
-
-// The rows of `precision`, wall times aside.
-std::vector<std::vector<Cell>> rows_of(const Table& t, const std::string& precision) {
-  const std::size_t p = column(t, "precision");
-  const std::size_t wall = column(t, "wall_seconds");
-  std::vector<std::vector<Cell>> out;
-  for (auto row : t.rows) {
-    if (std::get<std::string>(row[p]) != precision) continue;
-    row[wall] = Cell{};
-    out.push_back(row);
-  }
-  return out;
 }
 
 TEST(AdvicePrecision, TheTheorysOptimumIsDocsPrecisionMds) {

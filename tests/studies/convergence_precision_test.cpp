@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/precision_rows.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -16,6 +18,8 @@
 #include <vector>
 
 namespace odeval {
+
+using testing::rows_of;
 
 using execution::builtin_integrator;
 using execution::RunControl;
@@ -29,20 +33,6 @@ using runs::Precision;
 using runs::run_convergence;
 
 namespace {
-
-// The rows of `precision` ("double", "float"), wall times and case indices
-// aside: what must not depend on which other cases ran.
-std::vector<std::vector<Cell>> rows_of(const Table& t, const std::string& precision) {
-  const std::size_t p = column(t, "precision");
-  const auto wall = std::find(t.columns.begin(), t.columns.end(), "wall_seconds");
-  std::vector<std::vector<Cell>> out;
-  for (auto row : t.rows) {
-    if (std::get<std::string>(row[p]) != precision) continue;
-    if (wall != t.columns.end()) row[static_cast<std::size_t>(wall - t.columns.begin())] = Cell{};
-    out.push_back(row);
-  }
-  return out;
-}
 
 const ConvergenceCase& case_of(const ConvergenceResult& r, const std::string& integrator, Precision precision) {
   for (const auto& c : r.cases) {

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/precision_rows.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -17,6 +19,8 @@
 #include <vector>
 
 namespace odeval {
+
+using testing::rows_of;
 
 using execution::builtin_integrator;
 using execution::IntegratorChoice;
@@ -73,16 +77,6 @@ const StabilityCase& case_of(const StabilityResult& r, const std::string& integr
     if (c.integrator == integrator && c.precision == precision) return c;
   }
   throw std::logic_error("no case " + integrator);
-}
-
-// The rows of `precision` ("double", "float"), in order.
-std::vector<std::vector<Cell>> rows_of(const Table& t, const std::string& precision) {
-  const std::size_t p = column(t, "precision");
-  std::vector<std::vector<Cell>> out;
-  for (const auto& row : t.rows) {
-    if (std::get<std::string>(row[p]) == precision) out.push_back(row);
-  }
-  return out;
 }
 
 StabilitySettings with(std::vector<Precision> precisions) {
